@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Paths the tests read: the shipped cases and the shared validation data (beside the checkout).
+set(FROUDE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with validation data")
+set(test_defs FROUDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FROUDE_SHARED_DIR="${FROUDE_SHARED_DIR}")
+
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(froude_unit ${unit_sources})
+target_link_libraries(froude_unit PRIVATE froude_lib GTest::gtest_main froude_warnings)
+target_compile_definitions(froude_unit PRIVATE ${test_defs})
+gtest_discover_tests(froude_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+file(GLOB verification_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verification/*.cpp)
+if(verification_sources)
+  add_executable(froude_verification ${verification_sources})
+  target_link_libraries(froude_verification PRIVATE froude_lib GTest::gtest_main froude_warnings)
+  target_compile_definitions(froude_verification PRIVATE ${test_defs})
+  gtest_discover_tests(froude_verification PROPERTIES LABELS verification TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+endif()
