@@ -1,0 +1,95 @@
+// froude: the command-line program. `froude run CASE.toml` runs a case; `froude check CASE.toml`
+// validates it and prints the resolved case without running.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "froude/case/parse.hpp"
+#include "froude/core/error.hpp"
+#include "froude/sim/run.hpp"
+#include "froude/sim/simulation.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "froude: weakly compressible SPH for hydraulic jumps (2D).\n"
+      "Case files are TOML in SI units; see README.md, section 'Case format'."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("froude ") + FROUDE_VERSION);
+
+  std::string case_file, out_dir;
+  int threads = 0;
+  std::vector<std::string> overrides;
+  bool no_frames = false, quiet = false;
+
+  auto* run = app.add_subcommand("run",
+                                 "Run a case. Writes resolved.toml, frames/*.vtp + frames.pvd (open in ParaView), "
+                                 "series.csv and summary.json to the output folder.\n"
+                                 "Ctrl-C stops after writing the current state (exit code 130).");
+  run->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out,-o", out_dir, "output folder (default: runs/<case name>)");
+  run->add_option("--threads,-t", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_option("--set,-s", overrides,
+                  "override a case key, e.g. --set numerics.dx=0.02 --set numerics.integrator=beeman "
+                  "--set fluid[0].max=[1.0,2.0]; repeatable")
+      ->allow_extra_args(false);
+  run->add_flag("--no-frames", no_frames, "skip VTK frames (series and summary only)");
+  run->add_flag("--quiet,-q", quiet, "no progress lines");
+
+  auto* check = app.add_subcommand("check", "Validate a case and print the resolved case (defaults and derived "
+                                            "values) without running it.");
+  check->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set,-s", overrides, "override a case key (as for run)")->allow_extra_args(false);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const froude::CaseSpec spec = froude::parse_case_file(case_file, overrides);
+    if (check->parsed()) {
+      froude::Simulation sim(spec);
+      std::cout << froude::resolved_case_toml(spec, sim.derived());
+      return 0;
+    }
+    if (threads > 0) omp_set_num_threads(threads);
+    froude::RunOptions opt;
+    opt.out_dir = out_dir.empty() ? std::filesystem::path("runs") / spec.name : std::filesystem::path(out_dir);
+    opt.progress = !quiet;
+    opt.frames = !no_frames;
+    opt.stop = &g_stop;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::printf("froude %s: case '%s', %d thread(s), output in %s\n", FROUDE_VERSION, spec.name.c_str(),
+                omp_get_max_threads(), opt.out_dir.string().c_str());
+    std::fflush(stdout);
+    const froude::RunResult r = froude::run_case(spec, opt);
+    std::printf("\n%s: t = %.4g s in %lld steps, %.1f s wall, %zu fluid + %zu wall particles, %.3g particle-steps/s\n",
+                r.status == froude::RunStatus::completed     ? "completed"
+                : r.status == froude::RunStatus::interrupted ? "interrupted"
+                                                             : "UNSTABLE",
+                r.t, static_cast<long long>(r.steps), r.wall_seconds, r.n_fluid, r.n_wall, r.particle_steps_per_s);
+    std::printf("mass %.6g kg/m (initial %.6g, %zu particles left the domain); kinetic %.4g J/m, potential %.4g J/m\n",
+                r.mass, r.mass_initial, r.removed, r.kinetic, r.potential);
+    std::printf("output: %s (summary.json, series.csv, frames.pvd, resolved.toml)\n", r.out_dir.string().c_str());
+    if (r.status == froude::RunStatus::unstable) {
+      std::fprintf(stderr, "error: %s\n", r.message.c_str());
+      return 3;
+    }
+    return r.status == froude::RunStatus::interrupted ? 130 : 0;
+  } catch (const froude::CaseError& e) {
+    std::fprintf(stderr, "error in case %s: %s\n", case_file.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

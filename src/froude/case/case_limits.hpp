@@ -1,0 +1,37 @@
+// Allowed ranges of the case-format values (README "Case format"), shared by the parser and
+// validate_case. Keys without an entry here only need to be finite.
+#pragma once
+#include "froude/case/toml_reader.hpp"
+
+namespace froude::case_limits {
+using case_detail::closed;
+using case_detail::positive;
+using case_detail::Range;
+
+inline constexpr Range rho0 = closed(1.0, 1e5);
+inline constexpr Range gamma = closed(1.0, 10.0);
+inline constexpr Range coef_sound = closed(1.0, 200.0);
+inline constexpr Range h_swl = positive();
+inline constexpr Range artificial_viscosity = closed(0.0, 1.0);
+inline constexpr Range xsph_epsilon = closed(0.0, 1.0);
+inline constexpr Range mk_wall_viscosity = closed(0.0, 1.0);
+
+inline constexpr Range dx = positive();
+inline constexpr Range h_over_dx = closed(0.5, 3.0);
+inline constexpr Range cfl = {0.0, 1.0, true, false};
+inline constexpr Range dt_max = positive();
+inline constexpr Range dt_min = positive();
+inline constexpr Range sort_every = closed(1, 100000);
+inline constexpr Range wall_layers = closed(0, 20);
+
+inline constexpr Range t_end = positive();
+inline constexpr Range series_interval = positive();
+inline constexpr Range progress_interval = positive();
+// output_interval: [0, t_end]
+
+// numerics.dx against the domain: at least `min_cells_each_way` cells of `cell_over_h` * h along
+// each axis, at most `max_cells` cells in the whole domain.
+inline constexpr double cell_over_h = 4.0;
+inline constexpr double min_cells_each_way = 2.0;
+inline constexpr double max_cells = 2e8;
+}  // namespace froude::case_limits

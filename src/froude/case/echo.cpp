@@ -1,0 +1,166 @@
+// case_to_toml: the resolved input echoed as a TOML case that parses back to the same spec.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+
+#include "froude/case/parse.hpp"
+
+namespace froude {
+namespace {
+
+// A TOML float literal that reads back as exactly `v` (shortest round-trip digits, always with a
+// '.' or an exponent so that it stays a float).
+std::string toml_float(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (c < 0x20 || c == 0x7f)
+          out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
+        else
+          out += ch;
+    }
+  }
+  out += '"';
+  return out;
+}
+
+std::string toml_point(const Point2& p) {
+  return fmt::format("[{}, {}]", toml_float(p[0]), toml_float(p[1]));
+}
+
+std::string toml_points(const std::vector<Point2>& points) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i) out += ", ";
+    out += toml_point(points[i]);
+  }
+  out += ']';
+  return out;
+}
+
+class Writer {
+ public:
+  void table(std::string_view header) { text_ += fmt::format("{}[{}]\n", text_.empty() ? "" : "\n", header); }
+  void array_table(std::string_view header) { text_ += fmt::format("\n[[{}]]\n", header); }
+  void raw(std::string_view key, std::string_view value) { text_ += fmt::format("{} = {}\n", key, value); }
+  void num(std::string_view key, double v) { raw(key, toml_float(v)); }
+  void num(std::string_view key, const std::optional<double>& v) {
+    if (v) num(key, *v);
+  }
+  void integer(std::string_view key, int v) { raw(key, fmt::format("{}", v)); }
+  void boolean(std::string_view key, bool v) { raw(key, v ? "true" : "false"); }
+  void str(std::string_view key, std::string_view v) { raw(key, toml_string(v)); }
+  void point(std::string_view key, const Point2& p) { raw(key, toml_point(p)); }
+  void points(std::string_view key, const std::vector<Point2>& p) { raw(key, toml_points(p)); }
+  std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
+
+}  // namespace
+
+std::string case_to_toml(const CaseSpec& s) {
+  Writer w;
+  w.table("case");
+  w.str("name", s.name);
+  w.str("description", s.description);
+
+  w.table("domain");
+  w.point("min", s.domain_min);
+  w.point("max", s.domain_max);
+
+  w.table("physics");
+  w.point("gravity", s.gravity);
+  w.num("rho0", s.rho0);
+  w.num("gamma", s.gamma);
+  w.num("coef_sound", s.coef_sound);
+  w.num("h_swl", s.h_swl);
+  w.num("artificial_viscosity", s.artificial_viscosity);
+  w.num("xsph_epsilon", s.xsph_epsilon);
+  w.table("physics.monaghan_kos");
+  w.num("wall_viscosity", s.mk_wall_viscosity);
+  w.num("bed_level", s.mk_bed_level);
+
+  w.table("numerics");
+  w.num("dx", s.dx);
+  w.num("h_over_dx", s.h_over_dx);
+  w.str("kernel", to_string(s.kernel));
+  w.str("integrator", to_string(s.integrator));
+  w.str("walls", to_string(s.walls));
+  w.num("cfl", s.cfl);
+  w.num("dt_max", s.dt_max);
+  w.num("dt_min", s.dt_min);
+  w.integer("sort_every", s.sort_every);
+  w.integer("wall_layers", s.wall_layers);
+  w.table("numerics.beeman");
+  w.str("position", to_string(s.beeman_position));
+  w.str("start", to_string(s.beeman_start));
+
+  w.table("time");
+  w.num("end", s.t_end);
+  w.num("output_interval", s.output_interval);
+  w.num("series_interval", s.series_interval);
+  w.num("progress_interval", s.progress_interval);
+
+  for (const FluidBlock& f : s.fluid) {
+    w.array_table("fluid");
+    w.str("shape", to_string(f.shape));
+    if (f.shape == ShapeKind::box) {
+      w.point("min", f.min);
+      w.point("max", f.max);
+    } else {
+      w.points("vertices", f.vertices);
+    }
+    w.str("lattice", to_string(f.lattice));
+    w.num("surface", f.surface);
+    w.point("velocity", f.velocity);
+  }
+  for (const WallBlock& b : s.walls_geom) {
+    w.array_table("wall");
+    w.str("shape", to_string(b.shape));
+    if (b.shape == ShapeKind::box) {
+      w.point("min", b.min);
+      w.point("max", b.max);
+      w.boolean("open_top", b.open_top);
+    } else {
+      w.points("points", b.points);
+    }
+    w.str("fluid_side", to_string(b.fluid_side));
+  }
+  for (const Probe& p : s.probes) {
+    w.array_table("probe");
+    w.str("kind", to_string(p.kind));
+    w.str("name", p.name);
+    w.point("at", p.at);
+  }
+  return w.take();
+}
+
+}  // namespace froude

@@ -1,0 +1,216 @@
+// validate_case: ranges of every value, shape rules and the cross checks, on a parsed or a
+// code-built CaseSpec. Keys in the errors are the case-file key paths.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "froude/case/case_limits.hpp"
+#include "froude/case/parse.hpp"
+#include "froude/case/toml_reader.hpp"
+
+namespace froude {
+namespace {
+
+using case_detail::check_finite;
+using case_detail::check_range;
+using case_detail::format_number;
+using case_detail::index_key;
+using case_detail::Range;
+namespace lim = case_limits;
+
+bool name_ok(std::string_view name, bool allow_dot_dash) {
+  if (name.empty()) return false;
+  return std::all_of(name.begin(), name.end(), [&](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           (allow_dot_dash && (c == '.' || c == '-'));
+  });
+}
+
+std::string fmt_point(const Point2& p) {
+  return fmt::format("[{}, {}]", format_number(p[0]), format_number(p[1]));
+}
+
+std::string fmt_box(const Point2& lo, const Point2& hi) {
+  return fmt::format("[{}, {}] x [{}, {}]", format_number(lo[0]), format_number(hi[0]), format_number(lo[1]),
+                     format_number(hi[1]));
+}
+
+void check_points(const std::string& key, const std::vector<Point2>& points, std::size_t min_count,
+                  std::string_view what) {
+  if (points.size() < min_count)
+    throw CaseError(key, fmt::format("{} needs at least {} points, got {}", what, min_count, points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) check_finite(index_key(key, i), points[i]);
+}
+
+void check_box(const std::string& key, const Point2& lo, const Point2& hi) {
+  check_finite(key + ".min", lo);
+  check_finite(key + ".max", hi);
+  if (!(hi[0] > lo[0] && hi[1] > lo[1]))
+    throw CaseError(key + ".max", fmt::format("must be greater than min componentwise; got min {}, max {}",
+                                              fmt_point(lo), fmt_point(hi)));
+}
+
+double polygon_area(const std::vector<Point2>& v) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Point2& a = v[i];
+    const Point2& b = v[(i + 1) % v.size()];
+    twice += a[0] * b[1] - b[0] * a[1];
+  }
+  return 0.5 * twice;
+}
+
+void bounding_box(const std::vector<Point2>& v, Point2& lo, Point2& hi) {
+  lo = hi = v.front();
+  for (const Point2& p : v)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+}
+
+// A closed polygon must enclose an area (its orientation decides inside/outside).
+void check_polygon_area(const std::string& key, const std::vector<Point2>& v) {
+  Point2 lo{}, hi{};
+  bounding_box(v, lo, hi);
+  const double area = std::abs(polygon_area(v));
+  if (!(area > 0.0) || !(area > 1e-9 * (hi[0] - lo[0]) * (hi[1] - lo[1])))
+    throw CaseError(key, "the polygon is degenerate (zero area)");
+}
+
+void check_numerics(const CaseSpec& s) {
+  check_range("numerics.h_over_dx", s.h_over_dx, lim::h_over_dx);
+  check_range("numerics.dx", s.dx, lim::dx);
+  // The domain must hold >= 2 cells of 4h each way and <= 2e8 cells in all.
+  const double lx = s.domain_max[0] - s.domain_min[0];
+  const double lz = s.domain_max[1] - s.domain_min[1];
+  const double cell_per_dx = lim::cell_over_h * s.h_over_dx;
+  const double dx_hi = std::min(lx, lz) / (lim::min_cells_each_way * cell_per_dx);
+  const double dx_lo = std::sqrt(lx * lz / lim::max_cells) / cell_per_dx;
+  constexpr double tol = 1e-9;  // relative, so that e.g. 0.8 / (8 * 0.1) is not rejected by rounding
+  if (s.dx > dx_hi * (1 + tol) || s.dx < dx_lo * (1 - tol))
+    throw CaseError(
+        "numerics.dx",
+        fmt::format("value {} is out of range; allowed [{:.6g}, {:.6g}] for this domain and h_over_dx = {} "
+                    "(the domain must hold at least {} cells of {}h each way and at most {} cells)",
+                    format_number(s.dx), dx_lo, dx_hi, format_number(s.h_over_dx), lim::min_cells_each_way,
+                    lim::cell_over_h, format_number(lim::max_cells)));
+  check_range("numerics.cfl", s.cfl, lim::cfl);
+  if (s.dt_max) check_range("numerics.dt_max", *s.dt_max, lim::dt_max);
+  check_range("numerics.dt_min", s.dt_min, lim::dt_min);
+  if (s.dt_max && s.dt_min > *s.dt_max)
+    case_detail::throw_out_of_range("numerics.dt_min", s.dt_min, Range{0.0, *s.dt_max, true, false},
+                                    "dt_min must not exceed numerics.dt_max");
+  check_range("numerics.sort_every", s.sort_every, lim::sort_every);
+  check_range("numerics.wall_layers", s.wall_layers, lim::wall_layers);
+  // Enums built in code from out-of-range integers.
+  if (to_string(s.kernel) == "<invalid>") throw CaseError("numerics.kernel", "invalid enum value");
+  if (to_string(s.integrator) == "<invalid>") throw CaseError("numerics.integrator", "invalid enum value");
+  if (to_string(s.walls) == "<invalid>") throw CaseError("numerics.walls", "invalid enum value");
+  if (to_string(s.beeman_position) == "<invalid>")
+    throw CaseError("numerics.beeman.position", "invalid enum value");
+  if (to_string(s.beeman_start) == "<invalid>")
+    throw CaseError("numerics.beeman.start", "invalid enum value");
+}
+
+void check_fluid(const CaseSpec& s, std::size_t i) {
+  const FluidBlock& f = s.fluid[i];
+  const std::string key = index_key("fluid", i);
+  Point2 lo{}, hi{};
+  if (f.shape == ShapeKind::box) {
+    if (!f.vertices.empty()) throw CaseError(key + ".vertices", "not used by shape \"box\"; remove it");
+    check_box(key, f.min, f.max);
+    lo = f.min;
+    hi = f.max;
+  } else if (f.shape == ShapeKind::polygon) {
+    check_points(key + ".vertices", f.vertices, 3, "a polygon");
+    check_polygon_area(key + ".vertices", f.vertices);
+    bounding_box(f.vertices, lo, hi);
+  } else {
+    throw CaseError(key + ".shape", fmt::format("unknown value \"{}\"; allowed: {}", to_string(f.shape),
+                                                enum_name_list<ShapeKind>(enum_tables::fluid_shape)));
+  }
+  if (lo[0] < s.domain_min[0] || lo[1] < s.domain_min[1] || hi[0] > s.domain_max[0] ||
+      hi[1] > s.domain_max[1])
+    throw CaseError(key, fmt::format("the block {} is not inside the domain {}", fmt_box(lo, hi),
+                                     fmt_box(s.domain_min, s.domain_max)));
+  if (to_string(f.lattice) == "<invalid>") throw CaseError(key + ".lattice", "invalid enum value");
+  if (f.surface) check_finite(key + ".surface", *f.surface);
+  check_finite(key + ".velocity", f.velocity);
+}
+
+void check_wall(const CaseSpec& s, std::size_t i) {
+  const WallBlock& w = s.walls_geom[i];
+  const std::string key = index_key("wall", i);
+  std::span<const EnumName<FluidSide>> sides = enum_tables::closed_side;
+  if (w.shape == ShapeKind::box) {
+    if (!w.points.empty()) throw CaseError(key + ".points", "not used by shape \"box\"; remove it");
+    check_box(key, w.min, w.max);
+  } else if (w.shape == ShapeKind::polygon || w.shape == ShapeKind::polyline) {
+    const bool line = w.shape == ShapeKind::polyline;
+    if (w.open_top) throw CaseError(key + ".open_top", "only a box has an open top");
+    check_points(key + ".points", w.points, line ? 2 : 3, line ? "a polyline" : "a polygon");
+    if (line) sides = enum_tables::open_side;
+    if (!line) check_polygon_area(key + ".points", w.points);
+  } else {
+    throw CaseError(key + ".shape", "invalid enum value");
+  }
+  if (!enum_from_string<FluidSide>(to_string(w.fluid_side), sides))
+    throw CaseError(key + ".fluid_side",
+                    fmt::format("value \"{}\" is not allowed for shape \"{}\"; allowed: {}",
+                                to_string(w.fluid_side), to_string(w.shape), enum_name_list(sides)));
+}
+
+}  // namespace
+
+void validate_case(const CaseSpec& s) {
+  if (!name_ok(s.name, true))
+    throw CaseError("case.name",
+                    fmt::format("invalid name \"{}\"; use a non-empty name of A-Z a-z 0-9 _ . -", s.name));
+
+  check_finite("domain.min", s.domain_min);
+  check_finite("domain.max", s.domain_max);
+  if (!(s.domain_max[0] > s.domain_min[0] && s.domain_max[1] > s.domain_min[1]))
+    throw CaseError("domain.max",
+                    fmt::format("must be greater than domain.min componentwise; got min {}, max {}",
+                                fmt_point(s.domain_min), fmt_point(s.domain_max)));
+
+  check_finite("physics.gravity", s.gravity);
+  check_range("physics.rho0", s.rho0, lim::rho0);
+  check_range("physics.gamma", s.gamma, lim::gamma);
+  check_range("physics.coef_sound", s.coef_sound, lim::coef_sound);
+  if (s.h_swl) check_range("physics.h_swl", *s.h_swl, lim::h_swl);
+  check_range("physics.artificial_viscosity", s.artificial_viscosity, lim::artificial_viscosity);
+  check_range("physics.xsph_epsilon", s.xsph_epsilon, lim::xsph_epsilon);
+  check_range("physics.monaghan_kos.wall_viscosity", s.mk_wall_viscosity, lim::mk_wall_viscosity);
+  check_finite("physics.monaghan_kos.bed_level", s.mk_bed_level);
+
+  check_numerics(s);
+
+  check_range("time.end", s.t_end, lim::t_end);
+  check_range("time.output_interval", s.output_interval, case_detail::closed(0.0, s.t_end));
+  check_range("time.series_interval", s.series_interval, lim::series_interval);
+  check_range("time.progress_interval", s.progress_interval, lim::progress_interval);
+
+  if (s.fluid.empty()) throw CaseError("fluid", "at least one [[fluid]] block is required");
+  for (std::size_t i = 0; i < s.fluid.size(); ++i) check_fluid(s, i);
+  for (std::size_t i = 0; i < s.walls_geom.size(); ++i) check_wall(s, i);
+
+  for (std::size_t i = 0; i < s.probes.size(); ++i) {
+    const Probe& p = s.probes[i];
+    const std::string key = index_key("probe", i);
+    if (to_string(p.kind) == "<invalid>") throw CaseError(key + ".kind", "invalid enum value");
+    if (!name_ok(p.name, false))
+      throw CaseError(key + ".name",
+                      fmt::format("invalid name \"{}\"; use a non-empty name of A-Z a-z 0-9 _", p.name));
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.probes[j].name == p.name)
+        throw CaseError(key + ".name",
+                        fmt::format("duplicate probe name \"{}\" (also probe[{}])", p.name, j));
+    check_finite(key + ".at", p.at);
+  }
+}
+
+}  // namespace froude

@@ -1,0 +1,223 @@
+#include "froude/geometry/builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/core/error.hpp"
+#include "froude/geometry/polyline.hpp"
+#include "froude/neighbors/cell_list.hpp"
+
+namespace froude::geometry {
+
+namespace {
+
+Vec2 P(const Point2& p) { return Vec2{{p[0], p[1]}}; }
+
+std::vector<Vec2> block_polygon(const FluidBlock& b) {
+  if (b.shape == ShapeKind::box)
+    return {P(b.min), Vec2{{b.max[0], b.min[1]}}, P(b.max), Vec2{{b.min[0], b.max[1]}}};
+  std::vector<Vec2> poly;
+  for (const auto& v : b.vertices) poly.push_back(P(v));
+  return poly;
+}
+
+void bounds(const std::vector<Vec2>& pts, Vec2& lo, Vec2& hi) {
+  lo = Vec2{{1e300, 1e300}};
+  hi = Vec2{{-1e300, -1e300}};
+  for (const auto& p : pts)
+    for (int d = 0; d < 2; ++d) {
+      lo[d] = std::min(lo[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
+    }
+}
+
+double block_surface(const FluidBlock& b) {
+  Vec2 lo, hi;
+  bounds(block_polygon(b), lo, hi);
+  return b.surface ? *b.surface : hi[1];
+}
+
+// A wall shape as a polyline with the fluid on its left (or both sides).
+struct WallLine {
+  Polyline line;
+  bool both = false;
+};
+
+WallLine wall_line(const WallBlock& w) {
+  WallLine out;
+  std::vector<Vec2> pts;
+  if (w.shape == ShapeKind::box) {
+    if (w.open_top) {  // a tank: down the left side, along the bed, up the right side
+      out.line.pts = {Vec2{{w.min[0], w.max[1]}}, P(w.min), Vec2{{w.max[0], w.min[1]}}, P(w.max)};
+      out.line.closed = false;
+    } else {
+      out.line.pts = {P(w.min), Vec2{{w.max[0], w.min[1]}}, P(w.max), Vec2{{w.min[0], w.max[1]}}};
+      out.line.closed = true;
+    }
+  } else {
+    for (const auto& p : w.points) out.line.pts.push_back(P(p));
+    out.line.closed = w.shape == ShapeKind::polygon;
+  }
+  bool left = true;
+  switch (w.fluid_side) {
+    case FluidSide::left: left = true; break;
+    case FluidSide::right: left = false; break;
+    case FluidSide::both: out.both = true; break;
+    case FluidSide::inside:
+    case FluidSide::outside: {
+      // Counter-clockwise closed curves have their inside on the left. An open-top box runs
+      // clockwise round its interior from the top-left corner, so its inside is on the left too.
+      const bool ccw = !out.line.closed || signed_area(out.line.pts) > 0.0;
+      const bool inside = w.fluid_side == FluidSide::inside;
+      left = ccw == inside;
+      break;
+    }
+  }
+  if (!left && !out.both) std::reverse(out.line.pts.begin(), out.line.pts.end());
+  return out;
+}
+
+}  // namespace
+
+double reference_depth(const CaseSpec& spec) {
+  if (spec.h_swl) return *spec.h_swl;
+  double H = 0.0;
+  for (const auto& b : spec.fluid) {
+    Vec2 lo, hi;
+    bounds(block_polygon(b), lo, hi);
+    H = std::max(H, block_surface(b) - lo[1]);
+  }
+  return H;
+}
+
+BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double h) {
+  BuiltParticles out;
+  const double dx = spec.dx;
+  const double g = std::hypot(spec.gravity[0], spec.gravity[1]);
+  const double rho0 = eos.rho0;
+  auto hydrostatic_rho = [&](double depth) { return depth > 0.0 ? eos.density(rho0 * g * depth) : rho0; };
+
+  // Walls.
+  std::vector<Vec2> wx;
+  std::vector<Vec2> wn;
+  std::vector<double> dbm, dbp;
+  std::vector<char> two;
+  const bool mk = spec.walls == WallKind::monaghan_kos;
+  int layers = spec.wall_layers > 0 ? spec.wall_layers : static_cast<int>(std::ceil(2.0 * h / dx));
+  out.wall_layers = mk ? 1 : layers;
+  for (const auto& w : spec.walls_geom) {
+    const WallLine wl = wall_line(w);
+    if (mk) {  // one chain on the line (seed-methods 2.1)
+      const auto pts = resample(wl.line, dx);
+      const auto normals = chain_left_normals(pts, wl.line.closed);
+      const std::size_t n = pts.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        wx.push_back(pts[k]);
+        wn.push_back(normals[k]);
+        const bool has_prev = wl.line.closed || k > 0, has_next = wl.line.closed || k + 1 < n;
+        const double d_prev = has_prev ? norm(pts[k] - pts[(k + n - 1) % n]) : norm(pts[(k + 1) % n] - pts[k]);
+        const double d_next = has_next ? norm(pts[(k + 1) % n] - pts[k]) : d_prev;
+        dbm.push_back(d_prev);
+        dbp.push_back(d_next);
+        two.push_back(wl.both ? 1 : 0);
+      }
+    } else {  // dynamic boundary: layers at (k + 1/2) dx on the dry side, or centred when wet both sides
+      for (int k = 0; k < layers; ++k) {
+        const double off = wl.both ? (k - 0.5 * (layers - 1)) * dx : -(k + 0.5) * dx;
+        for (const auto& p : resample(offset(wl.line, off), dx)) {
+          wx.push_back(p);
+          wn.push_back(Vec2{});
+          dbm.push_back(dx);
+          dbp.push_back(dx);
+          two.push_back(0);
+        }
+      }
+    }
+  }
+
+  // Fluid lattices.
+  std::vector<Vec2> fx, fv;
+  std::vector<double> frho, fm;
+  for (const auto& b : spec.fluid) {
+    const auto poly = block_polygon(b);
+    Vec2 lo, hi;
+    bounds(poly, lo, hi);
+    const double zs = block_surface(b);
+    const int nx = static_cast<int>(std::lround((hi[0] - lo[0]) / dx));
+    const int nz = static_cast<int>(std::lround((hi[1] - lo[1]) / dx));
+    const bool bcc = b.lattice == Lattice::staggered;
+    const double per_cell = bcc ? 2.0 : 1.0;
+    for (int iz = 0; iz < nz; ++iz)
+      for (int ix = 0; ix < nx; ++ix)
+        for (int s = 0; s < (bcc ? 2 : 1); ++s) {
+          const double o = bcc ? (s == 0 ? 0.25 : 0.75) : 0.5;
+          const Vec2 p{{lo[0] + (ix + o) * dx, lo[1] + (iz + o) * dx}};
+          if (b.shape == ShapeKind::polygon && !point_in_polygon(poly, p)) continue;
+          const double rho = hydrostatic_rho(zs - p[1]);
+          fx.push_back(p);
+          fv.push_back(P(b.velocity));
+          frho.push_back(rho);
+          fm.push_back(rho * dx * dx / per_cell);
+        }
+  }
+
+  // Drop fluid points that sit on a wall particle (closer than 0.2 dx).
+  std::vector<char> keep(fx.size(), 1);
+  if (!wx.empty() && !fx.empty()) {
+    Vec2 lo, hi;
+    std::vector<Vec2> all = wx;
+    all.insert(all.end(), fx.begin(), fx.end());
+    bounds(all, lo, hi);
+    CellList<2> cl(lo - Vec2{{dx, dx}}, hi + Vec2{{dx, dx}}, dx);
+    cl.build(wx);
+    const double lim2 = 0.04 * dx * dx;
+    for (std::size_t i = 0; i < fx.size(); ++i)
+      cl.for_each_candidate(fx[i], [&](std::uint32_t j) {
+        if (norm2(fx[i] - wx[j]) < lim2) keep[i] = 0;
+      });
+  }
+
+  auto& F = out.fluid;
+  std::size_t nf = 0;
+  for (char k : keep) nf += k ? 1 : 0;
+  out.fluid_removed_overlap = fx.size() - nf;
+  F.resize(nf);
+  for (std::size_t i = 0, j = 0; i < fx.size(); ++i) {
+    if (!keep[i]) continue;
+    F.x[j] = fx[i];
+    F.v[j] = fv[i];
+    F.vmove[j] = fv[i];
+    F.rho[j] = frho[i];
+    F.mass[j] = fm[i];
+    F.id[j] = static_cast<std::int64_t>(j);
+    ++j;
+  }
+
+  // Wall densities: hydrostatic below the surface of a fluid block over them (dynamic walls), so the
+  // start is in equilibrium; rho0 elsewhere. Masses rho0 dx^2 (seed-methods 7.4).
+  auto& W = out.walls;
+  W.resize(wx.size());
+  const double reach = (layers + 1) * dx;
+  for (std::size_t k = 0; k < wx.size(); ++k) {
+    W.x[k] = wx[k];
+    W.normal[k] = wn[k];
+    W.db_minus[k] = dbm[k];
+    W.db_plus[k] = dbp[k];
+    W.two_sided[k] = two[k];
+    W.mass[k] = rho0 * dx * dx;
+    double rho = rho0;
+    if (!mk)
+      for (const auto& b : spec.fluid) {
+        Vec2 lo, hi;
+        bounds(block_polygon(b), lo, hi);
+        if (wx[k][0] >= lo[0] - reach && wx[k][0] <= hi[0] + reach)
+          rho = std::max(rho, hydrostatic_rho(block_surface(b) - wx[k][1]));
+      }
+    W.rho[k] = rho;
+    W.id[k] = static_cast<std::int64_t>(k);
+  }
+  if (F.size() == 0) throw CaseError("fluid", "the fluid blocks produce no particles at this dx");
+  return out;
+}
+
+}  // namespace froude::geometry

@@ -1,0 +1,107 @@
+// Structure-of-arrays particle storage. Each field is its own contiguous array (positions and
+// velocities as Vec<Dim>, in double), so loops stream through memory and the same layout can later be
+// mirrored on a GPU. Fluid and wall particles are separate sets. Every per-particle array is listed
+// in for_each_field(), so re-sorting by cell and removing particles touch all of them.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "froude/core/vec.hpp"
+
+namespace froude {
+
+namespace detail {
+template <class T>
+void permute_array(std::vector<T>& a, const std::vector<std::uint32_t>& perm, std::vector<T>& scratch) {
+  if (a.empty()) return;
+  scratch.resize(a.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) scratch[k] = a[perm[k]];
+  a.swap(scratch);
+}
+template <class T>
+void compact_array(std::vector<T>& a, const std::vector<char>& keep) {
+  if (a.empty()) return;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (keep[i]) a[n++] = a[i];
+  a.resize(n);
+}
+}  // namespace detail
+
+template <int Dim>
+struct FluidSet {
+  using V = Vec<Dim>;
+  // State.
+  std::vector<V> x, v;                 // position (m), velocity (m/s)
+  std::vector<double> rho, mass;       // density (kg/m^3), mass (kg per metre in 2D)
+  std::vector<double> p, c;            // pressure (Pa) and sound speed (m/s), from the EoS
+  std::vector<std::int64_t> id;        // creation index, stable across re-sorting
+  // Rates from the last force sweep.
+  std::vector<V> acc;                  // dv/dt, gravity included
+  std::vector<V> vmove;                // dx/dt: v + XSPH correction (seed eq. 9)
+  std::vector<double> drho;            // drho/dt (continuity, seed eq. 4)
+  // Integrator storage: state at the start of the step and rate history.
+  std::vector<V> x_n, v_n, acc_n, acc_prev, vmove_n;
+  std::vector<double> rho_n, drho_n, drho_prev;
+
+  std::size_t size() const { return x.size(); }
+
+  template <class F>
+  void for_each_field(F&& f) {
+    f(x); f(v); f(acc); f(vmove); f(x_n); f(v_n); f(acc_n); f(acc_prev); f(vmove_n);
+    f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
+    f(id);
+  }
+  void resize(std::size_t n) {
+    for_each_field([n](auto& a) { a.resize(n); });
+  }
+  void permute(const std::vector<std::uint32_t>& perm) {
+    std::vector<V> sv;
+    std::vector<double> sd;
+    std::vector<std::int64_t> si;
+    for_each_field([&](auto& a) {
+      using T = typename std::decay_t<decltype(a)>::value_type;
+      if constexpr (std::is_same_v<T, V>) detail::permute_array(a, perm, sv);
+      else if constexpr (std::is_same_v<T, double>) detail::permute_array(a, perm, sd);
+      else detail::permute_array(a, perm, si);
+    });
+  }
+  void compact(const std::vector<char>& keep) {
+    for_each_field([&](auto& a) { detail::compact_array(a, keep); });
+  }
+};
+
+// Wall particles. Dynamic walls (Crespo et al. 2007) use rho/p/c/mass/drho; Monaghan-Kos walls use
+// the normal, tangent spacings and the two-sided flag. Walls do not move in this version; v is kept
+// so that moving gates slot in.
+template <int Dim>
+struct WallSet {
+  using V = Vec<Dim>;
+  std::vector<V> x, v;
+  std::vector<double> rho, mass, p, c, drho;
+  std::vector<double> rho_n, drho_n, drho_prev;   // integrator storage (dynamic walls)
+  std::vector<V> normal;               // unit normal pointing into the fluid (Monaghan-Kos)
+  std::vector<double> db_minus, db_plus;  // distance to the previous / next particle of the chain
+  std::vector<char> two_sided;         // fluid on both sides: the normal flips to the fluid's side
+  std::vector<std::int64_t> id;
+
+  std::size_t size() const { return x.size(); }
+  template <class F>
+  void for_each_field(F&& f) {
+    f(x); f(v); f(normal); f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
+    f(db_minus); f(db_plus); f(two_sided); f(id);
+  }
+  void resize(std::size_t n) {
+    for_each_field([n](auto& a) { a.resize(n); });
+  }
+  void permute(const std::vector<std::uint32_t>& perm) {
+    for_each_field([&](auto& a) {
+      std::decay_t<decltype(a)> scratch;
+      detail::permute_array(a, perm, scratch);
+    });
+  }
+};
+
+}  // namespace froude

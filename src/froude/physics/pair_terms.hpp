@@ -1,0 +1,44 @@
+// Pair terms of the weakly compressible SPH equations, each a small pure function of one pair's
+// geometry and states. Notation: i the particle that gathers, j its neighbour, r_ij = x_i - x_j,
+// v_ij = v_i - v_j, grad_i W_ij = F(r) r_ij with F = (1/r) dW/dr (kernels/*.hpp).
+#pragma once
+#include <algorithm>
+
+#include "froude/core/vec.hpp"
+
+namespace froude {
+
+// Momentum, pressure part (seed eq. 5; Monaghan 1992): dv_i/dt += -m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij.
+// Returned as the scalar s with dv_i/dt += s * F * r_ij; p_rho2 = P/rho^2 precomputed per particle.
+inline double pressure_term(double m_j, double p_rho2_i, double p_rho2_j) { return -m_j * (p_rho2_i + p_rho2_j); }
+
+// Monaghan artificial viscosity (seed eq. 6; Monaghan 1992):
+//   Pi_ij = -alpha cbar_ij mu_ij / rhobar_ij  if v_ij.r_ij < 0, else 0,
+//   mu_ij = h v_ij.r_ij / (r^2 + eta^2), eta^2 = 0.01 h^2,
+// entering as dv_i/dt += -m_j Pi_ij grad_i W_ij. Returns -m_j Pi_ij (scalar factor of F r_ij).
+struct ArtificialViscosity {
+  double alpha = 0.0;  // dimensionless, 0.01-0.1 for free-surface flows (seed: 0.01)
+  double h = 0.0, eta2 = 0.0;
+  double operator()(double m_j, double vr, double r2, double c_i, double c_j, double rho_i, double rho_j) const {
+    if (vr >= 0.0) return 0.0;
+    const double mu = h * vr / (r2 + eta2);
+    const double pi_ij = -alpha * 0.5 * (c_i + c_j) * mu / (0.5 * (rho_i + rho_j));
+    return -m_j * pi_ij;
+  }
+};
+
+// Continuity (seed eq. 4, with the sign of Monaghan 1992; the seed's printed minus sign is a typo):
+//   drho_i/dt += m_j v_ij . grad_i W_ij = m_j (v_ij . r_ij) F.
+inline double continuity_term(double m_j, double vr, double F) { return m_j * vr * F; }
+
+// XSPH (seed eq. 9; Monaghan 1989), symmetric density: dx_i/dt = v_i + eps sum_j m_j/rhobar_ij (v_j - v_i) W_ij.
+// Returns the factor of (v_j - v_i).
+inline double xsph_weight(double eps, double m_j, double rho_i, double rho_j, double w) {
+  return eps * m_j * w / (0.5 * (rho_i + rho_j));
+}
+
+// Time-step viscous measure (seed-methods 1.4): |v_ij . r_ij| / (r^2 + eta^2). The seed uses the signed
+// maximum; froude uses the absolute value (more conservative, deliberate).
+inline double dt_mu(double vr, double r2, double eta2) { return std::abs(vr) / (r2 + eta2); }
+
+}  // namespace froude

@@ -1,0 +1,48 @@
+// Engine: the SPH system, its integrator and the per-step housekeeping (re-sorting, removal of
+// particles that left the domain), behind one virtual interface so that the kernel is chosen once at
+// set-up (make_engine) and the hot loops are compiled per kernel. One virtual call per step, none
+// per pair.
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include "froude/case/case.hpp"
+#include "froude/particles/particle_set.hpp"
+#include "froude/sim/sph_system.hpp"
+
+namespace froude {
+
+template <int Dim>
+class EngineBase {
+ public:
+  virtual ~EngineBase() = default;
+  // One time step of length dt (dt = 0: the Beeman priming step). Resets and refills the time-step
+  // estimate from this step's sweeps.
+  virtual void step(double dt) = 0;
+  virtual void initial_sweep() = 0;  // rates and a time-step estimate at the initial state
+  virtual bool wants_priming_step() const = 0;
+  virtual double dt_estimate() const = 0;
+  virtual const FluidSet<Dim>& fluid() const = 0;
+  virtual const WallSet<Dim>& walls() const = 0;
+  virtual const SphParams<Dim>& params() const = 0;
+  virtual const SweepStats& last_stats() const = 0;
+  // Pressure interpolated at a point from the current state.
+  virtual double pressure_at(const Vec<Dim>& x) = 0;
+  virtual std::int64_t sweeps() const = 0;
+  virtual double neighbour_seconds() const = 0;
+  virtual double sweep_seconds() const = 0;
+  virtual std::size_t removed_total() const = 0;
+  virtual std::size_t removed_last_step() const = 0;
+};
+
+struct EngineOptions {
+  IntegratorKind integrator = IntegratorKind::symplectic;
+  BeemanPosition beeman_position = BeemanPosition::sphysics;
+  BeemanStart beeman_start = BeemanStart::copy_rates;
+  int sort_every = 20;
+};
+
+std::unique_ptr<EngineBase<2>> make_engine(KernelKind kernel, const SphParams<2>& params, const EngineOptions& opt,
+                                           FluidSet<2> fluid, WallSet<2> walls);
+
+}  // namespace froude

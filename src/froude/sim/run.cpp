@@ -1,0 +1,213 @@
+#include "froude/sim/run.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "froude/case/parse.hpp"
+#include "froude/core/error.hpp"
+#include "froude/io/atomic_file.hpp"
+#include "froude/io/csv.hpp"
+#include "froude/io/json.hpp"
+#include "froude/io/vtk.hpp"
+#include "froude/sim/simulation.hpp"
+
+namespace froude {
+
+namespace fs = std::filesystem;
+
+std::string resolved_case_toml(const CaseSpec& spec, const DerivedValues& d) {
+  std::string s = "# froude resolved case: every input value with its default, then the derived values.\n";
+  s += case_to_toml(spec);
+  s += "\n# Derived at set-up (not an input; ignored when this file is read back as a case).\n[derived]\n";
+  s += fmt::format("h = {:.10g}  # m, smoothing length = h_over_dx * dx\n", d.h);
+  s += fmt::format("kernel_support = {:.10g}  # m, 2 h\n", d.support);
+  s += fmt::format("g = {:.10g}  # m/s^2\n", d.g);
+  s += fmt::format("h_swl = {:.10g}  # m, reference depth\n", d.h_swl);
+  s += fmt::format("c0 = {:.10g}  # m/s, coef_sound * sqrt(g h_swl)\n", d.c0);
+  s += fmt::format("B = {:.10g}  # Pa, c0^2 rho0 / gamma\n", d.B);
+  s += fmt::format("fluid_particles = {}\n", d.n_fluid);
+  s += fmt::format("wall_particles = {}\n", d.n_wall);
+  s += fmt::format("wall_layers = {}\n", d.wall_layers);
+  s += fmt::format("fluid_removed_overlap = {}  # lattice points dropped for sitting on a wall\n",
+                   d.fluid_removed_overlap);
+  s += fmt::format("fluid_mass_min = {:.10g}  # kg/m\n", d.mass_min);
+  s += fmt::format("fluid_mass_max = {:.10g}  # kg/m\n", d.mass_max);
+  s += fmt::format("wall_mass = {:.10g}  # kg/m\n", d.wall_mass);
+  s += fmt::format("dt_acoustic_bound = {:.10g}  # s, cfl h / c0 (advisory)\n", d.dt_acoustic_bound);
+  s += fmt::format("dt_initial = {:.10g}  # s, first time step\n", d.dt_initial);
+  return s;
+}
+
+namespace {
+
+std::string status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::interrupted: return "interrupted";
+    case RunStatus::unstable: return "unstable";
+  }
+  return "?";
+}
+
+void write_frame(Simulation& sim, const fs::path& dir, io::PvdCollection& pvd, int index) {
+  const auto& f = sim.engine().fluid();
+  const auto& w = sim.engine().walls();
+  const std::size_t nf = f.size(), nw = w.size(), n = nf + nw;
+  std::vector<double> pts(3 * n, 0.0);
+  io::PointArray vel{"velocity", 3, std::vector<float>(3 * n, 0.0f)};
+  io::PointArray rho{"density", 1, std::vector<float>(n)};
+  io::PointArray prs{"pressure", 1, std::vector<float>(n)};
+  io::IntPointArray kind{"kind", std::vector<std::int32_t>(n)};  // 0 fluid, 1 wall
+  io::IntPointArray id{"id", std::vector<std::int32_t>(n)};
+  for (std::size_t i = 0; i < nf; ++i) {
+    pts[3 * i] = f.x[i][0];
+    pts[3 * i + 1] = f.x[i][1];
+    vel.values[3 * i] = static_cast<float>(f.v[i][0]);
+    vel.values[3 * i + 1] = static_cast<float>(f.v[i][1]);
+    rho.values[i] = static_cast<float>(f.rho[i]);
+    prs.values[i] = static_cast<float>(f.p[i]);
+    kind.values[i] = 0;
+    id.values[i] = static_cast<std::int32_t>(f.id[i]);
+  }
+  for (std::size_t k = 0; k < nw; ++k) {
+    const std::size_t i = nf + k;
+    pts[3 * i] = w.x[k][0];
+    pts[3 * i + 1] = w.x[k][1];
+    rho.values[i] = static_cast<float>(w.rho[k]);
+    prs.values[i] = static_cast<float>(w.p[k]);
+    kind.values[i] = 1;
+    id.values[i] = static_cast<std::int32_t>(w.id[k]);
+  }
+  const std::string name = fmt::format("frames/frame_{:05d}.vtp", index);
+  io::write_vtp(dir / name, pts, {vel, rho, prs}, {kind, id});
+  pvd.add(sim.time(), name);
+}
+
+}  // namespace
+
+RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  Simulation sim(spec);  // CaseError propagates before anything is written
+  const DerivedValues& d = sim.derived();
+  const fs::path dir = opt.out_dir;
+  fs::create_directories(dir / "frames");
+  io::write_file_atomic(dir / "resolved.toml", resolved_case_toml(spec, d));
+
+  std::vector<std::string> cols = {"time", "steps", "dt", "fluid_particles", "mass", "kinetic_energy",
+                                   "potential_energy", "mechanical_energy"};
+  for (const auto& p : spec.probes) cols.push_back(p.name);
+  io::CsvSeries series(dir / "series.csv", cols);
+  io::PvdCollection pvd(dir / "frames.pvd");
+
+  RunResult res;
+  res.out_dir = dir;
+  int frame = 0;
+  double next_frame = 0.0, next_row = 0.0, last_row_time = -1.0;
+  auto write_row = [&] {
+    last_row_time = sim.time();
+    const double ek = sim.kinetic_energy(), ep = sim.potential_energy();
+    std::vector<double> row = {sim.time(), static_cast<double>(sim.steps()), sim.dt(),
+                               static_cast<double>(sim.engine().fluid().size()), sim.total_mass(), ek, ep, ek + ep};
+    for (double v : sim.probe_values()) row.push_back(v);
+    series.row(row);
+  };
+  auto outputs_due = [&](bool force) {
+    if (opt.frames && (force || sim.time() >= next_frame - 1e-12)) {
+      write_frame(sim, dir, pvd, frame++);
+      next_frame = spec.output_interval > 0.0 ? next_frame + spec.output_interval : 1e300;
+      while (spec.output_interval > 0.0 && next_frame <= sim.time()) next_frame += spec.output_interval;
+    }
+    if (force || sim.time() >= next_row - 1e-12) {
+      write_row();
+      next_row += spec.series_interval;
+      while (next_row <= sim.time()) next_row += spec.series_interval;
+    }
+  };
+
+  const auto t_start = clock::now();
+  auto last_progress = t_start;
+  outputs_due(true);
+  try {
+    while (sim.time() < spec.t_end) {
+      if (opt.stop && opt.stop->load()) {
+        res.status = RunStatus::interrupted;
+        break;
+      }
+      sim.step();
+      outputs_due(false);
+      const auto now = clock::now();
+      if (opt.progress && std::chrono::duration<double>(now - last_progress).count() >= spec.progress_interval) {
+        last_progress = now;
+        const double el = std::chrono::duration<double>(now - t_start).count();
+        const double frac = sim.time() / spec.t_end;
+        const double rate = static_cast<double>(sim.engine().fluid().size()) * static_cast<double>(sim.steps()) / el;
+        const double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
+        std::printf("t = %.4f / %.4f s (%5.1f %%)  steps %lld  dt %.3g s  %.3g particle-steps/s  ETA %.0f s\n",
+                    sim.time(), spec.t_end, 100.0 * frac, static_cast<long long>(sim.steps()), sim.dt(), rate, eta);
+        std::fflush(stdout);
+      }
+    }
+  } catch (const SimulationError& e) {
+    res.status = RunStatus::unstable;
+    res.message = e.what();
+  }
+  // Final state (also on interruption or instability: the state at the stop, as a diagnosis aid).
+  if (opt.frames && (res.status != RunStatus::completed || pvd.entries().empty() ||
+                     pvd.entries().back().time < sim.time()))
+    write_frame(sim, dir, pvd, frame++);
+  if (last_row_time < sim.time()) write_row();
+
+  const double wall = std::chrono::duration<double>(clock::now() - t_start).count();
+  res.t = sim.time();
+  res.steps = sim.steps();
+  res.sweeps = sim.engine().sweeps();
+  res.n_fluid = sim.engine().fluid().size();
+  res.n_wall = sim.engine().walls().size();
+  res.removed = sim.engine().removed_total();
+  res.wall_seconds = wall;
+  res.particle_steps_per_s = wall > 0 ? static_cast<double>(d.n_fluid) * static_cast<double>(res.steps) / wall : 0.0;
+  res.kinetic = sim.kinetic_energy();
+  res.potential = sim.potential_energy();
+  res.mass = sim.total_mass();
+  res.mass_initial = sim.initial_mass();
+
+  io::Json js = io::Json::object();
+  js["case"] = spec.name;
+  js["status"] = status_name(res.status);
+  if (!res.message.empty()) js["message"] = res.message;
+  js["time"] = res.t;
+  js["t_end"] = spec.t_end;
+  js["steps"] = static_cast<long long>(res.steps);
+  js["sweeps"] = static_cast<long long>(res.sweeps);
+  js["threads"] = omp_get_max_threads();
+  js["fluid_particles_initial"] = d.n_fluid;
+  js["fluid_particles"] = res.n_fluid;
+  js["wall_particles"] = res.n_wall;
+  js["particles_removed"] = res.removed;
+  js["wall_seconds"] = wall;
+  js["particle_steps_per_second"] = res.particle_steps_per_s;
+  js["particle_sweeps_per_second"] = wall > 0 ? static_cast<double>(d.n_fluid) * static_cast<double>(res.sweeps) / wall : 0.0;
+  js["neighbour_search_seconds"] = sim.engine().neighbour_seconds();
+  js["force_sweep_seconds"] = sim.engine().sweep_seconds();
+  js["mass_initial"] = res.mass_initial;
+  js["mass_final"] = res.mass;
+  js["kinetic_energy"] = res.kinetic;
+  js["potential_energy"] = res.potential;
+  io::Json probes = io::Json::object();
+  const auto pv = sim.probe_values();
+  for (std::size_t k = 0; k < spec.probes.size(); ++k) probes[spec.probes[k].name] = pv[k];
+  js["probes"] = probes;
+  io::Json files = io::Json::object();
+  files["resolved_case"] = "resolved.toml";
+  files["series"] = "series.csv";
+  if (opt.frames) files["frames"] = "frames.pvd";
+  js["files"] = files;
+  io::write_json_file(dir / "summary.json", js);
+  return res;
+}
+
+}  // namespace froude

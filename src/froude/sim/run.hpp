@@ -1,0 +1,43 @@
+// The run driver: a Simulation plus its output folder. Writes resolved.toml (the case echoed with
+// every default, then the derived values), VTK frames and their .pvd collection, series.csv and
+// summary.json; prints progress lines; stops cleanly on a stop request (Ctrl-C) or instability,
+// keeping what it wrote. Every file is written atomically or row by row, so nothing is half-written.
+#pragma once
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "froude/case/case.hpp"
+
+namespace froude {
+
+struct RunOptions {
+  std::filesystem::path out_dir = "out";
+  bool progress = true;                      // progress lines on stdout
+  bool frames = true;                        // VTK frames
+  const std::atomic<bool>* stop = nullptr;   // set asynchronously (signal handler) to stop the run
+};
+
+enum class RunStatus { completed, interrupted, unstable };
+
+struct RunResult {
+  RunStatus status = RunStatus::completed;
+  std::string message;           // diagnosis when unstable
+  double t = 0.0;
+  std::int64_t steps = 0, sweeps = 0;
+  std::size_t n_fluid = 0, n_wall = 0, removed = 0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_s = 0.0;
+  double kinetic = 0.0, potential = 0.0, mass = 0.0, mass_initial = 0.0;
+  std::filesystem::path out_dir;
+};
+
+// Runs the case to t_end. Throws CaseError when the case cannot be built (nothing is written then);
+// returns status unstable with a diagnosis when the run blows up (output so far kept).
+RunResult run_case(const CaseSpec& spec, const RunOptions& options);
+
+// The resolved case as TOML: case_to_toml(spec) then a [derived] table (ignored when read back).
+std::string resolved_case_toml(const CaseSpec& spec, const struct DerivedValues& derived);
+
+}  // namespace froude

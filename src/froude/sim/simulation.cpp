@@ -1,0 +1,177 @@
+#include "froude/sim/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/core/error.hpp"
+#include "froude/geometry/builder.hpp"
+
+namespace froude {
+
+Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
+  DerivedValues& d = derived_;
+  d.g = std::hypot(spec.gravity[0], spec.gravity[1]);
+  d.h = spec.h_over_dx * spec.dx;
+  d.h_swl = geometry::reference_depth(spec);
+  if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");
+  if (!(d.g > 0.0)) throw CaseError("physics.gravity", "zero gravity needs physics.h_swl and a sound speed; not supported");
+  // c0 = coef sqrt(g H) (seed-methods 7.1); B = c0^2 rho0 / gamma (seed eq. 10).
+  d.c0 = spec.coef_sound * std::sqrt(d.g * d.h_swl);
+  const TaitEos eos(spec.rho0, spec.gamma, d.c0);
+  d.B = eos.B;
+  d.support = 2.0 * d.h;
+
+  auto built = geometry::build_particles(spec, eos, d.h);
+  d.n_fluid = built.fluid.size();
+  d.n_wall = built.walls.size();
+  d.fluid_removed_overlap = built.fluid_removed_overlap;
+  d.wall_layers = built.wall_layers;
+  d.mass_min = *std::min_element(built.fluid.mass.begin(), built.fluid.mass.end());
+  d.mass_max = *std::max_element(built.fluid.mass.begin(), built.fluid.mass.end());
+  d.wall_mass = built.walls.size() ? built.walls.mass[0] : 0.0;
+  d.dt_acoustic_bound = spec.cfl * d.h / d.c0;
+
+  SphParams<2> p;
+  p.dx = spec.dx;
+  p.h = d.h;
+  p.gravity = Vec2{{spec.gravity[0], spec.gravity[1]}};
+  p.eos = eos;
+  p.alpha = spec.artificial_viscosity;
+  p.xsph_eps = spec.xsph_epsilon;
+  p.walls = spec.walls;
+  p.mk.h = d.h;
+  p.mk.beta = spec.coef_sound / 10.0;
+  p.mk.c0 = d.c0;
+  p.mk.h_swl = d.h_swl;
+  p.mk.z_bed = spec.mk_bed_level;
+  p.mk.g = d.g;
+  p.mk.nu_wall = spec.mk_wall_viscosity;
+  p.cfl = spec.cfl;
+  p.dt_max = spec.dt_max;
+  p.domain_lo = Vec2{{spec.domain_min[0], spec.domain_min[1]}};
+  p.domain_hi = Vec2{{spec.domain_max[0], spec.domain_max[1]}};
+  // The neighbour grid covers the domain and every wall particle, with a margin of one support.
+  Vec2 lo = p.domain_lo, hi = p.domain_hi;
+  for (const auto& x : built.walls.x)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
+    }
+  for (int k = 0; k < 2; ++k) {
+    lo[k] -= d.support;
+    hi[k] += d.support;
+  }
+  p.grid_lo = lo;
+  p.grid_hi = hi;
+
+  EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every};
+  engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
+  mass0_ = total_mass();
+  engine_->initial_sweep();
+  dt_ = engine_->dt_estimate();
+  d.dt_initial = dt_;
+  check_state();
+}
+
+void Simulation::step() {
+  if (engine_->wants_priming_step()) {  // Beeman's zero-length priming step (seed-methods finding 1)
+    engine_->step(0.0);
+    ++steps_;
+    dt_ = engine_->dt_estimate();
+    return;
+  }
+  double dt = dt_;
+  if (t_ + dt > spec_.t_end) dt = std::max(spec_.t_end - t_, 0.0);  // land on t_end
+  engine_->step(dt);
+  t_ += dt;
+  ++steps_;
+  dt_ = engine_->dt_estimate();
+  check_state();
+}
+
+void Simulation::check_state() const {
+  const auto& f = engine_->fluid();
+  const double rho0 = spec_.rho0;
+  auto where = [&](std::size_t i) {
+    return fmt::format("fluid particle id {} at (x, z) = ({:.4g}, {:.4g}) m", f.id[i], f.x[i][0], f.x[i][1]);
+  };
+  std::size_t worst = 0;
+  double worst_dev = -1.0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double dev = std::abs(f.rho[i] / rho0 - 1.0);
+    const bool finite = std::isfinite(f.x[i][0]) && std::isfinite(f.x[i][1]) && std::isfinite(f.v[i][0]) &&
+                        std::isfinite(f.v[i][1]) && std::isfinite(f.rho[i]);
+    if (!finite)
+      throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: non-finite position, velocity or density "
+                                        "of {}", t_, steps_, where(i)));
+    if (dev > worst_dev) {
+      worst_dev = dev;
+      worst = i;
+    }
+  }
+  if (f.size() > 0 && worst_dev > 0.5)
+    throw SimulationError(fmt::format(
+        "unstable at t = {:.6g} s, step {}: density {:.5g} kg/m^3 ({:.3g} rho0) of {}; allowed 0.5-1.5 rho0 "
+        "(a weakly compressible run keeps it within a few per cent: raise physics.coef_sound or lower numerics.cfl)",
+        t_, steps_, f.rho[worst], f.rho[worst] / rho0, where(worst)));
+  if (dt_ < spec_.dt_min && t_ < spec_.t_end) {
+    const auto& st = engine_->last_stats();
+    throw SimulationError(fmt::format(
+        "unstable at t = {:.6g} s, step {}: time step {:.3g} s fell below numerics.dt_min = {:.3g} s (largest "
+        "acceleration {:.4g} m/s^2, largest sound speed {:.4g} m/s, viscous rate {:.4g} 1/s)",
+        t_, steps_, dt_, spec_.dt_min, st.max_acc, st.max_c, st.max_mu));
+  }
+}
+
+double Simulation::kinetic_energy() const {
+  const auto& f = engine_->fluid();
+  double e = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) e += 0.5 * f.mass[i] * norm2(f.v[i]);
+  return e;
+}
+
+double Simulation::potential_energy() const {
+  const auto& f = engine_->fluid();
+  const Vec2 g{{spec_.gravity[0], spec_.gravity[1]}};
+  double e = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) e -= f.mass[i] * dot(g, f.x[i]);
+  return e;
+}
+
+double Simulation::total_mass() const {
+  const auto& f = engine_->fluid();
+  double m = 0.0;
+  for (double mi : f.mass) m += mi;
+  return m;
+}
+
+std::vector<double> Simulation::probe_values() {
+  std::vector<double> out;
+  const auto& f = engine_->fluid();
+  for (const auto& pr : spec_.probes) {
+    double val = 0.0;
+    switch (pr.kind) {
+      case ProbeKind::pressure: val = engine_->pressure_at(Vec2{{pr.at[0], pr.at[1]}}); break;
+      case ProbeKind::front: {  // leading edge: largest x of fluid below z = at[1] (at[1] <= 0: all fluid)
+        double xf = -1e300;
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (pr.at[1] <= 0.0 || f.x[i][1] < pr.at[1]) xf = std::max(xf, f.x[i][0]);
+        val = xf > -1e300 ? xf + 0.5 * spec_.dx : 0.0;
+        break;
+      }
+      case ProbeKind::depth: {  // water depth above z = at[1] at x = at[0]: top of the highest particle near x
+        double top = pr.at[1];
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (std::abs(f.x[i][0] - pr.at[0]) <= spec_.dx) top = std::max(top, f.x[i][1] + 0.5 * spec_.dx);
+        val = top - pr.at[1];
+        break;
+      }
+    }
+    out.push_back(val);
+  }
+  return out;
+}
+
+}  // namespace froude

@@ -1,0 +1,61 @@
+// Simulation: a resolved case turned into a running engine. It derives h, c0, B and the particle sets
+// from the CaseSpec, advances time step by step with the variable time step, checks every step for
+// instability, and evaluates diagnostics (energies, mass, probes). Output lives in sim/run.hpp.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "froude/case/case.hpp"
+#include "froude/sim/engine.hpp"
+
+namespace froude {
+
+// Every value derived from the case, echoed next to the results.
+struct DerivedValues {
+  double h = 0.0;            // smoothing length, m
+  double support = 0.0;      // kernel support radius, m
+  double g = 0.0;            // |gravity|, m/s^2
+  double h_swl = 0.0;        // reference depth, m
+  double c0 = 0.0;           // reference sound speed, m/s
+  double B = 0.0;            // Tait constant, Pa
+  std::size_t n_fluid = 0, n_wall = 0, fluid_removed_overlap = 0;
+  int wall_layers = 0;
+  double mass_min = 0.0, mass_max = 0.0;  // fluid particle masses, kg/m
+  double wall_mass = 0.0;
+  double dt_acoustic_bound = 0.0;  // CFL h / c0, s (advisory)
+  double dt_initial = 0.0;         // first time step, s
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const CaseSpec& spec);  // throws CaseError for cases that cannot be built
+
+  const CaseSpec& spec() const { return spec_; }
+  const DerivedValues& derived() const { return derived_; }
+  EngineBase<2>& engine() { return *engine_; }
+  const EngineBase<2>& engine() const { return *engine_; }
+
+  double time() const { return t_; }
+  std::int64_t steps() const { return steps_; }
+  double dt() const { return dt_; }
+  // Advance one step; throws SimulationError with a diagnosis when the run goes unstable.
+  void step();
+
+  double kinetic_energy() const;    // sum m v^2 / 2, J/m
+  double potential_energy() const;  // sum -m g.x (zero at the origin), J/m
+  double total_mass() const;
+  double initial_mass() const { return mass0_; }
+  std::vector<double> probe_values();  // in spec().probes order
+
+ private:
+  void check_state() const;
+  CaseSpec spec_;
+  DerivedValues derived_;
+  std::unique_ptr<EngineBase<2>> engine_;
+  double t_ = 0.0, dt_ = 0.0, mass0_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace froude

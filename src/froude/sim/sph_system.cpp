@@ -1,0 +1,240 @@
+#include "froude/sim/sph_system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/kernels/cubic_spline.hpp"
+#include "froude/kernels/wendland_c2.hpp"
+
+namespace froude {
+
+template <int Dim, class Kernel>
+SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fluid, WallSet<Dim> walls)
+    : p_(params), kernel_(params.h), fluid_(std::move(fluid)), walls_(std::move(walls)) {
+  const double s = kernel_.support();
+  support2_ = s * s;
+  eta2_ = 0.01 * p_.h * p_.h;
+  av_ = ArtificialViscosity{p_.alpha, p_.h, eta2_};
+  p_.mk.eta2 = eta2_;
+  cells_.configure(p_.grid_lo, p_.grid_hi, s);
+  wall_cells_.configure(p_.grid_lo, p_.grid_hi, s);
+  // Walls are fixed: sort them by cell once, for locality, and build their cell list once.
+  wall_cells_.build(walls_.x);
+  walls_.permute(wall_cells_.order());
+  wall_cells_.build(walls_.x);
+  sort_by_cell();
+  update_eos();
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::update_eos() {
+  const TaitEos& eos = p_.eos;
+  const std::size_t n = fluid_.size();
+  p_rho2_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = fluid_.rho[i];
+    fluid_.p[i] = eos.pressure(rho);
+    fluid_.c[i] = eos.sound_speed(rho);
+    p_rho2_[i] = fluid_.p[i] / (rho * rho);
+  }
+  const std::size_t nw = walls_.size();
+  wall_p_rho2_.resize(nw);
+  if (p_.walls == WallKind::dynamic) {
+    for (std::size_t k = 0; k < nw; ++k) {
+      const double rho = walls_.rho[k];
+      walls_.p[k] = eos.pressure(rho);
+      walls_.c[k] = eos.sound_speed(rho);
+      wall_p_rho2_[k] = walls_.p[k] / (rho * rho);
+    }
+  }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::after_density_update() {
+  if (p_.walls != WallKind::dynamic) return;
+  const double rho0 = p_.eos.rho0;
+  for (auto& r : walls_.rho) r = std::max(r, rho0);
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sweep() {
+  const double t0 = omp_get_wtime();
+  update_eos();
+  cells_.build(fluid_.x);
+  const double t1 = omp_get_wtime();
+
+  const auto& order = cells_.order();
+  const std::size_t n = fluid_.size();
+  const V* __restrict x = fluid_.x.data();
+  const V* __restrict v = fluid_.v.data();
+  const double* __restrict rho = fluid_.rho.data();
+  const double* __restrict m = fluid_.mass.data();
+  const double* __restrict c = fluid_.c.data();
+  const double* __restrict pr2 = p_rho2_.data();
+  const V* __restrict wx = walls_.x.data();
+  const V* __restrict wv = walls_.v.data();
+  const double support2 = support2_, eta2 = eta2_, eps = p_.xsph_eps;
+  const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic;
+  const Kernel K = kernel_;
+  const ArtificialViscosity av = av_;
+  const MonaghanKosWall<Dim> mk = p_.mk;
+  const V g = p_.gravity;
+  double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
+
+#pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    const V xi = x[i], vi = v[i];
+    const double rhoi = rho[i], ci = c[i], pi = pr2[i];
+    V a{}, xs{};
+    double dr = 0.0, mu = 0.0;
+    // Fluid-fluid pairs.
+    cells_.for_each_candidate(xi, [&](std::uint32_t j) {
+      const V rij = xi - x[j];
+      const double r2 = norm2(rij);
+      if (r2 >= support2 || j == i) return;
+      const double r = std::sqrt(r2);
+      const double F = K.grad_factor(r);
+      const V vij = vi - v[j];
+      const double vr = dot(vij, rij);
+      const double s = pressure_term(m[j], pi, pr2[j]) + av(m[j], vr, r2, ci, c[j], rhoi, rho[j]);
+      a += (s * F) * rij;
+      dr += continuity_term(m[j], vr, F);
+      if (xsph) xs += xsph_weight(eps, m[j], rhoi, rho[j], K.w(r)) * (v[j] - vi);
+      mu = std::max(mu, dt_mu(vr, r2, eta2));
+    });
+    // Fluid-wall pairs.
+    if (dyn) {
+      // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
+      // terms as fluid neighbours, with the wall particle's own density and pressure.
+      const double* __restrict wrho = walls_.rho.data();
+      const double* __restrict wm = walls_.mass.data();
+      const double* __restrict wc = walls_.c.data();
+      const double* __restrict wpr2 = wall_p_rho2_.data();
+      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j) {
+        const V rij = xi - wx[j];
+        const double r2 = norm2(rij);
+        if (r2 >= support2) return;
+        const double r = std::sqrt(r2);
+        const double F = K.grad_factor(r);
+        const V vij = vi - wv[j];
+        const double vr = dot(vij, rij);
+        const double s = pressure_term(wm[j], pi, wpr2[j]) + av(wm[j], vr, r2, ci, wc[j], rhoi, wrho[j]);
+        a += (s * F) * rij;
+        dr += continuity_term(wm[j], vr, F);
+        mu = std::max(mu, dt_mu(vr, r2, eta2));
+      });
+    } else {
+      const V* __restrict wn = walls_.normal.data();
+      const double vol_i = m[i] / rhoi;
+      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j) {
+        const V rij = xi - wx[j];
+        const double r2 = norm2(rij);
+        if (r2 >= support2) return;
+        a += mk.repulsion(xi, vi, ci, wx[j], wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
+                          walls_.two_sided[j] != 0);
+        const double r = std::sqrt(r2);
+        const V vij = vi - wv[j];
+        a += mk.friction(vol_i, r2, K.grad_factor(r)) * vij;
+        mu = std::max(mu, dt_mu(dot(vij, rij), r2, eta2));
+      });
+    }
+    a += g;
+    fluid_.acc[i] = a;
+    fluid_.drho[i] = dr;
+    fluid_.vmove[i] = vi + xs;
+    max_acc2 = std::max(max_acc2, norm2(a));
+    max_mu = std::max(max_mu, mu);
+    max_c = std::max(max_c, ci);
+  }
+
+  // Dynamic wall particles: continuity from their fluid neighbours.
+  if (dyn) {
+    const std::size_t nw = walls_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < nw; ++k) {
+      const V xk = wx[k], vk = wv[k];
+      double dr = 0.0;
+      cells_.for_each_candidate(xk, [&](std::uint32_t j) {
+        const V rkj = xk - x[j];
+        const double r2 = norm2(rkj);
+        if (r2 >= support2) return;
+        const double F = K.grad_factor(std::sqrt(r2));
+        dr += continuity_term(m[j], dot(vk - v[j], rkj), F);
+      });
+      walls_.drho[k] = dr;
+    }
+  }
+
+  stats_ = SweepStats{std::sqrt(max_acc2), max_mu, max_c};
+  const double h = p_.h;
+  const double dt_f = stats_.max_acc > 0.0 ? std::sqrt(h / stats_.max_acc) : 1e300;
+  const double dt_cv = h / (stats_.max_c + h * stats_.max_mu);
+  double dt = p_.cfl * std::min(dt_f, dt_cv);
+  if (p_.dt_max) dt = std::min(dt, *p_.dt_max);
+  if (!(dt == dt)) dt = 0.0;  // NaN: reported as unstable by the caller
+  dt_est_ = std::min(dt_est_, dt);
+  ++sweeps_;
+  const double t2 = omp_get_wtime();
+  t_neigh_ += t1 - t0;
+  t_sweep_ += t2 - t0;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::dt_estimate() const {
+  return dt_est_;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sort_by_cell() {
+  const double t0 = omp_get_wtime();
+  cells_.build(fluid_.x);
+  fluid_.permute(cells_.order());
+  cells_.build(fluid_.x);
+  t_neigh_ += omp_get_wtime() - t0;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside() {
+  const std::size_t n = fluid_.size();
+  std::vector<char> keep(n, 1);
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool inside = true;
+    for (int d = 0; d < Dim; ++d) {
+      const double xd = fluid_.x[i][d];
+      inside = inside && xd >= p_.domain_lo[d] && xd <= p_.domain_hi[d];
+    }
+    if (!inside) {
+      keep[i] = 0;
+      ++removed;
+    }
+  }
+  if (removed > 0) {
+    fluid_.compact(keep);
+    cells_.build(fluid_.x);
+    p_rho2_.resize(fluid_.size());
+  }
+  return removed;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::pressure_at(const V& x) const {
+  double num = 0.0, den = 0.0;
+  cells_.for_each_candidate(x, [&](std::uint32_t j) {
+    const double r2 = norm2(x - fluid_.x[j]);
+    if (r2 >= support2_) return;
+    const double w = kernel_.w(std::sqrt(r2)) * fluid_.mass[j] / fluid_.rho[j];
+    num += fluid_.p[j] * w;
+    den += w;
+  });
+  return den > 0.0 ? num / den : 0.0;
+}
+
+template class SphSystem<2, WendlandC2<2>>;
+template class SphSystem<2, CubicSpline<2>>;
+
+}  // namespace froude

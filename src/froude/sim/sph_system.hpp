@@ -1,0 +1,103 @@
+// The SPH system: particle sets, neighbour search and the force sweep. One sweep evaluates, for
+// every fluid particle, dv/dt (pressure, artificial viscosity, gravity, wall forces), drho/dt
+// (continuity) and dx/dt (XSPH), and for dynamic wall particles drho/dt. Integrators
+// (integrators/*.hpp) call sweep() and advance the state; they know nothing else of the physics.
+// Kernel is a template parameter (decided once at set-up); wall treatment is one branch per
+// particle, never per pair.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "froude/case/case.hpp"
+#include "froude/core/vec.hpp"
+#include "froude/neighbors/cell_list.hpp"
+#include "froude/particles/particle_set.hpp"
+#include "froude/physics/monaghan_kos.hpp"
+#include "froude/physics/pair_terms.hpp"
+#include "froude/physics/tait_eos.hpp"
+
+namespace froude {
+
+template <int Dim>
+struct SphParams {
+  using V = Vec<Dim>;
+  double dx = 0.0, h = 0.0;
+  V gravity{};
+  TaitEos eos;
+  double alpha = 0.0;       // artificial viscosity (seed eq. 6)
+  double xsph_eps = 0.0;    // XSPH (seed eq. 9)
+  WallKind walls = WallKind::dynamic;
+  MonaghanKosWall<Dim> mk;  // used when walls == monaghan_kos
+  double cfl = 0.2;
+  std::optional<double> dt_max;
+  V grid_lo{}, grid_hi{};      // neighbour grid (covers walls and domain)
+  V domain_lo{}, domain_hi{};  // fluid particles leaving this box are removed
+};
+
+// Maxima over one sweep, for the time step (seed-methods 1.4).
+struct SweepStats {
+  double max_acc = 0.0;  // max |dv/dt| with gravity
+  double max_mu = 0.0;   // max |v_ij.r_ij| / (r^2 + eta^2)
+  double max_c = 0.0;    // max sound speed
+};
+
+template <int Dim, class Kernel>
+class SphSystem {
+ public:
+  using V = Vec<Dim>;
+  SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fluid, WallSet<Dim> walls);
+
+  FluidSet<Dim>& fluid() { return fluid_; }
+  const FluidSet<Dim>& fluid() const { return fluid_; }
+  WallSet<Dim>& walls() { return walls_; }
+  const WallSet<Dim>& walls() const { return walls_; }
+  const SphParams<Dim>& params() const { return p_; }
+  const Kernel& kernel() const { return kernel_; }
+
+  // Dynamic walls integrate their density with the fluid's scheme; Monaghan-Kos walls do not.
+  bool integrate_wall_density() const { return p_.walls == WallKind::dynamic && walls_.size() > 0; }
+  // Hughes & Graham (2010) correction for dynamic walls: rho_wall >= rho0.
+  void after_density_update();
+
+  // Evaluate all rates at the current state (EoS, neighbour lists, pair sums).
+  void sweep();
+  // Time step from the sweeps since the last reset: CFL min(sqrt(h/|a|max), h/(c_max + h mu_max)).
+  double dt_estimate() const;
+  void reset_dt_estimate() { dt_est_ = 1e300; }
+
+  // Re-sort fluid storage by cell, for memory locality (all fields, history included).
+  void sort_by_cell();
+  // Remove fluid particles outside the domain box (or non-finite); returns how many.
+  std::size_t remove_outside();
+
+  // Rebuild the fluid cell list at the current positions (before diagnostics that search neighbours).
+  void rebuild_cells() { cells_.build(fluid_.x); }
+  // Pressure interpolated at a point (Shepard-normalised kernel sum over fluid); 0 with no fluid near.
+  double pressure_at(const V& x) const;
+
+  std::int64_t sweeps() const { return sweeps_; }
+  double neighbour_seconds() const { return t_neigh_; }
+  double sweep_seconds() const { return t_sweep_; }
+  const SweepStats& last_stats() const { return stats_; }
+  const CellList<Dim>& fluid_cells() const { return cells_; }
+
+  // Pressure and sound speed from the current densities (EoS); sweep() calls it first.
+  void update_eos();
+
+ private:
+  SphParams<Dim> p_;
+  Kernel kernel_;
+  ArtificialViscosity av_;
+  double support2_ = 0.0, eta2_ = 0.0;
+  FluidSet<Dim> fluid_;
+  WallSet<Dim> walls_;
+  CellList<Dim> cells_, wall_cells_;
+  std::vector<double> p_rho2_, wall_p_rho2_;
+  SweepStats stats_;
+  double dt_est_ = 1e300;
+  std::int64_t sweeps_ = 0;
+  double t_neigh_ = 0.0, t_sweep_ = 0.0;
+};
+
+}  // namespace froude
