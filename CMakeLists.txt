@@ -48,6 +48,7 @@ if(FROUDE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(froude_bench bench/bench_dam_break.cpp)
   target_link_libraries(froude_bench PRIVATE froude_lib benchmark::benchmark froude_warnings)
+  target_compile_definitions(froude_bench PRIVATE FROUDE_CASE_DIR="${CMAKE_SOURCE_DIR}/cases")
 endif()
 
 if(FROUDE_BUILD_TESTS)

@@ -210,8 +210,13 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
       for (const auto& b : spec.fluid) {
         Vec2 lo, hi;
         bounds(block_polygon(b), lo, hi);
-        if (wx[k][0] >= lo[0] - reach && wx[k][0] <= hi[0] + reach)
-          rho = std::max(rho, hydrostatic_rho(block_surface(b) - wx[k][1]));
+        // Under or over the block (a bed), or beside it within the wall thickness (a side wall); not
+        // the bed beyond a free edge of the block, where the fluid's pressure falls to zero.
+        const bool below = wx[k][0] >= lo[0] && wx[k][0] <= hi[0];
+        const bool beside = wx[k][1] >= lo[1] && wx[k][1] <= hi[1] &&
+                            ((wx[k][0] < lo[0] && wx[k][0] >= lo[0] - reach) ||
+                             (wx[k][0] > hi[0] && wx[k][0] <= hi[0] + reach));
+        if (below || beside) rho = std::max(rho, hydrostatic_rho(block_surface(b) - wx[k][1]));
       }
     W.rho[k] = rho;
     W.id[k] = static_cast<std::int64_t>(k);

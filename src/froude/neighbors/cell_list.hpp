@@ -59,6 +59,32 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
+  // Ranges [begin, end) into order() that hold every particle of the cells adjacent to (and
+  // including) the cell of x: one range per row of cells, 3^(Dim-1) at most. Returns the count.
+  struct Range {
+    std::uint32_t begin, end;
+  };
+  static constexpr int max_ranges = Dim == 2 ? 3 : 9;
+  int neighbour_ranges(const V& x, Range* out) const {
+    int ci[Dim];
+    for (int d = 0; d < Dim; ++d) ci[d] = cell_coord(x, d);
+    const int x0 = std::max(ci[0] - 1, 0), x1 = std::min(ci[0] + 1, n_[0] - 1);
+    int nr = 0;
+    if constexpr (Dim == 2) {
+      for (int iz = std::max(ci[1] - 1, 0); iz <= std::min(ci[1] + 1, n_[1] - 1); ++iz) {
+        const std::int64_t row = static_cast<std::int64_t>(iz) * n_[0];
+        out[nr++] = Range{start_[row + x0], start_[row + x1 + 1]};
+      }
+    } else {
+      for (int iz = std::max(ci[2] - 1, 0); iz <= std::min(ci[2] + 1, n_[2] - 1); ++iz)
+        for (int iy = std::max(ci[1] - 1, 0); iy <= std::min(ci[1] + 1, n_[1] - 1); ++iy) {
+          const std::int64_t row = (static_cast<std::int64_t>(iz) * n_[1] + iy) * n_[0];
+          out[nr++] = Range{start_[row + x0], start_[row + x1 + 1]};
+        }
+    }
+    return nr;
+  }
+
   // Calls f(j) for every particle j in the cells adjacent to (and including) the cell of point x.
   template <class F>
   void for_each_candidate(const V& x, F&& f) const {

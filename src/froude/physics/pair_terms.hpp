@@ -25,6 +25,10 @@ struct ArtificialViscosity {
     const double pi_ij = -alpha * 0.5 * (c_i + c_j) * mu / (0.5 * (rho_i + rho_j));
     return -m_j * pi_ij;
   }
+  // The same for an approaching pair (v_ij.r_ij < 0) with mu_ij already computed.
+  double from_mu(double m_j, double mu, double c_i, double c_j, double rho_i, double rho_j) const {
+    return m_j * alpha * (c_i + c_j) * mu / (rho_i + rho_j);
+  }
 };
 
 // Continuity (seed eq. 4, with the sign of Monaghan 1992; the seed's printed minus sign is a typo):

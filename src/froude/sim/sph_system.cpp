@@ -82,6 +82,7 @@ void SphSystem<Dim, Kernel>::sweep() {
   const ArtificialViscosity av = av_;
   const MonaghanKosWall<Dim> mk = p_.mk;
   const V g = p_.gravity;
+  const double h = p_.h;
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
 #pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
@@ -91,21 +92,28 @@ void SphSystem<Dim, Kernel>::sweep() {
     const double rhoi = rho[i], ci = c[i], pi = pr2[i];
     V a{}, xs{};
     double dr = 0.0, mu = 0.0;
-    // Fluid-fluid pairs.
-    cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-      const V rij = xi - x[j];
-      const double r2 = norm2(rij);
-      if (r2 >= support2 || j == i) return;
-      const double r = std::sqrt(r2);
-      const double F = K.grad_factor(r);
-      const V vij = vi - v[j];
-      const double vr = dot(vij, rij);
-      const double s = pressure_term(m[j], pi, pr2[j]) + av(m[j], vr, r2, ci, c[j], rhoi, rho[j]);
-      a += (s * F) * rij;
-      dr += continuity_term(m[j], vr, F);
-      if (xsph) xs += xsph_weight(eps, m[j], rhoi, rho[j], K.w(r)) * (v[j] - vi);
-      mu = std::max(mu, dt_mu(vr, r2, eta2));
-    });
+    // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
+    // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
+    typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+    const int nr = cells_.neighbour_ranges(xi, ranges);
+    for (int q = 0; q < nr; ++q)
+      for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+        const std::uint32_t j = order[kk];
+        const V rij = xi - x[j];
+        const double r2 = norm2(rij);
+        if (r2 >= support2 || j == i) continue;
+        const double r = std::sqrt(r2);
+        const double F = K.grad_factor(r);
+        const V vij = vi - v[j];
+        const double vr = dot(vij, rij);
+        const double inv_r2e = 1.0 / (r2 + eta2);
+        double s = pressure_term(m[j], pi, pr2[j]);
+        if (vr < 0.0) s += av.from_mu(m[j], h * vr * inv_r2e, ci, c[j], rhoi, rho[j]);
+        a += (s * F) * rij;
+        dr += continuity_term(m[j], vr, F);
+        if (xsph) xs += xsph_weight(eps, m[j], rhoi, rho[j], K.w(r)) * (v[j] - vi);
+        mu = std::max(mu, std::abs(vr) * inv_r2e);
+      }
     // Fluid-wall pairs.
     if (dyn) {
       // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
@@ -170,7 +178,6 @@ void SphSystem<Dim, Kernel>::sweep() {
   }
 
   stats_ = SweepStats{std::sqrt(max_acc2), max_mu, max_c};
-  const double h = p_.h;
   const double dt_f = stats_.max_acc > 0.0 ? std::sqrt(h / stats_.max_acc) : 1e300;
   const double dt_cv = h / (stats_.max_c + h * stats_.max_mu);
   double dt = p_.cfl * std::min(dt_f, dt_cv);

@@ -1,0 +1,62 @@
+// Still tank: hydrostatic verification (validation-references 3.5; Adami et al. 2012 section 6).
+// Oracle: p(z) = rho0 g (H - z). Checked in the bulk (more than 3h from the bed, the side walls
+// and the free surface), on horizontal bands, time-averaged over the last 0.5 s of a 2 s run once
+// the start-up transient has decayed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "verification_util.hpp"
+
+namespace froude {
+namespace {
+
+TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) {
+  const CaseSpec spec = test::load_case("still_tank_2d.toml");
+  Simulation sim(spec);
+  const double H = spec.fluid[0].max[1], W = spec.fluid[0].max[0];
+  const double rho0 = spec.rho0, g = sim.derived().g, h = sim.derived().h;
+  const double m0 = sim.total_mass();
+  const int nb = 8;
+  const double z_lo = 3 * h, z_hi = H - 3 * h, dz = (z_hi - z_lo) / nb;
+  std::vector<double> psum(nb, 0.0), refsum(nb, 0.0), sq(nb, 0.0);
+  std::vector<long> count(nb, 0);
+  double next_sample = 1.5;
+  test::run_until(sim, spec.t_end, [&](Simulation& s) {
+    if (s.time() < next_sample) return;
+    next_sample += 0.05;
+    const auto& f = s.engine().fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double x = f.x[i][0], z = f.x[i][1];
+      if (z < z_lo || z >= z_hi || x < 3 * h || x > W - 3 * h) continue;
+      const int b = static_cast<int>((z - z_lo) / dz);
+      const double ref = rho0 * g * (H - z);
+      psum[b] += f.p[i];
+      refsum[b] += ref;
+      sq[b] += (f.p[i] - ref) * (f.p[i] - ref);
+      ++count[b];
+    }
+  });
+  for (int b = 0; b < nb; ++b) {
+    ASSERT_GT(count[b], 0);
+    const double ratio = psum[b] / refsum[b];
+    const double rms = std::sqrt(sq[b] / static_cast<double>(count[b])) / (rho0 * g * H);
+    std::printf("band z = %.3f-%.3f m: mean p / rho0 g (H - z) = %.4f, particle rms deviation = %.4f rho0 g H\n",
+                z_lo + b * dz, z_lo + (b + 1) * dz, ratio, rms);
+    EXPECT_NEAR(ratio, 1.0, 0.02) << "band " << b;  // issue: within 2 % of rho g (H - z) in the bulk
+  }
+  // Kinetic energy after settling, relative to the potential energy scale M g H: spurious velocities
+  // of about 1e-3 sqrt(gH) (validation-references 3.5) give ~1e-6; we require < 1e-5.
+  const double ek = sim.kinetic_energy() / (m0 * g * H);
+  std::printf("kinetic energy at t = %.2f s: %.3g M g H\n", sim.time(), ek);
+  EXPECT_LT(ek, 1e-5);
+  // Mass: no particle leaves a closed tank and masses are constant, so the total is exact (up to the
+  // round-off of summing in a different order after re-sorting).
+  EXPECT_NEAR(sim.total_mass(), m0, 1e-12 * m0);
+  EXPECT_EQ(sim.engine().fluid().size(), sim.derived().n_fluid);
+  EXPECT_EQ(sim.engine().removed_total(), 0u);
+}
+
+}  // namespace
+}  // namespace froude
