@@ -18,3 +18,6 @@ if(verification_sources)
   target_compile_definitions(froude_verification PRIVATE ${test_defs})
   gtest_discover_tests(froude_verification PROPERTIES LABELS verification TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 endif()
+
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
+set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 300)

@@ -103,7 +103,8 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   std::vector<double> dbm, dbp;
   std::vector<char> two;
   const bool mk = spec.walls == WallKind::monaghan_kos;
-  int layers = spec.wall_layers > 0 ? spec.wall_layers : static_cast<int>(std::ceil(2.0 * h / dx));
+  // Enough layers to cover the kernel support 2h (the tolerance keeps 2h/dx = 3 + round-off at 3).
+  const int layers = spec.wall_layers > 0 ? spec.wall_layers : static_cast<int>(std::ceil(2.0 * h / dx - 1e-9));
   out.wall_layers = mk ? 1 : layers;
   for (const auto& w : spec.walls_geom) {
     const WallLine wl = wall_line(w);

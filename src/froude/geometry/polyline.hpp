@@ -13,7 +13,7 @@ struct Polyline {
   bool closed = false;
 };
 
-// Twice-signed area > 0 for a counter-clockwise polygon.
+// Signed area, > 0 for a counter-clockwise polygon.
 double signed_area(const std::vector<Vec2>& poly);
 bool point_in_polygon(const std::vector<Vec2>& poly, const Vec2& p);
 // Distance from p to the polyline (segments; the closing segment too when closed).

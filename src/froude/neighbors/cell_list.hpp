@@ -35,8 +35,10 @@ class CellList {
   }
 
   int cell_coord(const V& x, int d) const {
-    const int i = static_cast<int>(std::floor((x[d] - lo_[d]) * inv_size_[d]));
-    return std::clamp(i, 0, n_[d] - 1);
+    // Clamp in double before the conversion: far-away or non-finite positions go to the border cells.
+    const double c = std::floor((x[d] - lo_[d]) * inv_size_[d]);
+    if (!(c >= 0.0)) return 0;
+    return c >= n_[d] - 1 ? n_[d] - 1 : static_cast<int>(c);
   }
   std::int64_t cell_of(const V& x) const {
     std::int64_t c = 0;
@@ -49,10 +51,9 @@ class CellList {
     const std::size_t n = x.size();
     cell_.resize(n);
     start_.assign(static_cast<std::size_t>(ncells_) + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      cell_[i] = static_cast<std::uint32_t>(cell_of(x[i]));
-      ++start_[cell_[i] + 1];
-    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(cell_of(x[i]));
+    for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i] + 1];
     for (std::int64_t c = 0; c < ncells_; ++c) start_[c + 1] += start_[c];
     order_.resize(n);
     fill_.assign(start_.begin(), start_.end() - 1);

@@ -97,20 +97,28 @@ void Simulation::check_state() const {
   auto where = [&](std::size_t i) {
     return fmt::format("fluid particle id {} at (x, z) = ({:.4g}, {:.4g}) m", f.id[i], f.x[i][0], f.x[i][1]);
   };
-  std::size_t worst = 0;
+  // One parallel pass: the largest density deviation (its index, ties to the lowest) and the first
+  // non-finite particle. Deterministic whatever the thread count.
+  const std::size_t n = f.size();
   double worst_dev = -1.0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const double dev = std::abs(f.rho[i] / rho0 - 1.0);
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(max : worst_dev) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
     const bool finite = std::isfinite(f.x[i][0]) && std::isfinite(f.x[i][1]) && std::isfinite(f.v[i][0]) &&
                         std::isfinite(f.v[i][1]) && std::isfinite(f.rho[i]);
-    if (!finite)
-      throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: non-finite position, velocity or density "
-                                        "of {}", t_, steps_, where(i)));
-    if (dev > worst_dev) {
-      worst_dev = dev;
-      worst = i;
-    }
+    if (!finite) bad = std::min(bad, i);
+    worst_dev = std::max(worst_dev, std::abs(f.rho[i] / rho0 - 1.0));
   }
+  if (bad < n)
+    throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: non-finite position, velocity or density "
+                                      "of {}", t_, steps_, where(bad)));
+  std::size_t worst = 0;
+  if (worst_dev > 0.5)
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::abs(f.rho[i] / rho0 - 1.0) == worst_dev) {
+        worst = i;
+        break;
+      }
   if (f.size() > 0 && worst_dev > 0.5)
     throw SimulationError(fmt::format(
         "unstable at t = {:.6g} s, step {}: density {:.5g} kg/m^3 ({:.3g} rho0) of {}; allowed 0.5-1.5 rho0 "

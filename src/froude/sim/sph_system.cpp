@@ -68,12 +68,16 @@ void SphSystem<Dim, Kernel>::sweep() {
 
   const auto& order = cells_.order();
   const std::size_t n = fluid_.size();
-  const V* __restrict x = fluid_.x.data();
-  const V* __restrict v = fluid_.v.data();
-  const double* __restrict rho = fluid_.rho.data();
+  // Neighbour data packed in cell order: one contiguous record per particle, read sequentially by
+  // the pair loop (no indirection, one cache line per neighbour).
+  packed_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i]};
+  }
+  const Packed* __restrict nb = packed_.data();
   const double* __restrict m = fluid_.mass.data();
-  const double* __restrict c = fluid_.c.data();
-  const double* __restrict pr2 = p_rho2_.data();
   const V* __restrict wx = walls_.x.data();
   const V* __restrict wv = walls_.v.data();
   const double support2 = support2_, eta2 = eta2_, eps = p_.xsph_eps;
@@ -88,8 +92,9 @@ void SphSystem<Dim, Kernel>::sweep() {
 #pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
-    const V xi = x[i], vi = v[i];
-    const double rhoi = rho[i], ci = c[i], pi = pr2[i];
+    const Packed& pi_ = nb[k];
+    const V xi = pi_.x, vi = pi_.v;
+    const double rhoi = pi_.rho, ci = pi_.c, pi = pi_.p_rho2;
     V a{}, xs{};
     double dr = 0.0, mu = 0.0;
     // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
@@ -98,20 +103,20 @@ void SphSystem<Dim, Kernel>::sweep() {
     const int nr = cells_.neighbour_ranges(xi, ranges);
     for (int q = 0; q < nr; ++q)
       for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
-        const std::uint32_t j = order[kk];
-        const V rij = xi - x[j];
+        const Packed& pj = nb[kk];
+        const V rij = xi - pj.x;
         const double r2 = norm2(rij);
-        if (r2 >= support2 || j == i) continue;
+        if (r2 >= support2 || kk == k) continue;
         const double r = std::sqrt(r2);
         const double F = K.grad_factor(r);
-        const V vij = vi - v[j];
+        const V vij = vi - pj.v;
         const double vr = dot(vij, rij);
         const double inv_r2e = 1.0 / (r2 + eta2);
-        double s = pressure_term(m[j], pi, pr2[j]);
-        if (vr < 0.0) s += av.from_mu(m[j], h * vr * inv_r2e, ci, c[j], rhoi, rho[j]);
+        double s = pressure_term(pj.m, pi, pj.p_rho2);
+        if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, ci, pj.c, rhoi, pj.rho);
         a += (s * F) * rij;
-        dr += continuity_term(m[j], vr, F);
-        if (xsph) xs += xsph_weight(eps, m[j], rhoi, rho[j], K.w(r)) * (v[j] - vi);
+        dr += continuity_term(pj.m, vr, F);
+        if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
         mu = std::max(mu, std::abs(vr) * inv_r2e);
       }
     // Fluid-wall pairs.
@@ -122,19 +127,23 @@ void SphSystem<Dim, Kernel>::sweep() {
       const double* __restrict wm = walls_.mass.data();
       const double* __restrict wc = walls_.c.data();
       const double* __restrict wpr2 = wall_p_rho2_.data();
-      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-        const V rij = xi - wx[j];
-        const double r2 = norm2(rij);
-        if (r2 >= support2) return;
-        const double r = std::sqrt(r2);
-        const double F = K.grad_factor(r);
-        const V vij = vi - wv[j];
-        const double vr = dot(vij, rij);
-        const double s = pressure_term(wm[j], pi, wpr2[j]) + av(wm[j], vr, r2, ci, wc[j], rhoi, wrho[j]);
-        a += (s * F) * rij;
-        dr += continuity_term(wm[j], vr, F);
-        mu = std::max(mu, dt_mu(vr, r2, eta2));
-      });
+      const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
+      for (int q = 0; q < nwr; ++q)
+        for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
+          const V rij = xi - wx[j];
+          const double r2 = norm2(rij);
+          if (r2 >= support2) continue;
+          const double r = std::sqrt(r2);
+          const double F = K.grad_factor(r);
+          const V vij = vi - wv[j];
+          const double vr = dot(vij, rij);
+          const double inv_r2e = 1.0 / (r2 + eta2);
+          double s = pressure_term(wm[j], pi, wpr2[j]);
+          if (vr < 0.0) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
+          a += (s * F) * rij;
+          dr += continuity_term(wm[j], vr, F);
+          mu = std::max(mu, std::abs(vr) * inv_r2e);
+        }
     } else {
       const V* __restrict wn = walls_.normal.data();
       const double vol_i = m[i] / rhoi;
@@ -166,13 +175,17 @@ void SphSystem<Dim, Kernel>::sweep() {
     for (std::size_t k = 0; k < nw; ++k) {
       const V xk = wx[k], vk = wv[k];
       double dr = 0.0;
-      cells_.for_each_candidate(xk, [&](std::uint32_t j) {
-        const V rkj = xk - x[j];
-        const double r2 = norm2(rkj);
-        if (r2 >= support2) return;
-        const double F = K.grad_factor(std::sqrt(r2));
-        dr += continuity_term(m[j], dot(vk - v[j], rkj), F);
-      });
+      typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+      const int nr = cells_.neighbour_ranges(xk, ranges);
+      for (int q = 0; q < nr; ++q)
+        for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+          const Packed& pj = nb[kk];
+          const V rkj = xk - pj.x;
+          const double r2 = norm2(rkj);
+          if (r2 >= support2) continue;
+          const double F = K.grad_factor(std::sqrt(r2));
+          dr += continuity_term(pj.m, dot(vk - pj.v, rkj), F);
+        }
       walls_.drho[k] = dr;
     }
   }
@@ -207,18 +220,22 @@ void SphSystem<Dim, Kernel>::sort_by_cell() {
 template <int Dim, class Kernel>
 std::size_t SphSystem<Dim, Kernel>::remove_outside() {
   const std::size_t n = fluid_.size();
-  std::vector<char> keep(n, 1);
   std::size_t removed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : removed)
   for (std::size_t i = 0; i < n; ++i) {
     bool inside = true;
     for (int d = 0; d < Dim; ++d) {
       const double xd = fluid_.x[i][d];
-      inside = inside && xd >= p_.domain_lo[d] && xd <= p_.domain_hi[d];
+      inside = inside && !(xd < p_.domain_lo[d] || xd > p_.domain_hi[d]);  // NaN stays: check_state reports it
     }
-    if (!inside) {
-      keep[i] = 0;
-      ++removed;
-    }
+    removed += inside ? 0 : 1;
+  }
+  std::vector<char> keep;
+  if (removed > 0) {
+    keep.assign(n, 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < Dim; ++d)
+        if (fluid_.x[i][d] < p_.domain_lo[d] || fluid_.x[i][d] > p_.domain_hi[d]) keep[i] = 0;
   }
   if (removed > 0) {
     fluid_.compact(keep);

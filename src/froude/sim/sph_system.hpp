@@ -68,7 +68,7 @@ class SphSystem {
 
   // Re-sort fluid storage by cell, for memory locality (all fields, history included).
   void sort_by_cell();
-  // Remove fluid particles outside the domain box (or non-finite); returns how many.
+  // Remove fluid particles outside the domain box (non-finite ones stay, for check_state); returns how many.
   std::size_t remove_outside();
 
   // Rebuild the fluid cell list at the current positions (before diagnostics that search neighbours).
@@ -94,6 +94,11 @@ class SphSystem {
   WallSet<Dim> walls_;
   CellList<Dim> cells_, wall_cells_;
   std::vector<double> p_rho2_, wall_p_rho2_;
+  struct Packed {  // per-sweep copy of what a neighbour contributes, in cell order
+    V x, v;
+    double m, p_rho2, c, rho;
+  };
+  std::vector<Packed> packed_;
   SweepStats stats_;
   double dt_est_ = 1e300;
   std::int64_t sweeps_ = 0;

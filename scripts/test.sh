@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The test command: install missing packages, then build and run the whole test suite twice:
+#  1. developer build (Release, warnings as errors): unit, CLI and verification tests;
+#  2. sanitizer build (address + undefined behaviour, warnings as errors): the same suite.
+# Usage: scripts/test.sh [--fast]   (--fast: skip the sanitizer build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=$(nproc)
+shared=${FROUDE_SHARED_DIR:-$(cd .. && pwd)/shared}
+
+echo "== developer build (Release, -Werror)"
+cmake -S . -B build-dev -DCMAKE_BUILD_TYPE=Release -DFROUDE_WERROR=ON -DFROUDE_SHARED_DIR="$shared" > /dev/null
+cmake --build build-dev -j"$jobs"
+ctest --test-dir build-dev --output-on-failure -j"$jobs"
+
+if [ "${1:-}" != "--fast" ]; then
+  echo "== sanitizer build (address + undefined, -Werror)"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFROUDE_SANITIZE=ON -DFROUDE_WERROR=ON \
+    -DFROUDE_BUILD_BENCH=OFF -DFROUDE_SHARED_DIR="$shared" > /dev/null
+  cmake --build build-asan -j"$jobs"
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+fi
