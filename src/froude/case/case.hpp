@@ -18,6 +18,7 @@ enum class Lattice { square, staggered };                         // staggered =
 enum class ShapeKind { box, polygon, polyline };
 enum class FluidSide { left, right, both, inside, outside };      // which side of a wall line the fluid is on
 enum class ProbeKind { pressure, front, depth };
+enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };  // delta-SPH density diffusion
 
 using Point2 = std::array<double, 2>;
 
@@ -61,6 +62,8 @@ struct CaseSpec {
   std::optional<double> h_swl;       // m, reference depth for c0; default: highest fluid surface - lowest fluid bottom
   double artificial_viscosity = 0.01;  // Monaghan alpha (eq. 6), [0, 1]
   double xsph_epsilon = 0.0;         // XSPH (eq. 9), [0, 1]; 0 = off; the seed uses 0.5
+  DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;  // delta-SPH term in the continuity equation
+  double delta_sph = 0.1;            // its coefficient delta, [0, 1]
   double mk_wall_viscosity = 1e-5;   // Monaghan-Kos wall friction nu_wall, m^2/s (seed-methods 2.2 item 11)
   double mk_bed_level = 0.0;         // bed elevation used by the Monaghan-Kos depth factor, m
 

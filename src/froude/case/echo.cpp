@@ -104,6 +104,8 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("h_swl", s.h_swl);
   w.num("artificial_viscosity", s.artificial_viscosity);
   w.num("xsph_epsilon", s.xsph_epsilon);
+  w.str("density_diffusion", to_string(s.density_diffusion));
+  w.num("delta_sph", s.delta_sph);
   w.table("physics.monaghan_kos");
   w.num("wall_viscosity", s.mk_wall_viscosity);
   w.num("bed_level", s.mk_bed_level);

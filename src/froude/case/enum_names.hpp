@@ -37,6 +37,11 @@ inline constexpr std::array<EnumName<BeemanStart>, 2> beeman_start{{
     {"priming_step", BeemanStart::priming_step},
     {"copy_rates", BeemanStart::copy_rates},
 }};
+inline constexpr std::array<EnumName<DensityDiffusion>, 3> density_diffusion{{
+    {"none", DensityDiffusion::none},
+    {"molteni_colagrossi", DensityDiffusion::molteni_colagrossi},
+    {"fourtakas", DensityDiffusion::fourtakas},
+}};
 inline constexpr std::array<EnumName<WallKind>, 2> walls{{
     {"dynamic", WallKind::dynamic},
     {"monaghan_kos", WallKind::monaghan_kos},
@@ -91,6 +96,9 @@ constexpr std::span<const EnumName<BeemanPosition>> enum_names(BeemanPosition) {
 }
 constexpr std::span<const EnumName<BeemanStart>> enum_names(BeemanStart) { return enum_tables::beeman_start; }
 constexpr std::span<const EnumName<WallKind>> enum_names(WallKind) { return enum_tables::walls; }
+constexpr std::span<const EnumName<DensityDiffusion>> enum_names(DensityDiffusion) {
+  return enum_tables::density_diffusion;
+}
 constexpr std::span<const EnumName<Lattice>> enum_names(Lattice) { return enum_tables::lattice; }
 constexpr std::span<const EnumName<ShapeKind>> enum_names(ShapeKind) { return enum_tables::shape; }
 constexpr std::span<const EnumName<FluidSide>> enum_names(FluidSide) { return enum_tables::fluid_side; }
@@ -134,6 +142,7 @@ constexpr std::string_view to_string(IntegratorKind v) { return enum_to_string(v
 constexpr std::string_view to_string(BeemanPosition v) { return enum_to_string(v); }
 constexpr std::string_view to_string(BeemanStart v) { return enum_to_string(v); }
 constexpr std::string_view to_string(WallKind v) { return enum_to_string(v); }
+constexpr std::string_view to_string(DensityDiffusion v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Lattice v) { return enum_to_string(v); }
 constexpr std::string_view to_string(ShapeKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(FluidSide v) { return enum_to_string(v); }

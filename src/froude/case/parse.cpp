@@ -50,7 +50,8 @@ constexpr KeyDef kDomainKeys[] = {{"min"}, {"max"}};
 constexpr KeyDef kPhysicsKeys[] = {{"gravity"},      {"rho0"},
                                    {"gamma"},        {"coef_sound"},
                                    {"h_swl"},        {"artificial_viscosity"},
-                                   {"xsph_epsilon"}, {"monaghan_kos", kMonaghanKos}};
+                                   {"xsph_epsilon"}, {"density_diffusion"},
+                                   {"delta_sph"},    {"monaghan_kos", kMonaghanKos}};
 constexpr KeyDef kMonaghanKosKeys[] = {{"wall_viscosity"}, {"bed_level"}};
 constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"kernel"},         {"integrator"},
                                     {"walls"},      {"cfl"},         {"dt_max"},         {"dt_min"},
@@ -238,6 +239,8 @@ void read_physics(const Reader& top, CaseSpec& s) {
   r.read("h_swl", s.h_swl);
   r.read("artificial_viscosity", s.artificial_viscosity);
   r.read("xsph_epsilon", s.xsph_epsilon);
+  r.read_enum("density_diffusion", s.density_diffusion);
+  r.read("delta_sph", s.delta_sph);
   const Reader mk(r.table("monaghan_kos"), r.key("monaghan_kos"));
   mk.allow(kMonaghanKosKeys);
   mk.read("wall_viscosity", s.mk_wall_viscosity);

@@ -109,6 +109,8 @@ void check_numerics(const CaseSpec& s) {
   if (to_string(s.kernel) == "<invalid>") throw CaseError("numerics.kernel", "invalid enum value");
   if (to_string(s.integrator) == "<invalid>") throw CaseError("numerics.integrator", "invalid enum value");
   if (to_string(s.walls) == "<invalid>") throw CaseError("numerics.walls", "invalid enum value");
+  if (to_string(s.density_diffusion) == "<invalid>")
+    throw CaseError("physics.density_diffusion", "invalid enum value");
   if (to_string(s.beeman_position) == "<invalid>")
     throw CaseError("numerics.beeman.position", "invalid enum value");
   if (to_string(s.beeman_start) == "<invalid>")
@@ -184,6 +186,7 @@ void validate_case(const CaseSpec& s) {
   if (s.h_swl) check_range("physics.h_swl", *s.h_swl, lim::h_swl);
   check_range("physics.artificial_viscosity", s.artificial_viscosity, lim::artificial_viscosity);
   check_range("physics.xsph_epsilon", s.xsph_epsilon, lim::xsph_epsilon);
+  check_range("physics.delta_sph", s.delta_sph, lim::delta_sph);
   check_range("physics.monaghan_kos.wall_viscosity", s.mk_wall_viscosity, lim::mk_wall_viscosity);
   check_finite("physics.monaghan_kos.bed_level", s.mk_bed_level);
 

@@ -41,6 +41,24 @@ inline double xsph_weight(double eps, double m_j, double rho_i, double rho_j, do
   return eps * m_j * w / (0.5 * (rho_i + rho_j));
 }
 
+// delta-SPH density diffusion in the continuity equation (Molteni & Colagrossi 2009; the
+// hydrostatic-corrected form of Fourtakas et al. 2019, Comput. Fluids 190:346-361):
+//   drho_i/dt += 2 delta h c0 sum_j (rho_i - rho_j - drho^H_ij) (r_ij . grad_i W_ij) / (r^2 + eta^2) m_j / rho_j,
+// a Brookshaw Laplacian of the density (it diffuses: a particle denser than its neighbours loses density).
+// drho^H_ij = rho^H_i - rho^H_j is the hydrostatic density difference, linearised:
+//   rho0 (g . r_ij) / c0^2  (Fourtakas: rho0 [(1 + rho0 g z_ji / B)^(1/gamma) - 1]; the difference is O(rho0 g dz / B)^2).
+// Molteni & Colagrossi leave it out (drho^H = 0). Returns the increment of drho_i/dt.
+struct DensityDiffusionTerm {
+  double coef = 0.0;       // 2 delta h c0 (m^2/s)
+  double hydro_coef = 0.0; // rho0 / c0^2 for Fourtakas, 0 for Molteni & Colagrossi (kg s^2/m^5)
+  template <class V>
+  double operator()(double rho_i, double rho_j, double m_j, const V& g, const V& r_ij, double F, double r2,
+                    double inv_r2e) const {
+    const double drho = rho_i - rho_j - hydro_coef * dot(g, r_ij);
+    return coef * drho * F * r2 * inv_r2e * m_j / rho_j;
+  }
+};
+
 // Time-step viscous measure (seed-methods 1.4): |v_ij . r_ij| / (r^2 + eta^2). The seed uses the signed
 // maximum; froude uses the absolute value (more conservative, deliberate).
 inline double dt_mu(double vr, double r2, double eta2) { return std::abs(vr) / (r2 + eta2); }

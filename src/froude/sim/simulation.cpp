@@ -40,6 +40,10 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   p.eos = eos;
   p.alpha = spec.artificial_viscosity;
   p.xsph_eps = spec.xsph_epsilon;
+  if (spec.density_diffusion != DensityDiffusion::none) {
+    p.diffusion.coef = 2.0 * spec.delta_sph * d.h * d.c0;
+    p.diffusion.hydro_coef = spec.density_diffusion == DensityDiffusion::fourtakas ? spec.rho0 / (d.c0 * d.c0) : 0.0;
+  }
   p.walls = spec.walls;
   p.mk.h = d.h;
   p.mk.beta = spec.coef_sound / 10.0;

@@ -82,6 +82,8 @@ void SphSystem<Dim, Kernel>::sweep() {
   const V* __restrict wv = walls_.v.data();
   const double support2 = support2_, eta2 = eta2_, eps = p_.xsph_eps;
   const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic;
+  const DensityDiffusionTerm diff = p_.diffusion;
+  const bool diffuse = diff.coef > 0.0;
   const Kernel K = kernel_;
   const ArtificialViscosity av = av_;
   const MonaghanKosWall<Dim> mk = p_.mk;
@@ -116,6 +118,7 @@ void SphSystem<Dim, Kernel>::sweep() {
         if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, ci, pj.c, rhoi, pj.rho);
         a += (s * F) * rij;
         dr += continuity_term(pj.m, vr, F);
+        if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
         if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
         mu = std::max(mu, std::abs(vr) * inv_r2e);
       }

@@ -27,6 +27,7 @@ struct SphParams {
   TaitEos eos;
   double alpha = 0.0;       // artificial viscosity (seed eq. 6)
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
+  DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
   WallKind walls = WallKind::dynamic;
   MonaghanKosWall<Dim> mk;  // used when walls == monaghan_kos
   double cfl = 0.2;
