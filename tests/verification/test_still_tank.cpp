@@ -12,8 +12,9 @@
 namespace froude {
 namespace {
 
-TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) {
-  const CaseSpec spec = test::load_case("still_tank_2d.toml");
+// Runs the still tank and checks the band-averaged bulk pressure against rho0 g (H - z) within `tol`.
+void still_tank(const std::vector<std::string>& overrides, double tol) {
+  const CaseSpec spec = test::load_case("still_tank_2d.toml", overrides);
   Simulation sim(spec);
   const double H = spec.fluid[0].max[1], W = spec.fluid[0].max[0];
   const double rho0 = spec.rho0, g = sim.derived().g, h = sim.derived().h;
@@ -44,7 +45,7 @@ TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) {
     const double rms = std::sqrt(sq[b] / static_cast<double>(count[b])) / (rho0 * g * H);
     std::printf("band z = %.3f-%.3f m: mean p / rho0 g (H - z) = %.4f, particle rms deviation = %.4f rho0 g H\n",
                 z_lo + b * dz, z_lo + (b + 1) * dz, ratio, rms);
-    EXPECT_NEAR(ratio, 1.0, 0.02) << "band " << b;  // issue: within 2 % of rho g (H - z) in the bulk
+    EXPECT_NEAR(ratio, 1.0, tol) << "band " << b;
   }
   // Kinetic energy after settling, relative to the potential energy scale M g H: spurious velocities
   // of about 1e-3 sqrt(gH) (validation-references 3.5) give ~1e-6; we require < 1e-5.
@@ -57,6 +58,14 @@ TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) {
   EXPECT_EQ(sim.engine().fluid().size(), sim.derived().n_fluid);
   EXPECT_EQ(sim.engine().removed_total(), 0u);
 }
+
+// The shipped case (h = 2 dx): the issue's bound, 2 % of rho g (H - z) in the bulk.
+TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) { still_tank({}, 0.02); }
+
+// The seed's h = 1.3 dx: the Wendland kernel's first moment on the lattice is ~2 % from the identity,
+// and the equilibrium bulk pressure carries that bias (measured +2.0 % in the lowest band, not
+// reduced by halving dx). Bound 3 %.
+TEST(StillTank, HydrostaticPressureSeedSmoothingLength) { still_tank({"numerics.h_over_dx=1.3"}, 0.03); }
 
 }  // namespace
 }  // namespace froude
