@@ -19,6 +19,8 @@ enum class ShapeKind { box, polygon, polyline };
 enum class FluidSide { left, right, both, inside, outside };      // which side of a wall line the fluid is on
 enum class ProbeKind { pressure, front, depth };
 enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };  // delta-SPH density diffusion
+enum class Periodicity { none, x, z, xz };                        // periodic axes of the domain
+enum class Turbulence { none, sps };                              // sub-particle-scale model
 
 using Point2 = std::array<double, 2>;
 
@@ -37,6 +39,8 @@ struct WallBlock {
   bool open_top = false;              // box only: leave the top side out (a tank)
   std::vector<Point2> points;         // polygon vertices / polyline points
   FluidSide fluid_side = FluidSide::inside;  // box/polygon: inside|outside|both; polyline: left|right|both
+  Point2 velocity{0, 0};              // m/s, surface velocity of a wall sliding along itself (Couette); the
+                                      // particles keep their place
 };
 
 struct Probe {
@@ -53,6 +57,7 @@ struct CaseSpec {
 
   // [domain]: particles leaving this box are removed and counted
   Point2 domain_min{0, 0}, domain_max{1, 1};
+  Periodicity periodic = Periodicity::none;  // periodic axes: the domain extent is the period
 
   // [physics]
   Point2 gravity{0.0, -9.81};        // m/s^2
@@ -64,6 +69,8 @@ struct CaseSpec {
   double xsph_epsilon = 0.0;         // XSPH (eq. 9), [0, 1]; 0 = off; the seed uses 0.5
   DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;  // delta-SPH term in the continuity equation
   double delta_sph = 0.1;            // its coefficient delta, [0, 1]
+  double laminar_viscosity = 0.0;    // m^2/s, Lo & Shao laminar viscosity (seed eq. 16); 0 = off; water 1e-6
+  Turbulence turbulence = Turbulence::none;  // "sps": Dalrymple & Rogers (2006) sub-particle-scale stress
   double mk_wall_viscosity = 1e-5;   // Monaghan-Kos wall friction nu_wall, m^2/s (seed-methods 2.2 item 11)
   double mk_bed_level = 0.0;         // bed elevation used by the Monaghan-Kos depth factor, m
 

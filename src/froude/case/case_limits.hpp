@@ -15,6 +15,7 @@ inline constexpr Range h_swl = positive();
 inline constexpr Range artificial_viscosity = closed(0.0, 1.0);
 inline constexpr Range xsph_epsilon = closed(0.0, 1.0);
 inline constexpr Range delta_sph = closed(0.0, 1.0);
+inline constexpr Range laminar_viscosity = closed(0.0, 1.0);
 inline constexpr Range mk_wall_viscosity = closed(0.0, 1.0);
 
 inline constexpr Range dx = positive();

@@ -95,6 +95,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.table("domain");
   w.point("min", s.domain_min);
   w.point("max", s.domain_max);
+  w.str("periodic", to_string(s.periodic));
 
   w.table("physics");
   w.point("gravity", s.gravity);
@@ -106,6 +107,8 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("xsph_epsilon", s.xsph_epsilon);
   w.str("density_diffusion", to_string(s.density_diffusion));
   w.num("delta_sph", s.delta_sph);
+  w.num("laminar_viscosity", s.laminar_viscosity);
+  w.str("turbulence", to_string(s.turbulence));
   w.table("physics.monaghan_kos");
   w.num("wall_viscosity", s.mk_wall_viscosity);
   w.num("bed_level", s.mk_bed_level);
@@ -155,6 +158,7 @@ std::string case_to_toml(const CaseSpec& s) {
       w.points("points", b.points);
     }
     w.str("fluid_side", to_string(b.fluid_side));
+    w.point("velocity", b.velocity);
   }
   for (const Probe& p : s.probes) {
     w.array_table("probe");

@@ -42,6 +42,16 @@ inline constexpr std::array<EnumName<DensityDiffusion>, 3> density_diffusion{{
     {"molteni_colagrossi", DensityDiffusion::molteni_colagrossi},
     {"fourtakas", DensityDiffusion::fourtakas},
 }};
+inline constexpr std::array<EnumName<Periodicity>, 4> periodicity{{
+    {"none", Periodicity::none},
+    {"x", Periodicity::x},
+    {"z", Periodicity::z},
+    {"xz", Periodicity::xz},
+}};
+inline constexpr std::array<EnumName<Turbulence>, 2> turbulence{{
+    {"none", Turbulence::none},
+    {"sps", Turbulence::sps},
+}};
 inline constexpr std::array<EnumName<WallKind>, 2> walls{{
     {"dynamic", WallKind::dynamic},
     {"monaghan_kos", WallKind::monaghan_kos},
@@ -96,6 +106,8 @@ constexpr std::span<const EnumName<BeemanPosition>> enum_names(BeemanPosition) {
 }
 constexpr std::span<const EnumName<BeemanStart>> enum_names(BeemanStart) { return enum_tables::beeman_start; }
 constexpr std::span<const EnumName<WallKind>> enum_names(WallKind) { return enum_tables::walls; }
+constexpr std::span<const EnumName<Periodicity>> enum_names(Periodicity) { return enum_tables::periodicity; }
+constexpr std::span<const EnumName<Turbulence>> enum_names(Turbulence) { return enum_tables::turbulence; }
 constexpr std::span<const EnumName<DensityDiffusion>> enum_names(DensityDiffusion) {
   return enum_tables::density_diffusion;
 }
@@ -142,6 +154,8 @@ constexpr std::string_view to_string(IntegratorKind v) { return enum_to_string(v
 constexpr std::string_view to_string(BeemanPosition v) { return enum_to_string(v); }
 constexpr std::string_view to_string(BeemanStart v) { return enum_to_string(v); }
 constexpr std::string_view to_string(WallKind v) { return enum_to_string(v); }
+constexpr std::string_view to_string(Periodicity v) { return enum_to_string(v); }
+constexpr std::string_view to_string(Turbulence v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityDiffusion v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Lattice v) { return enum_to_string(v); }
 constexpr std::string_view to_string(ShapeKind v) { return enum_to_string(v); }

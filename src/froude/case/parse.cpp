@@ -46,12 +46,13 @@ constexpr KeyDef kRootKeys[] = {{"case", kCase},         {"domain", kDomain},   
                                 {"numerics", kNumerics}, {"time", kTime},         {"fluid", kFluid, true},
                                 {"wall", kWall, true},   {"probe", kProbe, true}, {"derived", kDerived}};
 constexpr KeyDef kCaseKeys[] = {{"name"}, {"description"}};
-constexpr KeyDef kDomainKeys[] = {{"min"}, {"max"}};
+constexpr KeyDef kDomainKeys[] = {{"min"}, {"max"}, {"periodic"}};
 constexpr KeyDef kPhysicsKeys[] = {{"gravity"},      {"rho0"},
                                    {"gamma"},        {"coef_sound"},
                                    {"h_swl"},        {"artificial_viscosity"},
                                    {"xsph_epsilon"}, {"density_diffusion"},
-                                   {"delta_sph"},    {"monaghan_kos", kMonaghanKos}};
+                                   {"delta_sph"},    {"laminar_viscosity"},
+                                   {"turbulence"},   {"monaghan_kos", kMonaghanKos}};
 constexpr KeyDef kMonaghanKosKeys[] = {{"wall_viscosity"}, {"bed_level"}};
 constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"kernel"},         {"integrator"},
                                     {"walls"},      {"cfl"},         {"dt_max"},         {"dt_min"},
@@ -60,7 +61,8 @@ constexpr KeyDef kBeemanKeys[] = {{"position"}, {"start"}};
 constexpr KeyDef kTimeKeys[] = {{"end"}, {"output_interval"}, {"series_interval"}, {"progress_interval"}};
 constexpr KeyDef kFluidKeys[] = {{"shape"},   {"min"},     {"max"},     {"vertices"},
                                  {"lattice"}, {"surface"}, {"velocity"}};
-constexpr KeyDef kWallKeys[] = {{"shape"}, {"min"}, {"max"}, {"open_top"}, {"points"}, {"fluid_side"}};
+constexpr KeyDef kWallKeys[] = {{"shape"},  {"min"},        {"max"},     {"open_top"},
+                                {"points"}, {"fluid_side"}, {"velocity"}};
 constexpr KeyDef kProbeKeys[] = {{"kind"}, {"name"}, {"at"}};
 
 std::span<const KeyDef> section_keys(int section) {
@@ -241,6 +243,8 @@ void read_physics(const Reader& top, CaseSpec& s) {
   r.read("xsph_epsilon", s.xsph_epsilon);
   r.read_enum("density_diffusion", s.density_diffusion);
   r.read("delta_sph", s.delta_sph);
+  r.read("laminar_viscosity", s.laminar_viscosity);
+  r.read_enum("turbulence", s.turbulence);
   const Reader mk(r.table("monaghan_kos"), r.key("monaghan_kos"));
   mk.allow(kMonaghanKosKeys);
   mk.read("wall_viscosity", s.mk_wall_viscosity);
@@ -293,6 +297,7 @@ WallBlock read_wall(const Reader& r) {
   r.allow(kWallKeys);
   WallBlock w;
   r.read_enum("shape", w.shape);
+  r.read("velocity", w.velocity);
   const std::string what = fmt::format("shape \"{}\"", to_string(w.shape));
   if (w.shape == ShapeKind::box) {
     r.forbid("points", what + " (give min and max)");
@@ -345,6 +350,7 @@ CaseSpec convert(const toml::table& root) {
   d.require("max", "the domain is required: [domain] min = [x, z], max = [x, z]");
   d.read("min", s.domain_min);
   d.read("max", s.domain_max);
+  d.read_enum("periodic", s.periodic);
 
   read_physics(top, s);
   read_numerics(top, s);

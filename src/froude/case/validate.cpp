@@ -187,6 +187,11 @@ void validate_case(const CaseSpec& s) {
   check_range("physics.artificial_viscosity", s.artificial_viscosity, lim::artificial_viscosity);
   check_range("physics.xsph_epsilon", s.xsph_epsilon, lim::xsph_epsilon);
   check_range("physics.delta_sph", s.delta_sph, lim::delta_sph);
+  check_range("physics.laminar_viscosity", s.laminar_viscosity, lim::laminar_viscosity);
+  if (to_string(s.periodic) == "<invalid>") throw CaseError("domain.periodic", "invalid enum value");
+  if (to_string(s.turbulence) == "<invalid>") throw CaseError("physics.turbulence", "invalid enum value");
+  if (s.turbulence == Turbulence::sps)
+    throw CaseError("physics.turbulence", "\"sps\" is not implemented in this version; allowed: \"none\"");
   check_range("physics.monaghan_kos.wall_viscosity", s.mk_wall_viscosity, lim::mk_wall_viscosity);
   check_finite("physics.monaghan_kos.bed_level", s.mk_bed_level);
 

@@ -93,7 +93,7 @@ double reference_depth(const CaseSpec& spec) {
 BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double h) {
   BuiltParticles out;
   const double dx = spec.dx;
-  const double g = std::hypot(spec.gravity[0], spec.gravity[1]);
+  const double g = std::max(0.0, -spec.gravity[1]);  // the vertical (downward) part of gravity sets the hydrostatic start
   const double rho0 = eos.rho0;
   auto hydrostatic_rho = [&](double depth) { return depth > 0.0 ? eos.density(rho0 * g * depth) : rho0; };
 
@@ -102,6 +102,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   std::vector<Vec2> wn;
   std::vector<double> dbm, dbp;
   std::vector<char> two;
+  std::vector<Vec2> wv;
   const bool mk = spec.walls == WallKind::monaghan_kos;
   // Enough layers to cover the kernel support 2h (the tolerance keeps 2h/dx = 3 + round-off at 3).
   const int layers = spec.wall_layers > 0 ? spec.wall_layers : static_cast<int>(std::ceil(2.0 * h / dx - 1e-9));
@@ -121,6 +122,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
         dbm.push_back(d_prev);
         dbp.push_back(d_next);
         two.push_back(wl.both ? 1 : 0);
+        wv.push_back(P(w.velocity));
       }
     } else {  // dynamic boundary: layers at (k + 1/2) dx on the dry side, or centred when wet both sides
       for (int k = 0; k < layers; ++k) {
@@ -131,6 +133,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
           dbm.push_back(dx);
           dbp.push_back(dx);
           two.push_back(0);
+          wv.push_back(P(w.velocity));
         }
       }
     }
@@ -201,6 +204,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   const double reach = (layers + 1) * dx;
   for (std::size_t k = 0; k < wx.size(); ++k) {
     W.x[k] = wx[k];
+    W.v[k] = wv[k];
     W.normal[k] = wn[k];
     W.db_minus[k] = dbm[k];
     W.db_plus[k] = dbp[k];

@@ -2,11 +2,14 @@
 // counting sort (O(N), stable: within a cell, particles keep their storage order, so every neighbour
 // loop visits neighbours in a fixed order whatever the thread count). Neighbours of a particle lie in
 // its own and the adjacent cells (3^Dim cells). In 2D, the three cells of a row are consecutive in
-// the sorted order, so each row is one contiguous range [row_begin, row_end).
+// the sorted order, so each row is one contiguous range [row_begin, row_end). Axes may be periodic.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "froude/core/error.hpp"
@@ -19,15 +22,22 @@ class CellList {
  public:
   using V = Vec<Dim>;
   CellList() = default;
-  // Grid covering [lo, hi] with cells of at least `cell_size`.
-  CellList(const V& lo, const V& hi, double cell_size) { configure(lo, hi, cell_size); }
+  // Grid covering [lo, hi] with cells of at least `cell_size`. Periodic axes (periodic[d]) wrap:
+  // their extent hi - lo is the period, and it must hold at least 3 cells.
+  CellList(const V& lo, const V& hi, double cell_size, std::array<bool, Dim> periodic = {}) {
+    configure(lo, hi, cell_size, periodic);
+  }
 
-  void configure(const V& lo, const V& hi, double cell_size) {
+  void configure(const V& lo, const V& hi, double cell_size, std::array<bool, Dim> periodic = {}) {
     lo_ = lo;
     ncells_ = 1;
     for (int d = 0; d < Dim; ++d) {
       const double extent = hi[d] - lo[d];
+      extent_[d] = extent;
+      periodic_[d] = periodic[static_cast<std::size_t>(d)];
       n_[d] = std::max(1, static_cast<int>(std::floor(extent / cell_size)));
+      if (periodic_[d] && n_[d] < 3)
+        throw Error("a periodic axis must span at least 3 kernel supports (it spans " + std::to_string(n_[d]) + ")");
       inv_size_[d] = n_[d] / extent;  // cells are >= cell_size
       ncells_ *= n_[d];
     }
@@ -61,53 +71,74 @@ class CellList {
   }
 
   // Ranges [begin, end) into order() that hold every particle of the cells adjacent to (and
-  // including) the cell of x: one range per row of cells, 3^(Dim-1) at most. Returns the count.
+  // including) the cell of x, one per row of cells (3^(Dim-1) rows), a row split in two where it
+  // wraps round a periodic axis. A range's particles are seen at position + shift (the periodic image
+  // nearest to x; zero shift on open axes). Returns the count.
   struct Range {
     std::uint32_t begin, end;
+    V shift;
   };
-  static constexpr int max_ranges = Dim == 2 ? 3 : 9;
+  static constexpr int max_ranges = Dim == 2 ? 6 : 18;
   int neighbour_ranges(const V& x, Range* out) const {
     int ci[Dim];
     for (int d = 0; d < Dim; ++d) ci[d] = cell_coord(x, d);
-    const int x0 = std::max(ci[0] - 1, 0), x1 = std::min(ci[0] + 1, n_[0] - 1);
     int nr = 0;
-    if constexpr (Dim == 2) {
-      for (int iz = std::max(ci[1] - 1, 0); iz <= std::min(ci[1] + 1, n_[1] - 1); ++iz) {
-        const std::int64_t row = static_cast<std::int64_t>(iz) * n_[0];
-        out[nr++] = Range{start_[row + x0], start_[row + x1 + 1]};
-      }
-    } else {
-      for (int iz = std::max(ci[2] - 1, 0); iz <= std::min(ci[2] + 1, n_[2] - 1); ++iz)
-        for (int iy = std::max(ci[1] - 1, 0); iy <= std::min(ci[1] + 1, n_[1] - 1); ++iy) {
-          const std::int64_t row = (static_cast<std::int64_t>(iz) * n_[1] + iy) * n_[0];
-          out[nr++] = Range{start_[row + x0], start_[row + x1 + 1]};
+    constexpr int nrows = Dim == 2 ? 3 : 9;
+    for (int r = 0; r < nrows; ++r) {
+      // Row offsets on the axes other than x: d = 1 (and 2), each in {-1, 0, +1}.
+      int off[Dim] = {};
+      off[1] = r % 3 - 1;
+      if constexpr (Dim == 3) off[2] = r / 3 - 1;
+      V shift{};
+      std::int64_t row = 0;
+      bool skip = false;
+      for (int d = Dim - 1; d >= 1; --d) {
+        int c = ci[d] + off[d];
+        if (c < 0 || c >= n_[d]) {
+          if (!periodic_[d]) {
+            skip = true;
+            break;
+          }
+          shift[d] = c < 0 ? -extent_[d] : extent_[d];
+          c = c < 0 ? c + n_[d] : c - n_[d];
         }
+        row = row * n_[d] + c;
+      }
+      if (skip) continue;
+      row *= n_[0];
+      const int x0 = std::max(ci[0] - 1, 0), x1 = std::min(ci[0] + 1, n_[0] - 1);
+      out[nr++] = Range{start_[row + x0], start_[row + x1 + 1], shift};
+      if (periodic_[0]) {
+        if (ci[0] - 1 < 0) {
+          V s2 = shift;
+          s2[0] -= extent_[0];
+          out[nr++] = Range{start_[row + n_[0] - 1], start_[row + n_[0]], s2};
+        }
+        if (ci[0] + 1 >= n_[0]) {
+          V s2 = shift;
+          s2[0] += extent_[0];
+          out[nr++] = Range{start_[row], start_[row + 1], s2};
+        }
+      }
     }
     return nr;
   }
 
-  // Calls f(j) for every particle j in the cells adjacent to (and including) the cell of point x.
+  // Calls f(j) -- or f(j, shift), the periodic image shift of j -- for every particle j in the cells
+  // adjacent to (and including) the cell of point x.
   template <class F>
   void for_each_candidate(const V& x, F&& f) const {
-    int ci[Dim];
-    for (int d = 0; d < Dim; ++d) ci[d] = cell_coord(x, d);
-    if constexpr (Dim == 2) {
-      const int x0 = std::max(ci[0] - 1, 0), x1 = std::min(ci[0] + 1, n_[0] - 1);
-      for (int iz = std::max(ci[1] - 1, 0); iz <= std::min(ci[1] + 1, n_[1] - 1); ++iz) {
-        const std::int64_t row = static_cast<std::int64_t>(iz) * n_[0];
-        const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
-        for (std::uint32_t k = b; k < e; ++k) f(order_[k]);
+    Range ranges[max_ranges];
+    const int nr = neighbour_ranges(x, ranges);
+    for (int q = 0; q < nr; ++q)
+      for (std::uint32_t k = ranges[q].begin; k < ranges[q].end; ++k) {
+        if constexpr (std::is_invocable_v<F, std::uint32_t, const V&>) f(order_[k], ranges[q].shift);
+        else f(order_[k]);
       }
-    } else {
-      const int x0 = std::max(ci[0] - 1, 0), x1 = std::min(ci[0] + 1, n_[0] - 1);
-      for (int iz = std::max(ci[2] - 1, 0); iz <= std::min(ci[2] + 1, n_[2] - 1); ++iz)
-        for (int iy = std::max(ci[1] - 1, 0); iy <= std::min(ci[1] + 1, n_[1] - 1); ++iy) {
-          const std::int64_t row = (static_cast<std::int64_t>(iz) * n_[1] + iy) * n_[0];
-          const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
-          for (std::uint32_t k = b; k < e; ++k) f(order_[k]);
-        }
-    }
   }
+  bool periodic(int d) const { return periodic_[d]; }
+  double extent(int d) const { return extent_[d]; }
+  const V& lo() const { return lo_; }
 
   // The permutation that sorts storage by cell (order()[k] = old index of the k-th particle).
   const std::vector<std::uint32_t>& order() const { return order_; }
@@ -115,7 +146,8 @@ class CellList {
   int cells_along(int d) const { return n_[d]; }
 
  private:
-  V lo_{};
+  V lo_{}, extent_{};
+  bool periodic_[Dim]{};
   int n_[Dim]{};
   double inv_size_[Dim]{};
   std::int64_t ncells_ = 0;

@@ -102,6 +102,9 @@ struct WallSet {
       detail::permute_array(a, perm, scratch);
     });
   }
+  void compact(const std::vector<char>& keep) {
+    for_each_field([&](auto& a) { detail::compact_array(a, keep); });
+  }
 };
 
 }  // namespace froude

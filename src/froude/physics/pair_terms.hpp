@@ -41,6 +41,14 @@ inline double xsph_weight(double eps, double m_j, double rho_i, double rho_j, do
   return eps * m_j * w / (0.5 * (rho_i + rho_j));
 }
 
+// Laminar viscosity (Lo & Shao 2002; seed eq. 16, third term; seed-methods 5.1):
+//   dv_i/dt += sum_j m_j [4 nu / (rho_i + rho_j)] [r_ij . grad_i W_ij / (r^2 + eta^2)] v_ij,
+// nu the kinematic viscosity (m^2/s). Returns the factor of v_ij (negative: it damps relative motion).
+inline double laminar_viscosity_factor(double four_nu, double m_j, double rho_i, double rho_j, double F, double r2,
+                                       double inv_r2e) {
+  return m_j * four_nu / (rho_i + rho_j) * F * r2 * inv_r2e;
+}
+
 // delta-SPH density diffusion in the continuity equation (Molteni & Colagrossi 2009; the
 // hydrostatic-corrected form of Fourtakas et al. 2019, Comput. Fluids 190:346-361):
 //   drho_i/dt += 2 delta h c0 sum_j (rho_i - rho_j - drho^H_ij) (r_ij . grad_i W_ij) / (r^2 + eta^2) m_j / rho_j,

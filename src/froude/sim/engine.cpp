@@ -21,6 +21,7 @@ class Engine final : public EngineBase<Dim> {
     sys_.reset_dt_estimate();
     integ_.step(sys_, dt);
     ++steps_;
+    sys_.wrap_periodic();
     removed_last_ = sys_.remove_outside();
     removed_ += removed_last_;
     sys_.update_eos();

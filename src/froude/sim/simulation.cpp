@@ -24,6 +24,25 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   d.support = 2.0 * d.h;
 
   auto built = geometry::build_particles(spec, eos, d.h);
+  // Along a periodic axis, a shape that spans the period puts particles on both ends: those at or
+  // beyond the upper end duplicate images of the lower end and are dropped (fluid too).
+  const bool per[2] = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
+                       spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
+  auto outside_period = [&](const Vec2& x) {
+    for (int k = 0; k < 2; ++k) {
+      const double lo = spec.domain_min[k], hi = spec.domain_max[k], tol = 1e-9 * (hi - lo);
+      if (per[k] && (x[k] < lo - tol || x[k] >= hi - tol)) return true;
+    }
+    return false;
+  };
+  if (per[0] || per[1]) {
+    std::vector<char> keep(built.walls.size());
+    for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = outside_period(built.walls.x[k]) ? 0 : 1;
+    built.walls.compact(keep);
+    keep.assign(built.fluid.size(), 1);
+    for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = outside_period(built.fluid.x[k]) ? 0 : 1;
+    built.fluid.compact(keep);
+  }
   d.n_fluid = built.fluid.size();
   d.n_wall = built.walls.size();
   d.fluid_removed_overlap = built.fluid_removed_overlap;
@@ -40,6 +59,9 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   p.eos = eos;
   p.alpha = spec.artificial_viscosity;
   p.xsph_eps = spec.xsph_epsilon;
+  p.nu = spec.laminar_viscosity;
+  p.periodic = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
+                spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
   if (spec.density_diffusion != DensityDiffusion::none) {
     p.diffusion.coef = 2.0 * spec.delta_sph * d.h * d.c0;
     p.diffusion.hydro_coef = spec.density_diffusion == DensityDiffusion::fourtakas ? spec.rho0 / (d.c0 * d.c0) : 0.0;
@@ -64,9 +86,17 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
       hi[k] = std::max(hi[k], x[k]);
     }
   for (int k = 0; k < 2; ++k) {
+    if (p.periodic[static_cast<std::size_t>(k)]) {  // a periodic axis: the grid is exactly one period
+      lo[k] = p.domain_lo[k];
+      hi[k] = p.domain_hi[k];
+      continue;
+    }
     lo[k] -= d.support;
     hi[k] += d.support;
   }
+  if ((p.periodic[0] && (hi[0] - lo[0]) < 3 * d.support) || (p.periodic[1] && (hi[1] - lo[1]) < 3 * d.support))
+    throw CaseError("domain.periodic", fmt::format("a periodic axis must span at least 3 kernel supports (3 x {:.4g} m)",
+                                                   d.support));
   p.grid_lo = lo;
   p.grid_hi = hi;
 

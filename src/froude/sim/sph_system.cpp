@@ -18,8 +18,8 @@ SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fl
   eta2_ = 0.01 * p_.h * p_.h;
   av_ = ArtificialViscosity{p_.alpha, p_.h, eta2_};
   p_.mk.eta2 = eta2_;
-  cells_.configure(p_.grid_lo, p_.grid_hi, s);
-  wall_cells_.configure(p_.grid_lo, p_.grid_hi, s);
+  cells_.configure(p_.grid_lo, p_.grid_hi, s, p_.periodic);
+  wall_cells_.configure(p_.grid_lo, p_.grid_hi, s, p_.periodic);
   // Walls are fixed: sort them by cell once, for locality, and build their cell list once.
   wall_cells_.build(walls_.x);
   walls_.permute(wall_cells_.order());
@@ -84,6 +84,8 @@ void SphSystem<Dim, Kernel>::sweep() {
   const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic;
   const DensityDiffusionTerm diff = p_.diffusion;
   const bool diffuse = diff.coef > 0.0;
+  const double four_nu = 4.0 * p_.nu;
+  const bool laminar = four_nu > 0.0;
   const Kernel K = kernel_;
   const ArtificialViscosity av = av_;
   const MonaghanKosWall<Dim> mk = p_.mk;
@@ -103,10 +105,11 @@ void SphSystem<Dim, Kernel>::sweep() {
     // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
     typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
     const int nr = cells_.neighbour_ranges(xi, ranges);
-    for (int q = 0; q < nr; ++q)
+    for (int q = 0; q < nr; ++q) {
+      const V xs_i = xi - ranges[q].shift;  // x_i - (x_j + shift) = (x_i - shift) - x_j
       for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
         const Packed& pj = nb[kk];
-        const V rij = xi - pj.x;
+        const V rij = xs_i - pj.x;
         const double r2 = norm2(rij);
         if (r2 >= support2 || kk == k) continue;
         const double r = std::sqrt(r2);
@@ -117,11 +120,13 @@ void SphSystem<Dim, Kernel>::sweep() {
         double s = pressure_term(pj.m, pi, pj.p_rho2);
         if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, ci, pj.c, rhoi, pj.rho);
         a += (s * F) * rij;
+        if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, rhoi, pj.rho, F, r2, inv_r2e) * vij;
         dr += continuity_term(pj.m, vr, F);
         if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
         if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
         mu = std::max(mu, std::abs(vr) * inv_r2e);
       }
+    }
     // Fluid-wall pairs.
     if (dyn) {
       // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
@@ -131,9 +136,10 @@ void SphSystem<Dim, Kernel>::sweep() {
       const double* __restrict wc = walls_.c.data();
       const double* __restrict wpr2 = wall_p_rho2_.data();
       const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
-      for (int q = 0; q < nwr; ++q)
+      for (int q = 0; q < nwr; ++q) {
+        const V xs_i = xi - ranges[q].shift;
         for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
-          const V rij = xi - wx[j];
+          const V rij = xs_i - wx[j];
           const double r2 = norm2(rij);
           if (r2 >= support2) continue;
           const double r = std::sqrt(r2);
@@ -144,17 +150,19 @@ void SphSystem<Dim, Kernel>::sweep() {
           double s = pressure_term(wm[j], pi, wpr2[j]);
           if (vr < 0.0) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
           a += (s * F) * rij;
+          if (laminar) a += laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F, r2, inv_r2e) * vij;
           dr += continuity_term(wm[j], vr, F);
           mu = std::max(mu, std::abs(vr) * inv_r2e);
         }
+      }
     } else {
       const V* __restrict wn = walls_.normal.data();
       const double vol_i = m[i] / rhoi;
-      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-        const V rij = xi - wx[j];
+      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j, const V& shift) {
+        const V rij = xi - (wx[j] + shift);
         const double r2 = norm2(rij);
         if (r2 >= support2) return;
-        a += mk.repulsion(xi, vi, ci, wx[j], wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
+        a += mk.repulsion(xi, vi, ci, wx[j] + shift, wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
                           walls_.two_sided[j] != 0);
         const double r = std::sqrt(r2);
         const V vij = vi - wv[j];
@@ -180,15 +188,17 @@ void SphSystem<Dim, Kernel>::sweep() {
       double dr = 0.0;
       typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
       const int nr = cells_.neighbour_ranges(xk, ranges);
-      for (int q = 0; q < nr; ++q)
+      for (int q = 0; q < nr; ++q) {
+        const V xs_k = xk - ranges[q].shift;
         for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
           const Packed& pj = nb[kk];
-          const V rkj = xk - pj.x;
+          const V rkj = xs_k - pj.x;
           const double r2 = norm2(rkj);
           if (r2 >= support2) continue;
           const double F = K.grad_factor(std::sqrt(r2));
           dr += continuity_term(pj.m, dot(vk - pj.v, rkj), F);
         }
+      }
       walls_.drho[k] = dr;
     }
   }
@@ -197,6 +207,8 @@ void SphSystem<Dim, Kernel>::sweep() {
   const double dt_f = stats_.max_acc > 0.0 ? std::sqrt(h / stats_.max_acc) : 1e300;
   const double dt_cv = h / (stats_.max_c + h * stats_.max_mu);
   double dt = p_.cfl * std::min(dt_f, dt_cv);
+  // Viscous diffusion limit (Morris, Fox & Zhu 1997): dt <= 0.125 h^2 / nu.
+  if (p_.nu > 0.0) dt = std::min(dt, 0.125 * h * h / p_.nu);
   if (p_.dt_max) dt = std::min(dt, *p_.dt_max);
   if (!(dt == dt)) dt = 0.0;  // NaN: reported as unstable by the caller
   dt_est_ = std::min(dt_est_, dt);
@@ -229,6 +241,7 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside() {
     bool inside = true;
     for (int d = 0; d < Dim; ++d) {
       const double xd = fluid_.x[i][d];
+      if (p_.periodic[static_cast<std::size_t>(d)]) continue;
       inside = inside && !(xd < p_.domain_lo[d] || xd > p_.domain_hi[d]);  // NaN stays: check_state reports it
     }
     removed += inside ? 0 : 1;
@@ -238,7 +251,9 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside() {
     keep.assign(n, 1);
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < Dim; ++d)
-        if (fluid_.x[i][d] < p_.domain_lo[d] || fluid_.x[i][d] > p_.domain_hi[d]) keep[i] = 0;
+        if (!p_.periodic[static_cast<std::size_t>(d)] &&
+            (fluid_.x[i][d] < p_.domain_lo[d] || fluid_.x[i][d] > p_.domain_hi[d]))
+          keep[i] = 0;
   }
   if (removed > 0) {
     fluid_.compact(keep);
@@ -249,10 +264,23 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside() {
 }
 
 template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::wrap_periodic() {
+  for (int d = 0; d < Dim; ++d) {
+    if (!p_.periodic[static_cast<std::size_t>(d)]) continue;
+    const double lo = p_.domain_lo[d], L = p_.domain_hi[d] - p_.domain_lo[d];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < fluid_.size(); ++i) {
+      double& xd = fluid_.x[i][d];
+      if (xd < lo || xd >= lo + L) xd -= L * std::floor((xd - lo) / L);
+    }
+  }
+}
+
+template <int Dim, class Kernel>
 double SphSystem<Dim, Kernel>::pressure_at(const V& x) const {
   double num = 0.0, den = 0.0;
-  cells_.for_each_candidate(x, [&](std::uint32_t j) {
-    const double r2 = norm2(x - fluid_.x[j]);
+  cells_.for_each_candidate(x, [&](std::uint32_t j, const V& shift) {
+    const double r2 = norm2(x - (fluid_.x[j] + shift));
     if (r2 >= support2_) return;
     const double w = kernel_.w(std::sqrt(r2)) * fluid_.mass[j] / fluid_.rho[j];
     num += fluid_.p[j] * w;

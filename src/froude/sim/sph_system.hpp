@@ -5,6 +5,7 @@
 // Kernel is a template parameter (decided once at set-up); wall treatment is one branch per
 // particle, never per pair.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -28,12 +29,14 @@ struct SphParams {
   double alpha = 0.0;       // artificial viscosity (seed eq. 6)
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
+  double nu = 0.0;          // laminar kinematic viscosity (Lo & Shao), m^2/s; 0 = off
   WallKind walls = WallKind::dynamic;
   MonaghanKosWall<Dim> mk;  // used when walls == monaghan_kos
   double cfl = 0.2;
   std::optional<double> dt_max;
   V grid_lo{}, grid_hi{};      // neighbour grid (covers walls and domain)
-  V domain_lo{}, domain_hi{};  // fluid particles leaving this box are removed
+  V domain_lo{}, domain_hi{};  // fluid particles leaving this box are removed (open axes)
+  std::array<bool, Dim> periodic{};  // periodic axes: the domain extent is the period
 };
 
 // Maxima over one sweep, for the time step (seed-methods 1.4).
@@ -69,6 +72,8 @@ class SphSystem {
 
   // Re-sort fluid storage by cell, for memory locality (all fields, history included).
   void sort_by_cell();
+  // Bring positions back into the domain along periodic axes.
+  void wrap_periodic();
   // Remove fluid particles outside the domain box (non-finite ones stay, for check_state); returns how many.
   std::size_t remove_outside();
 
