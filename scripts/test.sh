@@ -12,13 +12,17 @@ shared=${FROUDE_SHARED_DIR:-$(cd .. && pwd)/shared}
 echo "== developer build (Release, -Werror)"
 cmake -S . -B build-dev -DCMAKE_BUILD_TYPE=Release -DFROUDE_WERROR=ON -DFROUDE_SHARED_DIR="$shared" > /dev/null
 cmake --build build-dev -j"$jobs"
-ctest --test-dir build-dev --output-on-failure -j"$jobs"
+# Unit and CLI tests in parallel; verification runs one at a time (each uses every core through
+# OpenMP, and oversubscribed OpenMP barriers are slow).
+ctest --test-dir build-dev --output-on-failure -j"$jobs" -LE verification
+ctest --test-dir build-dev --output-on-failure -j1 -L verification
 
 if [ "${1:-}" != "--fast" ]; then
   echo "== sanitizer build (address + undefined, -Werror)"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFROUDE_SANITIZE=ON -DFROUDE_WERROR=ON \
     -DFROUDE_BUILD_BENCH=OFF -DFROUDE_SHARED_DIR="$shared" > /dev/null
   cmake --build build-asan -j"$jobs"
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE verification
+  ctest --test-dir build-asan --output-on-failure -j1 -L verification
 fi

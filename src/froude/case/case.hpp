@@ -21,6 +21,7 @@ enum class ProbeKind { pressure, front, depth };
 enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };  // delta-SPH density diffusion
 enum class Periodicity { none, x, z, xz };                        // periodic axes of the domain
 enum class Turbulence { none, sps };                              // sub-particle-scale model
+enum class DensityFilterKind { none, shepard, mls };              // periodic density re-initialisation
 
 using Point2 = std::array<double, 2>;
 
@@ -87,6 +88,8 @@ struct CaseSpec {
   double dt_min = 1e-9;              // s, a step below this stops the run as unstable
   int sort_every = 20;               // steps between re-sorting particles by cell, [1, 100000]
   int wall_layers = 0;               // dynamic walls: layers (0 = enough to cover the kernel support)
+  DensityFilterKind density_filter = DensityFilterKind::none;  // Shepard / MLS every filter_every steps
+  int filter_every = 30;             // steps, [1, 100000] (the seed: 30)
 
   // [time]
   double t_end = 1.0;                // s

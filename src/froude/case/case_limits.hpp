@@ -25,6 +25,7 @@ inline constexpr Range dt_max = positive();
 inline constexpr Range dt_min = positive();
 inline constexpr Range sort_every = closed(1, 100000);
 inline constexpr Range wall_layers = closed(0, 20);
+inline constexpr Range filter_every = closed(1, 100000);
 
 inline constexpr Range t_end = positive();
 inline constexpr Range series_interval = positive();

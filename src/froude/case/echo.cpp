@@ -124,6 +124,8 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("dt_min", s.dt_min);
   w.integer("sort_every", s.sort_every);
   w.integer("wall_layers", s.wall_layers);
+  w.str("density_filter", to_string(s.density_filter));
+  w.integer("filter_every", s.filter_every);
   w.table("numerics.beeman");
   w.str("position", to_string(s.beeman_position));
   w.str("start", to_string(s.beeman_start));

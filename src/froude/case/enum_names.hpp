@@ -52,6 +52,11 @@ inline constexpr std::array<EnumName<Turbulence>, 2> turbulence{{
     {"none", Turbulence::none},
     {"sps", Turbulence::sps},
 }};
+inline constexpr std::array<EnumName<DensityFilterKind>, 3> density_filter{{
+    {"none", DensityFilterKind::none},
+    {"shepard", DensityFilterKind::shepard},
+    {"mls", DensityFilterKind::mls},
+}};
 inline constexpr std::array<EnumName<WallKind>, 2> walls{{
     {"dynamic", WallKind::dynamic},
     {"monaghan_kos", WallKind::monaghan_kos},
@@ -106,6 +111,9 @@ constexpr std::span<const EnumName<BeemanPosition>> enum_names(BeemanPosition) {
 }
 constexpr std::span<const EnumName<BeemanStart>> enum_names(BeemanStart) { return enum_tables::beeman_start; }
 constexpr std::span<const EnumName<WallKind>> enum_names(WallKind) { return enum_tables::walls; }
+constexpr std::span<const EnumName<DensityFilterKind>> enum_names(DensityFilterKind) {
+  return enum_tables::density_filter;
+}
 constexpr std::span<const EnumName<Periodicity>> enum_names(Periodicity) { return enum_tables::periodicity; }
 constexpr std::span<const EnumName<Turbulence>> enum_names(Turbulence) { return enum_tables::turbulence; }
 constexpr std::span<const EnumName<DensityDiffusion>> enum_names(DensityDiffusion) {
@@ -154,6 +162,7 @@ constexpr std::string_view to_string(IntegratorKind v) { return enum_to_string(v
 constexpr std::string_view to_string(BeemanPosition v) { return enum_to_string(v); }
 constexpr std::string_view to_string(BeemanStart v) { return enum_to_string(v); }
 constexpr std::string_view to_string(WallKind v) { return enum_to_string(v); }
+constexpr std::string_view to_string(DensityFilterKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Periodicity v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Turbulence v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityDiffusion v) { return enum_to_string(v); }

@@ -56,7 +56,8 @@ constexpr KeyDef kPhysicsKeys[] = {{"gravity"},      {"rho0"},
 constexpr KeyDef kMonaghanKosKeys[] = {{"wall_viscosity"}, {"bed_level"}};
 constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"kernel"},         {"integrator"},
                                     {"walls"},      {"cfl"},         {"dt_max"},         {"dt_min"},
-                                    {"sort_every"}, {"wall_layers"}, {"beeman", kBeeman}};
+                                    {"sort_every"}, {"wall_layers"}, {"density_filter"}, {"filter_every"},
+                                    {"beeman", kBeeman}};
 constexpr KeyDef kBeemanKeys[] = {{"position"}, {"start"}};
 constexpr KeyDef kTimeKeys[] = {{"end"}, {"output_interval"}, {"series_interval"}, {"progress_interval"}};
 constexpr KeyDef kFluidKeys[] = {{"shape"},   {"min"},     {"max"},     {"vertices"},
@@ -265,6 +266,8 @@ void read_numerics(const Reader& top, CaseSpec& s) {
   r.read("dt_min", s.dt_min);
   r.read("sort_every", s.sort_every, case_limits::sort_every);
   r.read("wall_layers", s.wall_layers, case_limits::wall_layers);
+  r.read_enum("density_filter", s.density_filter);
+  r.read("filter_every", s.filter_every, case_limits::filter_every);
   const Reader b(r.table("beeman"), r.key("beeman"));
   b.allow(kBeemanKeys);
   b.read_enum("position", s.beeman_position);

@@ -188,6 +188,8 @@ void validate_case(const CaseSpec& s) {
   check_range("physics.xsph_epsilon", s.xsph_epsilon, lim::xsph_epsilon);
   check_range("physics.delta_sph", s.delta_sph, lim::delta_sph);
   check_range("physics.laminar_viscosity", s.laminar_viscosity, lim::laminar_viscosity);
+  if (to_string(s.density_filter) == "<invalid>") throw CaseError("numerics.density_filter", "invalid enum value");
+  check_range("numerics.filter_every", s.filter_every, lim::filter_every);
   if (to_string(s.periodic) == "<invalid>") throw CaseError("domain.periodic", "invalid enum value");
   if (to_string(s.turbulence) == "<invalid>") throw CaseError("physics.turbulence", "invalid enum value");
   if (s.turbulence == Turbulence::sps)

@@ -14,7 +14,9 @@ class Engine final : public EngineBase<Dim> {
   Engine(const SphParams<Dim>& params, const EngineOptions& opt, FluidSet<Dim> fluid, WallSet<Dim> walls)
       : sys_(params, std::move(fluid), std::move(walls)),
         integ_(opt.integrator, opt.beeman_position, opt.beeman_start),
-        sort_every_(opt.sort_every) {}
+        sort_every_(opt.sort_every),
+        filter_(opt.density_filter),
+        filter_every_(opt.filter_every) {}
 
   void step(double dt) override {
     if (steps_ > 0 && steps_ % sort_every_ == 0) sys_.sort_by_cell();
@@ -24,6 +26,8 @@ class Engine final : public EngineBase<Dim> {
     sys_.wrap_periodic();
     removed_last_ = sys_.remove_outside();
     removed_ += removed_last_;
+    // Density filter between steps, every N steps (seed-methods 1.2 item 8); it leaves the rate history alone.
+    if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) filter_singular_ += sys_.filter_density(filter_);
     sys_.update_eos();
   }
   void initial_sweep() override {
@@ -53,6 +57,9 @@ class Engine final : public EngineBase<Dim> {
   SphSystem<Dim, Kernel> sys_;
   TimeIntegrator integ_;
   int sort_every_;
+  DensityFilterKind filter_;
+  int filter_every_;
+  std::size_t filter_singular_ = 0;
   std::int64_t steps_ = 0, cells_step_ = -1;
   std::size_t removed_ = 0, removed_last_ = 0;
 };

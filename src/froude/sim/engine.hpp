@@ -40,6 +40,8 @@ struct EngineOptions {
   BeemanPosition beeman_position = BeemanPosition::sphysics;
   BeemanStart beeman_start = BeemanStart::copy_rates;
   int sort_every = 20;
+  DensityFilterKind density_filter = DensityFilterKind::none;
+  int filter_every = 30;
 };
 
 std::unique_ptr<EngineBase<2>> make_engine(KernelKind kernel, const SphParams<2>& params, const EngineOptions& opt,

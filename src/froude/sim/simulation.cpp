@@ -100,7 +100,8 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   p.grid_lo = lo;
   p.grid_hi = hi;
 
-  EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every};
+  EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every, spec.density_filter,
+                    spec.filter_every};
   engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
   mass0_ = total_mass();
   engine_->initial_sweep();

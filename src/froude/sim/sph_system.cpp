@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froude/filters/density_filter.hpp"
 #include "froude/kernels/cubic_spline.hpp"
 #include "froude/kernels/wendland_c2.hpp"
 
@@ -261,6 +262,16 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside() {
     p_rho2_.resize(fluid_.size());
   }
   return removed;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::filter_density(DensityFilterKind kind) {
+  if (kind == DensityFilterKind::none) return 0;
+  cells_.build(fluid_.x);
+  const DensityFilterStats st =
+      kind == DensityFilterKind::shepard ? shepard_filter(fluid_, cells_, kernel_) : mls_filter(fluid_, cells_, kernel_);
+  update_eos();
+  return st.singular;
 }
 
 template <int Dim, class Kernel>

@@ -72,6 +72,9 @@ class SphSystem {
 
   // Re-sort fluid storage by cell, for memory locality (all fields, history included).
   void sort_by_cell();
+  // Density re-initialisation (Shepard or MLS, filters/density_filter.hpp) at the current state,
+  // fluid only, then the EoS. Returns how many MLS particles fell back to Shepard.
+  std::size_t filter_density(DensityFilterKind kind);
   // Bring positions back into the domain along periodic axes.
   void wrap_periodic();
   // Remove fluid particles outside the domain box (non-finite ones stay, for check_state); returns how many.
