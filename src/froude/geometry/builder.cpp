@@ -127,10 +127,14 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
     } else {  // dynamic boundary: layers at (k + 1/2) dx on the dry side, or centred when wet both sides
       for (int k = 0; k < layers; ++k) {
         const double off = wl.both ? (k - 0.5 * (layers - 1)) * dx : -(k + 0.5) * dx;
-        for (const auto& p : resample(offset(wl.line, off), dx)) {
-          wx.push_back(p);
-          wn.push_back(Vec2{});
-          dbm.push_back(dx);
+        const Polyline layer = offset(wl.line, off);
+        const auto pts = resample(layer, dx);
+        const auto normals = chain_left_normals(pts, layer.closed);  // towards the fluid (one-sided walls)
+        for (std::size_t q = 0; q < pts.size(); ++q) {
+          wx.push_back(pts[q]);
+          wn.push_back(wl.both ? Vec2{} : normals[q]);
+          // Distance behind the wall surface (dynamic walls keep it in db_minus, for the no-slip extrapolation).
+          dbm.push_back(wl.both ? 0.0 : -off);
           dbp.push_back(dx);
           two.push_back(0);
           wv.push_back(P(w.velocity));

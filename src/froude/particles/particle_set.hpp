@@ -82,8 +82,9 @@ struct WallSet {
   std::vector<V> x, v;
   std::vector<double> rho, mass, p, c, drho;
   std::vector<double> rho_n, drho_n, drho_prev;   // integrator storage (dynamic walls)
-  std::vector<V> normal;               // unit normal pointing into the fluid (Monaghan-Kos)
-  std::vector<double> db_minus, db_plus;  // distance to the previous / next particle of the chain
+  std::vector<V> normal;               // unit normal pointing into the fluid (zero for two-sided dynamic walls)
+  std::vector<double> db_minus, db_plus;  // Monaghan-Kos: distance to the previous / next particle of the chain;
+                                          // dynamic walls: db_minus = distance behind the wall surface
   std::vector<char> two_sided;         // fluid on both sides: the normal flips to the fluid's side
   std::vector<std::int64_t> id;
 

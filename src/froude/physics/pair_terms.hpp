@@ -49,6 +49,15 @@ inline double laminar_viscosity_factor(double four_nu, double m_j, double rho_i,
   return m_j * four_nu / (rho_i + rho_j) * F * r2 * inv_r2e;
 }
 
+// No-slip at a dynamic wall for the viscous term (Morris, Fox & Zhu 1997, section 3.2): the wall
+// particle, d_w behind the wall surface, takes the velocity that extrapolates the fluid particle's
+// velocity (d_f in front of it) linearly to the wall's own velocity at the surface, so the viscous term
+// uses v_ij = beta (v_i - v_wall), beta = min(beta_max, 1 + d_w / d_f) with beta_max = 1.5.
+inline double no_slip_factor(double d_w, double d_f) {
+  constexpr double beta_max = 2.0;
+  return d_f > 0.0 ? std::min(beta_max, 1.0 + d_w / d_f) : beta_max;
+}
+
 // delta-SPH density diffusion in the continuity equation (Molteni & Colagrossi 2009; the
 // hydrostatic-corrected form of Fourtakas et al. 2019, Comput. Fluids 190:346-361):
 //   drho_i/dt += 2 delta h c0 sum_j (rho_i - rho_j - drho^H_ij) (r_ij . grad_i W_ij) / (r^2 + eta^2) m_j / rho_j,

@@ -151,7 +151,12 @@ void SphSystem<Dim, Kernel>::sweep() {
           double s = pressure_term(wm[j], pi, wpr2[j]);
           if (vr < 0.0) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
           a += (s * F) * rij;
-          if (laminar) a += laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F, r2, inv_r2e) * vij;
+          if (laminar) {
+            const V& nw = walls_.normal[j];
+            const double d_w = walls_.db_minus[j];
+            const double beta = norm2(nw) > 0.0 ? no_slip_factor(d_w, dot(rij, nw) - d_w) : 1.0;
+            a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F, r2, inv_r2e)) * vij;
+          }
           dr += continuity_term(wm[j], vr, F);
           mu = std::max(mu, std::abs(vr) * inv_r2e);
         }
