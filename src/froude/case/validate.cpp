@@ -192,8 +192,7 @@ void validate_case(const CaseSpec& s) {
   check_range("numerics.filter_every", s.filter_every, lim::filter_every);
   if (to_string(s.periodic) == "<invalid>") throw CaseError("domain.periodic", "invalid enum value");
   if (to_string(s.turbulence) == "<invalid>") throw CaseError("physics.turbulence", "invalid enum value");
-  if (s.turbulence == Turbulence::sps)
-    throw CaseError("physics.turbulence", "\"sps\" is not implemented in this version; allowed: \"none\"");
+
   check_range("physics.monaghan_kos.wall_viscosity", s.mk_wall_viscosity, lim::mk_wall_viscosity);
   check_finite("physics.monaghan_kos.bed_level", s.mk_bed_level);
 

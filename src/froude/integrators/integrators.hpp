@@ -55,11 +55,12 @@ class TimeIntegrator {
   }
 
  private:
+  // The first half of the symplectic and predictor-corrector steps: sweep at n, store the state,
+  // phi^{1/2} = phi^n + dt/2 rate^n, then sweep at n + 1/2.
   template <class Sys>
-  void symplectic(Sys& sys, double dt) {
+  static void half_step(Sys& sys, double dt) {
     auto& f = sys.fluid();
     auto& w = sys.walls();
-    const bool wd = sys.integrate_wall_density();
     const double hdt = 0.5 * dt;
     sys.sweep();
     const std::size_t n = f.size();
@@ -72,13 +73,23 @@ class TimeIntegrator {
       f.v[i] += hdt * f.acc[i];
       f.rho[i] += hdt * f.drho[i];
     }
-    if (wd)
+    if (sys.integrate_wall_density())
       for (std::size_t k = 0; k < w.size(); ++k) {
         w.rho_n[k] = w.rho[k];
         w.rho[k] += hdt * w.drho[k];
       }
     sys.after_density_update();
     sys.sweep();
+  }
+
+  template <class Sys>
+  void symplectic(Sys& sys, double dt) {
+    auto& f = sys.fluid();
+    auto& w = sys.walls();
+    const bool wd = sys.integrate_wall_density();
+    const double hdt = 0.5 * dt;
+    const std::size_t n = f.size();
+    half_step(sys, dt);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const auto xsph_corr = f.vmove[i] - f.v[i];
@@ -100,25 +111,8 @@ class TimeIntegrator {
     auto& f = sys.fluid();
     auto& w = sys.walls();
     const bool wd = sys.integrate_wall_density();
-    const double hdt = 0.5 * dt;
-    sys.sweep();
     const std::size_t n = f.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      f.x_n[i] = f.x[i];
-      f.v_n[i] = f.v[i];
-      f.rho_n[i] = f.rho[i];
-      f.x[i] += hdt * f.vmove[i];
-      f.v[i] += hdt * f.acc[i];
-      f.rho[i] += hdt * f.drho[i];
-    }
-    if (wd)
-      for (std::size_t k = 0; k < w.size(); ++k) {
-        w.rho_n[k] = w.rho[k];
-        w.rho[k] += hdt * w.drho[k];
-      }
-    sys.after_density_update();
-    sys.sweep();
+    half_step(sys, dt);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       f.x[i] = f.x_n[i] + dt * f.vmove[i];

@@ -3,6 +3,7 @@
 // mirrored on a GPU. Fluid and wall particles are separate sets. Every per-particle array is listed
 // in for_each_field(), so re-sorting by cell and removing particles touch all of them.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -45,6 +46,11 @@ struct FluidSet {
   // Integrator storage: state at the start of the step and rate history.
   std::vector<V> x_n, v_n, acc_n, acc_prev, vmove_n;
   std::vector<double> rho_n, drho_n, drho_prev;
+  // SPS turbulence (Dalrymple & Rogers 2006): kinematic stress tau/rho (xx, zz, xz in 2D; symmetric
+  // components in 3D) from the last sweep's velocity gradients, used by the next sweep; eddy viscosity.
+  static constexpr int kSym = Dim * (Dim + 1) / 2;
+  std::vector<std::array<double, kSym>> tau;
+  std::vector<double> nu_t;
 
   std::size_t size() const { return x.size(); }
 
@@ -52,20 +58,15 @@ struct FluidSet {
   void for_each_field(F&& f) {
     f(x); f(v); f(acc); f(vmove); f(x_n); f(v_n); f(acc_n); f(acc_prev); f(vmove_n);
     f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
-    f(id);
+    f(id); f(tau); f(nu_t);
   }
   void resize(std::size_t n) {
     for_each_field([n](auto& a) { a.resize(n); });
   }
   void permute(const std::vector<std::uint32_t>& perm) {
-    std::vector<V> sv;
-    std::vector<double> sd;
-    std::vector<std::int64_t> si;
     for_each_field([&](auto& a) {
-      using T = typename std::decay_t<decltype(a)>::value_type;
-      if constexpr (std::is_same_v<T, V>) detail::permute_array(a, perm, sv);
-      else if constexpr (std::is_same_v<T, double>) detail::permute_array(a, perm, sd);
-      else detail::permute_array(a, perm, si);
+      std::decay_t<decltype(a)> scratch;
+      detail::permute_array(a, perm, scratch);
     });
   }
   void compact(const std::vector<char>& keep) {

@@ -60,6 +60,8 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   p.alpha = spec.artificial_viscosity;
   p.xsph_eps = spec.xsph_epsilon;
   p.nu = spec.laminar_viscosity;
+  p.sps = spec.turbulence == Turbulence::sps;
+  p.sps_model = SpsModel(std::sqrt(2.0) * spec.dx / 2.0);  // dl = sqrt(dx^2 + dz^2) / 2 (seed-methods 5.2)
   p.periodic = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
                 spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
   if (spec.density_diffusion != DensityDiffusion::none) {

@@ -75,7 +75,10 @@ void SphSystem<Dim, Kernel>::sweep() {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
-    packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i]};
+    const double ir = 1.0 / fluid_.rho[i];
+    const auto& t = fluid_.tau[i];
+    packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i],
+                        {t[0] * ir, t[1] * ir, t[2] * ir}};
   }
   const Packed* __restrict nb = packed_.data();
   const double* __restrict m = fluid_.mass.data();
@@ -86,6 +89,8 @@ void SphSystem<Dim, Kernel>::sweep() {
   const DensityDiffusionTerm diff = p_.diffusion;
   const bool diffuse = diff.coef > 0.0;
   const double four_nu = 4.0 * p_.nu;
+  const bool sps = p_.sps;
+  const SpsModel sps_model = p_.sps_model;
   const bool laminar = four_nu > 0.0;
   const Kernel K = kernel_;
   const ArtificialViscosity av = av_;
@@ -102,6 +107,7 @@ void SphSystem<Dim, Kernel>::sweep() {
     const double rhoi = pi_.rho, ci = pi_.c, pi = pi_.p_rho2;
     V a{}, xs{};
     double dr = 0.0, mu = 0.0;
+    std::array<double, 4> grad{};  // SPS: du/dx, du/dz, dw/dx, dw/dz
     // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
     // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
     typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
@@ -125,6 +131,19 @@ void SphSystem<Dim, Kernel>::sweep() {
         dr += continuity_term(pj.m, vr, F);
         if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
         if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
+        if constexpr (Dim == 2) if (sps) {  // SPS stress divergence (lagged stress), velocity gradient for the next
+          const V gw = F * rij;
+          const auto& ti = pi_.tau_rho;
+          const auto& tj = pj.tau_rho;
+          a[0] += pj.m * ((ti[0] + tj[0]) * gw[0] + (ti[2] + tj[2]) * gw[1]);
+          a[1] += pj.m * ((ti[2] + tj[2]) * gw[0] + (ti[1] + tj[1]) * gw[1]);
+          const double vol = pj.m / pj.rho;
+          const V du = pj.v - vi;
+          grad[0] += vol * du[0] * gw[0];
+          grad[1] += vol * du[0] * gw[1];
+          grad[2] += vol * du[1] * gw[0];
+          grad[3] += vol * du[1] * gw[1];
+        }
         mu = std::max(mu, std::abs(vr) * inv_r2e);
       }
     }
@@ -177,6 +196,8 @@ void SphSystem<Dim, Kernel>::sweep() {
       });
     }
     a += g;
+    if constexpr (Dim == 2)
+      if (sps) fluid_.tau[i] = sps_model.stress(grad, fluid_.nu_t[i]);  // read by the next sweep (packed copy)
     fluid_.acc[i] = a;
     fluid_.drho[i] = dr;
     fluid_.vmove[i] = vi + xs;

@@ -16,6 +16,7 @@
 #include "froude/particles/particle_set.hpp"
 #include "froude/physics/monaghan_kos.hpp"
 #include "froude/physics/pair_terms.hpp"
+#include "froude/physics/sps_turbulence.hpp"
 #include "froude/physics/tait_eos.hpp"
 
 namespace froude {
@@ -30,6 +31,8 @@ struct SphParams {
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
   double nu = 0.0;          // laminar kinematic viscosity (Lo & Shao), m^2/s; 0 = off
+  bool sps = false;         // SPS turbulence (physics/sps_turbulence.hpp)
+  SpsModel sps_model;
   WallKind walls = WallKind::dynamic;
   MonaghanKosWall<Dim> mk;  // used when walls == monaghan_kos
   double cfl = 0.2;
@@ -106,6 +109,7 @@ class SphSystem {
   struct Packed {  // per-sweep copy of what a neighbour contributes, in cell order
     V x, v;
     double m, p_rho2, c, rho;
+    std::array<double, 3> tau_rho;  // SPS: (tau/rho) / rho (2D components xx, zz, xz)
   };
   std::vector<Packed> packed_;
   SweepStats stats_;
