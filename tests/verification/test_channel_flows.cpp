@@ -91,6 +91,25 @@ TEST(ChannelFlow, PoiseuilleAgainstSeriesSolution) {
   EXPECT_LT(fine.errors.back(), coarse.errors.back());  // the error falls when dx halves
 }
 
+// Wall shear stress at steady state against the momentum balance of the channel: each wall carries
+// half the body force, tau_w = rho F L / 2 (issue: within 5 %). Measured from the viscous force of the
+// fluid on the wall particles of the lower plate, per metre of plate.
+TEST(ChannelFlow, PoiseuilleWallShearStress) {
+  const double F = 2e-4, L = 1e-3;
+  CaseSpec spec = test::load_case("poiseuille_2d.toml", {"time.end=1.0"});
+  Simulation sim(spec);
+  test::run_until(sim, spec.t_end);
+  const auto f = sim.engine().wall_viscous_forces();
+  const auto& w = sim.engine().walls();
+  double fx = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (w.x[k][1] < 0.5 * L) fx += f[k][0];
+  const double Lx = spec.domain_max[0] - spec.domain_min[0];
+  const double tau = fx / Lx, ref = spec.rho0 * F * L / 2;
+  std::printf("lower-plate shear stress %.5g Pa vs rho F L / 2 = %.5g Pa (%+.2f %%)\n", tau, ref, 100 * (tau / ref - 1));
+  EXPECT_NEAR(tau / ref, 1.0, 0.05);
+}
+
 TEST(ChannelFlow, CouetteAgainstSeriesSolution) {
   const double v0 = 2.5e-5, nu = 1e-6, L = 1e-3;
   auto exact = [&](double z, double t) { return couette(z, t, v0, nu, L); };

@@ -96,6 +96,7 @@ struct CaseSpec {
   double output_interval = 0.05;     // s between VTK frames (0 = only first and last)
   double series_interval = 0.01;     // s between rows of series.csv
   double progress_interval = 2.0;    // s of wall time between progress lines
+  double average_from = 0.0;         // s, start of the time-averaging window (wall shear), [0, end]
 
   std::vector<FluidBlock> fluid;     // [[fluid]]
   std::vector<WallBlock> walls_geom; // [[wall]]

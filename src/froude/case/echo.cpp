@@ -135,6 +135,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("output_interval", s.output_interval);
   w.num("series_interval", s.series_interval);
   w.num("progress_interval", s.progress_interval);
+  w.num("average_from", s.average_from);
 
   for (const FluidBlock& f : s.fluid) {
     w.array_table("fluid");

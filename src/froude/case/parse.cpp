@@ -59,7 +59,8 @@ constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"kernel"},
                                     {"sort_every"}, {"wall_layers"}, {"density_filter"}, {"filter_every"},
                                     {"beeman", kBeeman}};
 constexpr KeyDef kBeemanKeys[] = {{"position"}, {"start"}};
-constexpr KeyDef kTimeKeys[] = {{"end"}, {"output_interval"}, {"series_interval"}, {"progress_interval"}};
+constexpr KeyDef kTimeKeys[] = {{"end"},               {"output_interval"}, {"series_interval"},
+                                {"progress_interval"}, {"average_from"}};
 constexpr KeyDef kFluidKeys[] = {{"shape"},   {"min"},     {"max"},     {"vertices"},
                                  {"lattice"}, {"surface"}, {"velocity"}};
 constexpr KeyDef kWallKeys[] = {{"shape"},  {"min"},        {"max"},     {"open_top"},
@@ -365,6 +366,7 @@ CaseSpec convert(const toml::table& root) {
   t.read("output_interval", s.output_interval);
   t.read("series_interval", s.series_interval);
   t.read("progress_interval", s.progress_interval);
+  t.read("average_from", s.average_from);
 
   const auto fluids = top.table_array("fluid");
   if (fluids.empty()) throw CaseError("fluid", "at least one [[fluid]] block is required");

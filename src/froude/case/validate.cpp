@@ -202,6 +202,9 @@ void validate_case(const CaseSpec& s) {
   check_range("time.output_interval", s.output_interval, case_detail::closed(0.0, s.t_end));
   check_range("time.series_interval", s.series_interval, lim::series_interval);
   check_range("time.progress_interval", s.progress_interval, lim::progress_interval);
+  if (!(s.average_from >= 0.0 && s.average_from <= s.t_end))
+    throw CaseError("time.average_from",
+                    fmt::format("value {} is out of range; allowed [0, {}] (time.end)", s.average_from, s.t_end));
 
   if (s.fluid.empty()) throw CaseError("fluid", "at least one [[fluid]] block is required");
   for (std::size_t i = 0; i < s.fluid.size(); ++i) check_fluid(s, i);

@@ -47,6 +47,10 @@ class Engine final : public EngineBase<Dim> {
     }
     return sys_.pressure_at(x);
   }
+  std::vector<Vec<Dim>> wall_viscous_forces() override {
+    cells_step_ = -1;  // the fluid cell list is rebuilt
+    return sys_.wall_viscous_forces();
+  }
   std::int64_t sweeps() const override { return sys_.sweeps(); }
   double neighbour_seconds() const override { return sys_.neighbour_seconds(); }
   double sweep_seconds() const override { return sys_.sweep_seconds(); }

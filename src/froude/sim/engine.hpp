@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "froude/case/case.hpp"
 #include "froude/particles/particle_set.hpp"
@@ -28,6 +29,8 @@ class EngineBase {
   virtual const SweepStats& last_stats() const = 0;
   // Pressure interpolated at a point from the current state.
   virtual double pressure_at(const Vec<Dim>& x) = 0;
+  // Viscous force of the fluid on each wall particle (SphSystem::wall_viscous_forces).
+  virtual std::vector<Vec<Dim>> wall_viscous_forces() = 0;
   virtual std::int64_t sweeps() const = 0;
   virtual double neighbour_seconds() const = 0;
   virtual double sweep_seconds() const = 0;

@@ -107,8 +107,19 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   res.out_dir = dir;
   int frame = 0;
   double next_frame = 0.0, next_row = 0.0, last_row_time = -1.0;
+  // Wall shear: the viscous force of the fluid on each wall particle, time-averaged from
+  // time.average_from, written to wall_shear.csv at the end (when there is wall friction).
+  const bool shear = sim.engine().walls().size() > 0 &&
+                     (spec.laminar_viscosity > 0.0 || spec.walls == WallKind::monaghan_kos);
+  std::vector<Vec2> shear_sum(shear ? sim.engine().walls().size() : 0);
+  long shear_samples = 0;
   auto write_row = [&] {
     last_row_time = sim.time();
+    if (shear && sim.time() >= spec.average_from) {
+      const auto f = sim.engine().wall_viscous_forces();
+      for (std::size_t k = 0; k < f.size(); ++k) shear_sum[k] += f[k];
+      ++shear_samples;
+    }
     const double ek = sim.kinetic_energy(), ep = sim.potential_energy();
     std::vector<double> row = {sim.time(), static_cast<double>(sim.steps()), sim.dt(),
                                static_cast<double>(sim.engine().fluid().size()), sim.total_mass(), ek, ep, ek + ep};
@@ -175,6 +186,20 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   res.mass = sim.total_mass();
   res.mass_initial = sim.initial_mass();
 
+  if (shear && shear_samples > 0) {
+    // One row a wall particle: its point on the wall surface, the surface normal, and the mean force
+    // (N per metre of wall-particle depth); summed along a wall and divided by its length, the
+    // tangential part is the wall shear stress tau_w (Pa).
+    const auto& w = sim.engine().walls();
+    io::CsvSeries ws(dir / "wall_shear.csv", {"id", "x", "z", "nx", "nz", "force_x", "force_z", "force_tangential"});
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      const Vec2 n = w.normal[k];
+      const Vec2 xs = spec.walls == WallKind::dynamic ? w.x[k] + w.db_minus[k] * n : w.x[k];
+      const Vec2 f = shear_sum[k] * (1.0 / static_cast<double>(shear_samples));
+      ws.row({static_cast<double>(w.id[k]), xs[0], xs[1], n[0], n[1], f[0], f[1], f[0] * n[1] - f[1] * n[0]});
+    }
+  }
+
   io::Json js = io::Json::object();
   js["case"] = spec.name;
   js["status"] = status_name(res.status);
@@ -205,6 +230,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   files["resolved_case"] = "resolved.toml";
   files["series"] = "series.csv";
   if (opt.frames) files["frames"] = "frames.pvd";
+  if (shear && shear_samples > 0) files["wall_shear"] = "wall_shear.csv";
   js["files"] = files;
   io::write_json_file(dir / "summary.json", js);
   return res;

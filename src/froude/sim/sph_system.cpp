@@ -301,6 +301,42 @@ std::size_t SphSystem<Dim, Kernel>::filter_density(DensityFilterKind kind) {
 }
 
 template <int Dim, class Kernel>
+std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_viscous_forces() {
+  cells_.build(fluid_.x);
+  const std::size_t nw = walls_.size();
+  std::vector<V> force(nw);
+  const bool dyn = p_.walls == WallKind::dynamic;
+  const double four_nu = 4.0 * p_.nu, eta2 = eta2_, support2 = support2_;
+  if (dyn && four_nu == 0.0) return force;
+  const Kernel K = kernel_;
+  const MonaghanKosWall<Dim> mk = p_.mk;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < nw; ++k) {
+    const V xk = walls_.x[k], vk = walls_.v[k], nk = walls_.normal[k];
+    const double d_w = walls_.db_minus[k];
+    V f{};
+    cells_.for_each_candidate(xk, [&](std::uint32_t i, const V& shift) {
+      const V rik = (fluid_.x[i] + shift) - xk;  // r_ij of the fluid particle i and wall particle k
+      const double r2 = norm2(rik);
+      if (r2 >= support2) return;
+      const double F = K.grad_factor(std::sqrt(r2));
+      const V vik = fluid_.v[i] - vk;
+      double factor;
+      if (dyn) {
+        const double beta = norm2(nk) > 0.0 ? no_slip_factor(d_w, dot(rik, nk) - d_w) : 1.0;
+        factor = beta * laminar_viscosity_factor(four_nu, walls_.mass[k], fluid_.rho[i], walls_.rho[k], F, r2,
+                                                 r2 > 0.0 ? 1.0 / (r2 + eta2) : 0.0);
+      } else {
+        factor = mk.friction(fluid_.mass[i] / fluid_.rho[i], r2, F);
+      }
+      f -= (fluid_.mass[i] * factor) * vik;  // reaction of the force on the fluid particle
+    });
+    force[k] = f;
+  }
+  return force;
+}
+
+template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::wrap_periodic() {
   for (int d = 0; d < Dim; ++d) {
     if (!p_.periodic[static_cast<std::size_t>(d)]) continue;

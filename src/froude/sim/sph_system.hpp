@@ -85,6 +85,10 @@ class SphSystem {
 
   // Rebuild the fluid cell list at the current positions (before diagnostics that search neighbours).
   void rebuild_cells() { cells_.build(fluid_.x); }
+  // Viscous force of the fluid on each wall particle (N/m in 2D): the reaction of the laminar term
+  // (dynamic walls, with the no-slip extrapolation) or of the Monaghan-Kos friction. Summed along a
+  // wall and divided by its length it is the wall shear stress tau_w = rho nu du_t/dn.
+  std::vector<V> wall_viscous_forces();
   // Pressure interpolated at a point (Shepard-normalised kernel sum over fluid); 0 with no fluid near.
   double pressure_at(const V& x) const;
 
