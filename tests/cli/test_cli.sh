@@ -42,6 +42,12 @@ check "pvd complete" 'tail -n 1 "$work/int/frames.pvd" | grep -q "</VTKFile>"'
 check "no temporary files left" '[ -z "$(find "$work/int" -name "*.tmp.*")" ]'
 check "every frame listed in the pvd exists" 'for f in $(grep -o "frames/frame_[0-9]*.vtp" "$work/int/frames.pvd"); do [ -s "$work/int/$f" ] || exit 1; done'
 
+# An unstable run (here: a time step below numerics.dt_min) stops with a diagnosis and keeps its output.
+"$froude" run "$cases/still_tank_2d.toml" --out "$work/unst" --set numerics.dt_min=0.001 --set numerics.dt_max=0.01 > "$work/o5" 2> "$work/e5"; rc=$?
+check "unstable exit code 3 (got $rc)" '[ $rc -eq 3 ]'
+check "diagnosis names time, step and quantity" 'grep -q "unstable at t = " "$work/e5" && grep -q "step" "$work/e5" && grep -q "numerics.dt_min" "$work/e5"'
+check "unstable summary kept" 'grep -q "\"status\": \"unstable\"" "$work/unst/summary.json" && [ -s "$work/unst/series.csv" ]'
+
 # Help.
 "$froude" --help > "$work/h1" 2>&1; "$froude" run --help > "$work/h2" 2>&1
 check "help mentions run and check" 'grep -q "run" "$work/h1" && grep -q "check" "$work/h1"'

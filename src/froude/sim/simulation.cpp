@@ -108,8 +108,7 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   mass0_ = total_mass();
   engine_->initial_sweep();
   dt_ = engine_->dt_estimate();
-  d.dt_initial = dt_;
-  check_state();
+  d.dt_initial = dt_;  // checked against dt_min after the first step, inside the run (output kept)
 }
 
 void Simulation::step() {
