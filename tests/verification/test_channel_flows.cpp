@@ -82,13 +82,11 @@ TEST(ChannelFlow, PoiseuilleAgainstSeriesSolution) {
   const std::vector<double> times = {0.05, 0.1, 0.2, 1.0};
   const FlowRun coarse = run_flow("poiseuille_2d.toml", L / 10, times, exact);
   const FlowRun fine = run_flow("poiseuille_2d.toml", L / 20, times, exact);
-  // Measured (L/dx = 20): 1.6, 2.2, 3.3 % in the transient, 4.8 % at steady state (6.6 % at L/dx = 10).
-  // The target of the turbulence issue, 2 % at steady state, is NOT met: the bulk curvature of the
-  // profile is 3.5 % too large at h = 1.3 dx, because the SPH Laplacian sum_j V_j F r_ij^2 / (r^2 + eta^2)
-  // on the particle lattice is 0.963 of the continuum value (0.985 at h = 2 dx: the eta^2 = 0.01 h^2
-  // term alone costs 1.5 %), and it does not fall with dx. Guard: < 6 % throughout, falling with dx.
-  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_LT(fine.errors[k], 0.06) << "t = " << times[k];
-  EXPECT_LT(fine.errors.back(), coarse.errors.back());  // the error falls when dx halves
+  // Measured (h = 2 dx, L/dx = 20): 0.9, 0.7, 0.7 % in the transient, 0.9 % at steady state (3.5 % at
+  // L/dx = 10). At the seed's h = 1.3 dx the steady error is 3.1 %: the lattice Laplacian is 2.6 % weak.
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_LT(fine.errors[k], 0.02) << "t = " << times[k];
+  EXPECT_LT(fine.errors.back(), 0.02);                  // issue: L2 error below 2 % at steady state
+  EXPECT_LT(fine.errors.back(), coarse.errors.back());  // and it falls when dx halves
 }
 
 // Wall shear stress at steady state against the momentum balance of the channel: each wall carries
@@ -116,11 +114,13 @@ TEST(ChannelFlow, CouetteAgainstSeriesSolution) {
   const std::vector<double> times = {0.05, 0.1, 0.2, 1.0};
   const FlowRun coarse = run_flow("couette_2d.toml", L / 10, times, exact);
   const FlowRun fine = run_flow("couette_2d.toml", L / 20, times, exact);
-  // Measured (L/dx = 20): 2.1, 1.8, 1.2 % in the transient, 0.18 % at steady state (0.25 % at L/dx = 10):
-  // a linear profile, which the SPH Laplacian reproduces exactly, with no-slip walls (Morris 1997).
-  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_LT(fine.errors[k], 0.03) << "t = " << times[k];
-  EXPECT_LT(fine.errors.back(), 0.02);                  // below 2 % at steady state
-  EXPECT_LT(fine.errors.back(), coarse.errors.back());  // and falling when dx halves
+  // Measured (h = 2 dx, L/dx = 20): 0.7, 0.4, 0.3 % in the transient, 0.13 % at steady state. The steady
+  // profile is linear, which the SPH Laplacian reproduces exactly, so its error (0.10 % at L/dx = 10)
+  // is at the level of the wall treatment and does not fall with dx; the discretisation error of the
+  // transient does (2.6 % -> 0.7 % at t = 0.05 s).
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_LT(fine.errors[k], 0.02) << "t = " << times[k];
+  EXPECT_LT(fine.errors.back(), 0.02);                    // below 2 % at steady state
+  EXPECT_LT(fine.errors.front(), coarse.errors.front());  // the transient error falls when dx halves
 }
 
 }  // namespace

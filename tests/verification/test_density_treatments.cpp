@@ -1,4 +1,4 @@
-// Still tank with each density treatment (none, Shepard, MLS every 30 steps, delta-SPH): the
+// Still tank (H/dx = 20) with each density treatment (none, Shepard, MLS every 30 steps, delta-SPH): the
 // pressure noise, rms deviation of the particle pressures from rho0 g (H - z) in the bulk (more than
 // 3h from walls and surface), averaged over t = 0.8-1 s. Oracle: hydrostatics (validation-references
 // 3.5). MLS (Colagrossi & Landrini 2003) and delta-SPH (Molteni & Colagrossi 2009) must reduce it
@@ -14,7 +14,7 @@ namespace froude {
 namespace {
 
 double pressure_noise(const std::vector<std::string>& overrides) {
-  std::vector<std::string> ov = {"time.end=1.0", "numerics.h_over_dx=1.3"};
+  std::vector<std::string> ov = {"time.end=1.0", "numerics.h_over_dx=1.3", "numerics.dx=0.025"};
   ov.insert(ov.end(), overrides.begin(), overrides.end());
   const CaseSpec spec = test::load_case("still_tank_2d.toml", ov);
   Simulation sim(spec);

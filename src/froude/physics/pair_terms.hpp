@@ -41,20 +41,24 @@ inline double xsph_weight(double eps, double m_j, double rho_i, double rho_j, do
   return eps * m_j * w / (0.5 * (rho_i + rho_j));
 }
 
-// Laminar viscosity (Lo & Shao 2002; seed eq. 16, third term; seed-methods 5.1):
-//   dv_i/dt += sum_j m_j [4 nu / (rho_i + rho_j)] [r_ij . grad_i W_ij / (r^2 + eta^2)] v_ij,
-// nu the kinematic viscosity (m^2/s). Returns the factor of v_ij (negative: it damps relative motion).
-inline double laminar_viscosity_factor(double four_nu, double m_j, double rho_i, double rho_j, double F, double r2,
-                                       double inv_r2e) {
-  return m_j * four_nu / (rho_i + rho_j) * F * r2 * inv_r2e;
+// Laminar viscosity (Lo & Shao 2002; seed eq. 16, third term):
+//   dv_i/dt += sum_j m_j [4 nu / (rho_i + rho_j)] [r_ij . grad_i W_ij / |r_ij|^2] v_ij
+//            = sum_j m_j [4 nu / (rho_i + rho_j)] F(r) v_ij,
+// nu the kinematic viscosity (m^2/s). As in the seed's eq. 16 there is no eta^2 in the denominator
+// (SPHysics adds 0.01 h^2, seed-methods 5.1): F = (1/r) dW/dr is finite at r = 0 for froude's kernels,
+// and the eta^2 term makes the Laplacian 1.5 % weak. Returns the factor of v_ij (negative: it damps).
+inline double laminar_viscosity_factor(double four_nu, double m_j, double rho_i, double rho_j, double F) {
+  return m_j * four_nu / (rho_i + rho_j) * F;
 }
 
 // No-slip at a dynamic wall for the viscous term (Morris, Fox & Zhu 1997, section 3.2): the wall
 // particle, d_w behind the wall surface, takes the velocity that extrapolates the fluid particle's
 // velocity (d_f in front of it) linearly to the wall's own velocity at the surface, so the viscous term
-// uses v_ij = beta (v_i - v_wall), beta = min(beta_max, 1 + d_w / d_f) with beta_max = 1.5.
+// uses v_ij = beta (v_i - v_wall), beta = min(beta_max, 1 + d_w / d_f). Morris caps beta at 1.5; the
+// dynamic-wall pressure keeps fluid about dx/2 from the surface, and the layers at 1.5 and 2.5 dx need
+// beta = 4 and 6 there, so froude caps at 10 (a cap of 2 leaves a slip: 5-9 % Poiseuille error).
 inline double no_slip_factor(double d_w, double d_f) {
-  constexpr double beta_max = 2.0;
+  constexpr double beta_max = 10.0;
   return d_f > 0.0 ? std::min(beta_max, 1.0 + d_w / d_f) : beta_max;
 }
 

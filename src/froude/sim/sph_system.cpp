@@ -127,7 +127,7 @@ void SphSystem<Dim, Kernel>::sweep() {
         double s = pressure_term(pj.m, pi, pj.p_rho2);
         if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, ci, pj.c, rhoi, pj.rho);
         a += (s * F) * rij;
-        if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, rhoi, pj.rho, F, r2, inv_r2e) * vij;
+        if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, rhoi, pj.rho, F) * vij;
         dr += continuity_term(pj.m, vr, F);
         if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
         if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
@@ -174,7 +174,7 @@ void SphSystem<Dim, Kernel>::sweep() {
             const V& nw = walls_.normal[j];
             const double d_w = walls_.db_minus[j];
             const double beta = norm2(nw) > 0.0 ? no_slip_factor(d_w, dot(rij, nw) - d_w) : 1.0;
-            a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F, r2, inv_r2e)) * vij;
+            a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F)) * vij;
           }
           dr += continuity_term(wm[j], vr, F);
           mu = std::max(mu, std::abs(vr) * inv_r2e);
@@ -306,7 +306,7 @@ std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_viscous_forces() {
   const std::size_t nw = walls_.size();
   std::vector<V> force(nw);
   const bool dyn = p_.walls == WallKind::dynamic;
-  const double four_nu = 4.0 * p_.nu, eta2 = eta2_, support2 = support2_;
+  const double four_nu = 4.0 * p_.nu, support2 = support2_;
   if (dyn && four_nu == 0.0) return force;
   const Kernel K = kernel_;
   const MonaghanKosWall<Dim> mk = p_.mk;
@@ -324,8 +324,7 @@ std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_viscous_forces() {
       double factor;
       if (dyn) {
         const double beta = norm2(nk) > 0.0 ? no_slip_factor(d_w, dot(rik, nk) - d_w) : 1.0;
-        factor = beta * laminar_viscosity_factor(four_nu, walls_.mass[k], fluid_.rho[i], walls_.rho[k], F, r2,
-                                                 r2 > 0.0 ? 1.0 / (r2 + eta2) : 0.0);
+        factor = beta * laminar_viscosity_factor(four_nu, walls_.mass[k], fluid_.rho[i], walls_.rho[k], F);
       } else {
         factor = mk.friction(fluid_.mass[i] / fluid_.rho[i], r2, F);
       }
