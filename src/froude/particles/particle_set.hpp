@@ -29,10 +29,30 @@ void compact_array(std::vector<T>& a, const std::vector<char>& keep) {
     if (keep[i]) a[n++] = a[i];
   a.resize(n);
 }
+
+// Whole-set operations, over every array a set lists in for_each_field (FluidSet, WallSet).
+template <class Derived>
+struct ParticleArrays {
+  void resize(std::size_t n) {
+    self().for_each_field([n](auto& a) { a.resize(n); });
+  }
+  void permute(const std::vector<std::uint32_t>& perm) {
+    self().for_each_field([&](auto& a) {
+      std::decay_t<decltype(a)> scratch;
+      permute_array(a, perm, scratch);
+    });
+  }
+  void compact(const std::vector<char>& keep) {
+    self().for_each_field([&](auto& a) { compact_array(a, keep); });
+  }
+
+ private:
+  Derived& self() { return static_cast<Derived&>(*this); }
+};
 }  // namespace detail
 
 template <int Dim>
-struct FluidSet {
+struct FluidSet : detail::ParticleArrays<FluidSet<Dim>> {
   using V = Vec<Dim>;
   // State.
   std::vector<V> x, v;                 // position (m), velocity (m/s)
@@ -60,25 +80,13 @@ struct FluidSet {
     f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
     f(id); f(tau); f(nu_t);
   }
-  void resize(std::size_t n) {
-    for_each_field([n](auto& a) { a.resize(n); });
-  }
-  void permute(const std::vector<std::uint32_t>& perm) {
-    for_each_field([&](auto& a) {
-      std::decay_t<decltype(a)> scratch;
-      detail::permute_array(a, perm, scratch);
-    });
-  }
-  void compact(const std::vector<char>& keep) {
-    for_each_field([&](auto& a) { detail::compact_array(a, keep); });
-  }
 };
 
 // Wall particles. Dynamic walls (Crespo et al. 2007) use rho/p/c/mass/drho; Monaghan-Kos walls use
 // the normal, tangent spacings and the two-sided flag. Walls do not move in this version; v is kept
 // so that moving gates slot in.
 template <int Dim>
-struct WallSet {
+struct WallSet : detail::ParticleArrays<WallSet<Dim>> {
   using V = Vec<Dim>;
   std::vector<V> x, v;
   std::vector<double> rho, mass, p, c, drho;
@@ -94,18 +102,6 @@ struct WallSet {
   void for_each_field(F&& f) {
     f(x); f(v); f(normal); f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
     f(db_minus); f(db_plus); f(two_sided); f(id);
-  }
-  void resize(std::size_t n) {
-    for_each_field([n](auto& a) { a.resize(n); });
-  }
-  void permute(const std::vector<std::uint32_t>& perm) {
-    for_each_field([&](auto& a) {
-      std::decay_t<decltype(a)> scratch;
-      detail::permute_array(a, perm, scratch);
-    });
-  }
-  void compact(const std::vector<char>& keep) {
-    for_each_field([&](auto& a) { detail::compact_array(a, keep); });
   }
 };
 
