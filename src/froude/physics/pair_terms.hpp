@@ -19,13 +19,8 @@ inline double pressure_term(double m_j, double p_rho2_i, double p_rho2_j) { retu
 struct ArtificialViscosity {
   double alpha = 0.0;  // dimensionless, 0.01-0.1 for free-surface flows (seed: 0.01)
   double h = 0.0, eta2 = 0.0;
-  double operator()(double m_j, double vr, double r2, double c_i, double c_j, double rho_i, double rho_j) const {
-    if (vr >= 0.0) return 0.0;
-    const double mu = h * vr / (r2 + eta2);
-    const double pi_ij = -alpha * 0.5 * (c_i + c_j) * mu / (0.5 * (rho_i + rho_j));
-    return -m_j * pi_ij;
-  }
-  // The same for an approaching pair (v_ij.r_ij < 0) with mu_ij already computed.
+  // -m_j Pi_ij for an approaching pair (v_ij.r_ij < 0), with mu_ij computed by the caller (it shares
+  // 1/(r^2 + eta^2) with other terms).
   double from_mu(double m_j, double mu, double c_i, double c_j, double rho_i, double rho_j) const {
     return m_j * alpha * (c_i + c_j) * mu / (rho_i + rho_j);
   }

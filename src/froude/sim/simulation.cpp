@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "froude/core/error.hpp"
@@ -26,8 +27,8 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   auto built = geometry::build_particles(spec, eos, d.h);
   // Along a periodic axis, a shape that spans the period puts particles on both ends: those at or
   // beyond the upper end duplicate images of the lower end and are dropped (fluid too).
-  const bool per[2] = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
-                       spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
+  const std::array<bool, 2> per = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
+                                   spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
   auto outside_period = [&](const Vec2& x) {
     for (int k = 0; k < 2; ++k) {
       const double lo = spec.domain_min[k], hi = spec.domain_max[k], tol = 1e-9 * (hi - lo);
@@ -62,8 +63,7 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   p.nu = spec.laminar_viscosity;
   p.sps = spec.turbulence == Turbulence::sps;
   p.sps_model = SpsModel(std::sqrt(2.0) * spec.dx / 2.0);  // dl = sqrt(dx^2 + dz^2) / 2 (seed-methods 5.2)
-  p.periodic = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
-                spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
+  p.periodic = per;
   if (spec.density_diffusion != DensityDiffusion::none) {
     p.diffusion.coef = 2.0 * spec.delta_sph * d.h * d.c0;
     p.diffusion.hydro_coef = spec.density_diffusion == DensityDiffusion::fourtakas ? spec.rho0 / (d.c0 * d.c0) : 0.0;
