@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
                 r.t, static_cast<long long>(r.steps), r.wall_seconds, r.n_fluid, r.n_wall, r.particle_steps_per_s);
     std::printf("mass %.6g kg/m (initial %.6g, %zu particles left the domain); kinetic %.4g J/m, potential %.4g J/m\n",
                 r.mass, r.mass_initial, r.removed, r.kinetic, r.potential);
+    if (!r.report.empty()) std::printf("%s", r.report.c_str());
     std::printf("output: %s (summary.json, series.csv, frames.pvd, resolved.toml)\n", r.out_dir.string().c_str());
     if (r.status == froude::RunStatus::unstable) {
       std::fprintf(stderr, "error: %s\n", r.message.c_str());

@@ -22,6 +22,7 @@ enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };  // delta-S
 enum class Periodicity { none, x, z, xz };                        // periodic axes of the domain
 enum class Turbulence { none, sps };                              // sub-particle-scale model
 enum class DensityFilterKind { none, shepard, mls };              // periodic density re-initialisation
+enum class FlumeEnd { wall, open };                               // downstream end of a flume without an outlet
 
 using Point2 = std::array<double, 2>;
 
@@ -42,6 +43,7 @@ struct WallBlock {
   FluidSide fluid_side = FluidSide::inside;  // box/polygon: inside|outside|both; polyline: left|right|both
   Point2 velocity{0, 0};              // m/s, surface velocity of a wall sliding along itself (Couette); the
                                       // particles keep their place
+  std::string body;                   // name of the body the force diagnostics sum over (flume features)
 };
 
 struct Probe {
@@ -51,6 +53,68 @@ struct Probe {
   // front: the largest x of fluid particles with z below `at[1]` (at[1] <= 0: all particles)
 };
 
+// ---- hydraulic flume ([flume]): named features that expand into walls, fluid and open boundaries
+// (geometry/flume.hpp). x = 0 is the gate (or the inlet's release plane); the basin runs to x = length.
+struct SluiceGate {
+  double x = 0.0;                     // m, upstream face of the gate
+  double opening = 1.0;               // m, gap between the bed and the gate's lower edge
+  double thickness = 0.0;             // m; 0 = the kernel support 2h (dynamic walls need >= 2h)
+  std::vector<Point2> schedule;       // [[t, opening], ...]: opening over time (linear), empty = fixed
+};
+struct Weir { double x = 0.0, crest = 1.0, thickness = 0.0; };      // crest height above the bed
+struct Tailgate {
+  double x = 0.0, height = 1.0, thickness = 0.0;
+  std::optional<double> target_depth;  // m: the gate top moves to hold this depth just upstream of it
+  double response_time = 2.0;          // s, time scale of that adjustment
+};
+struct Obstacle { double x = 0.0, thickness = 0.79, height = 1.58; };  // solid block on the bed
+struct PorousArray {                   // staggered cylinder array (seed section 3.2, eq. 18)
+  double x = 13.88, length = 4.0, height = 1.0, diameter = 0.16;
+  int rows = 6;                        // rows along the flow; 0 = chosen with the per-row count
+  double porosity = 0.85;              // phi = 1 - V_s / V_t, (0, 1]; 1 = no obstacle; 0 is [flume.obstacle]
+  double porosity_tolerance = 0.02;    // |achieved - target| allowed
+};
+struct Reservoir { double length = 20.0, depth = 10.0; };  // upstream of the gate, hydrostatic start
+struct Inlet {                         // prescribed supercritical inflow: depth y1, velocity V1
+  double depth = 0.1, velocity = 1.0;  // resolved from depth + one of velocity / froude / discharge,
+                                        // or from discharge + froude
+  double length = 0.0;                 // m, buffer length upstream of x = 0; 0 = 2h + dx
+};
+struct Outlet {                        // downstream end: the flow leaves through a buffer moving at q / y_t
+  double depth = 0.0;                  // m, tailwater depth y_t held; 0 = Belanger's conjugate of the inlet
+  double length = 0.0;                 // m, buffer length; 0 = 2h + dx
+  std::optional<double> hold_toe_at;   // m: y_t is adjusted to keep the jump toe here (proportional control)
+  double toe_response_time = 2.0;      // s, time scale of that control
+};
+struct Flume {
+  double length = 10.0;                // m, basin length (x = 0 .. length)
+  double wall_height = 2.0;            // m, height of the end walls above the bed
+  double bed_slope = 0.0;              // bed elevation z_b(x) = -bed_slope * x (positive: falling downstream)
+  double initial_depth = 0.0;          // m, still water in the basin at the start (0 = dry)
+  FlumeEnd end = FlumeEnd::wall;       // "open": the bed stops at x = length and water falling off leaves (mass out)
+  std::optional<double> jump_start;    // m, inlet flumes: x of the initial step from y1 to the tailwater depth
+  Lattice lattice = Lattice::square;
+  std::optional<Reservoir> reservoir;
+  std::optional<SluiceGate> sluice_gate;
+  std::optional<Weir> weir;
+  std::optional<Tailgate> tailgate;
+  std::optional<Obstacle> obstacle;
+  std::optional<PorousArray> porous;
+  std::optional<Inlet> inlet;
+  std::optional<Outlet> outlet;
+};
+
+// ---- jump diagnostics ([jump]); sampled with every series.csv row, averaged over [time.average_from, time.end]
+struct JumpDiagnosticsSpec {
+  std::optional<Point2> x_range;      // analysis range (default: the basin, 0 .. length, less the buffers)
+  double bin = 0.0;                   // m, profile bin (0 = 2 dx)
+  std::optional<Point2> y1_section;   // [x_a, x_b] for y1; default: found from the profile
+  std::optional<Point2> y2_section;   // [x_a, x_b] for y2
+  std::vector<double> gauges;         // x of depth gauges (series.csv)
+  std::vector<double> velocity_stations;  // x of time-averaged u(z) profiles
+  std::vector<double> discharge_sections; // x of discharge sections (series.csv)
+};
+
 struct CaseSpec {
   // [case]
   std::string name = "case";
@@ -58,6 +122,7 @@ struct CaseSpec {
 
   // [domain]: particles leaving this box are removed and counted
   Point2 domain_min{0, 0}, domain_max{1, 1};
+  bool domain_auto = false;          // a flume without [domain] min/max: the flume's extent, set at build time
   Periodicity periodic = Periodicity::none;  // periodic axes: the domain extent is the period
 
   // [physics]
@@ -67,6 +132,7 @@ struct CaseSpec {
   double coef_sound = 10.0;          // c0 = coef_sound * sqrt(g * h_swl), [1, 200]
   std::optional<double> h_swl;       // m, reference depth for c0; default: highest fluid surface - lowest fluid bottom
   double artificial_viscosity = 0.01;  // Monaghan alpha (eq. 6), [0, 1]
+  bool wall_artificial_viscosity = true;  // dynamic walls: AV in fluid-wall pairs (false: no numerical bed friction)
   double xsph_epsilon = 0.0;         // XSPH (eq. 9), [0, 1]; 0 = off; the seed uses 0.5
   DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;  // delta-SPH term in the continuity equation
   double delta_sph = 0.1;            // its coefficient delta, [0, 1]
@@ -101,6 +167,8 @@ struct CaseSpec {
   std::vector<FluidBlock> fluid;     // [[fluid]]
   std::vector<WallBlock> walls_geom; // [[wall]]
   std::vector<Probe> probes;         // [[probe]]
+  std::optional<Flume> flume;        // [flume]
+  std::optional<JumpDiagnosticsSpec> jump;  // [jump] (default on for a flume)
 };
 
 }  // namespace froude

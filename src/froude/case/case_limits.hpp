@@ -27,6 +27,10 @@ inline constexpr Range sort_every = closed(1, 100000);
 inline constexpr Range wall_layers = closed(0, 20);
 inline constexpr Range filter_every = closed(1, 100000);
 
+inline constexpr Range porous_rows = closed(0, 200);
+inline constexpr Range inlet_froude = {1.0, 20.0, true, false};  // supercritical inflow
+inline constexpr Range porosity = {0.0, 1.0, true, false};     // 0 is [flume.obstacle]
+
 inline constexpr Range t_end = positive();
 inline constexpr Range series_interval = positive();
 inline constexpr Range progress_interval = positive();

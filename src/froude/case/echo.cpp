@@ -78,6 +78,11 @@ class Writer {
   void str(std::string_view key, std::string_view v) { raw(key, toml_string(v)); }
   void point(std::string_view key, const Point2& p) { raw(key, toml_point(p)); }
   void points(std::string_view key, const std::vector<Point2>& p) { raw(key, toml_points(p)); }
+  void numbers(std::string_view key, const std::vector<double>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + toml_float(v[i]);
+    raw(key, out + "]");
+  }
   std::string take() { return std::move(text_); }
 
  private:
@@ -93,8 +98,10 @@ std::string case_to_toml(const CaseSpec& s) {
   w.str("description", s.description);
 
   w.table("domain");
-  w.point("min", s.domain_min);
-  w.point("max", s.domain_max);
+  if (!s.domain_auto) {
+    w.point("min", s.domain_min);
+    w.point("max", s.domain_max);
+  }
   w.str("periodic", to_string(s.periodic));
 
   w.table("physics");
@@ -104,6 +111,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("coef_sound", s.coef_sound);
   w.num("h_swl", s.h_swl);
   w.num("artificial_viscosity", s.artificial_viscosity);
+  w.boolean("wall_artificial_viscosity", s.wall_artificial_viscosity);
   w.num("xsph_epsilon", s.xsph_epsilon);
   w.str("density_diffusion", to_string(s.density_diffusion));
   w.num("delta_sph", s.delta_sph);
@@ -168,6 +176,80 @@ std::string case_to_toml(const CaseSpec& s) {
     w.str("kind", to_string(p.kind));
     w.str("name", p.name);
     w.point("at", p.at);
+  }
+  if (s.flume) {
+    const Flume& f = *s.flume;
+    w.table("flume");
+    w.num("length", f.length);
+    w.num("wall_height", f.wall_height);
+    w.num("bed_slope", f.bed_slope);
+    w.num("initial_depth", f.initial_depth);
+    w.num("jump_start", f.jump_start);
+    w.str("lattice", to_string(f.lattice));
+    w.str("end", to_string(f.end));
+    if (f.reservoir) {
+      w.table("flume.reservoir");
+      w.num("length", f.reservoir->length);
+      w.num("depth", f.reservoir->depth);
+    }
+    if (f.sluice_gate) {
+      w.table("flume.sluice_gate");
+      w.num("x", f.sluice_gate->x);
+      w.num("opening", f.sluice_gate->opening);
+      w.num("thickness", f.sluice_gate->thickness);
+    }
+    if (f.weir) {
+      w.table("flume.weir");
+      w.num("x", f.weir->x);
+      w.num("crest", f.weir->crest);
+      w.num("thickness", f.weir->thickness);
+    }
+    if (f.tailgate) {
+      w.table("flume.tailgate");
+      w.num("x", f.tailgate->x);
+      w.num("height", f.tailgate->height);
+      w.num("thickness", f.tailgate->thickness);
+    }
+    if (f.obstacle) {
+      w.table("flume.obstacle");
+      w.num("x", f.obstacle->x);
+      w.num("thickness", f.obstacle->thickness);
+      w.num("height", f.obstacle->height);
+    }
+    if (f.porous) {
+      w.table("flume.porous");
+      w.num("x", f.porous->x);
+      w.num("length", f.porous->length);
+      w.num("height", f.porous->height);
+      w.num("diameter", f.porous->diameter);
+      w.integer("rows", f.porous->rows);
+      w.num("porosity", f.porous->porosity);
+      w.num("porosity_tolerance", f.porous->porosity_tolerance);
+    }
+    if (f.inlet) {
+      w.table("flume.inlet");
+      w.num("depth", f.inlet->depth);
+      w.num("velocity", f.inlet->velocity);
+      w.num("length", f.inlet->length);
+    }
+    if (f.outlet) {
+      w.table("flume.outlet");
+      w.num("depth", f.outlet->depth);
+      w.num("length", f.outlet->length);
+      w.num("hold_toe_at", f.outlet->hold_toe_at);
+      w.num("toe_response_time", f.outlet->toe_response_time);
+    }
+  }
+  if (s.jump) {
+    const JumpDiagnosticsSpec& j = *s.jump;
+    w.table("jump");
+    if (j.x_range) w.point("x_range", *j.x_range);
+    w.num("bin", j.bin);
+    if (j.y1_section) w.point("y1_section", *j.y1_section);
+    if (j.y2_section) w.point("y2_section", *j.y2_section);
+    w.numbers("gauges", j.gauges);
+    w.numbers("velocity_stations", j.velocity_stations);
+    w.numbers("discharge_sections", j.discharge_sections);
   }
   return w.take();
 }

@@ -48,6 +48,10 @@ inline constexpr std::array<EnumName<Periodicity>, 4> periodicity{{
     {"z", Periodicity::z},
     {"xz", Periodicity::xz},
 }};
+inline constexpr std::array<EnumName<FlumeEnd>, 2> flume_end{{
+    {"wall", FlumeEnd::wall},
+    {"open", FlumeEnd::open},
+}};
 inline constexpr std::array<EnumName<Turbulence>, 2> turbulence{{
     {"none", Turbulence::none},
     {"sps", Turbulence::sps},
@@ -116,6 +120,7 @@ constexpr std::span<const EnumName<DensityFilterKind>> enum_names(DensityFilterK
 }
 constexpr std::span<const EnumName<Periodicity>> enum_names(Periodicity) { return enum_tables::periodicity; }
 constexpr std::span<const EnumName<Turbulence>> enum_names(Turbulence) { return enum_tables::turbulence; }
+constexpr std::span<const EnumName<FlumeEnd>> enum_names(FlumeEnd) { return enum_tables::flume_end; }
 constexpr std::span<const EnumName<DensityDiffusion>> enum_names(DensityDiffusion) {
   return enum_tables::density_diffusion;
 }
@@ -165,6 +170,7 @@ constexpr std::string_view to_string(WallKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityFilterKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Periodicity v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Turbulence v) { return enum_to_string(v); }
+constexpr std::string_view to_string(FlumeEnd v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityDiffusion v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Lattice v) { return enum_to_string(v); }
 constexpr std::string_view to_string(ShapeKind v) { return enum_to_string(v); }

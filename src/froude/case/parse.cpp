@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,8 @@ using case_detail::key_list;
 using case_detail::KeyDef;
 using case_detail::Reader;
 using case_detail::throw_type;
+using case_detail::check_range;
+using case_detail::positive;
 
 // ---- schema ---------------------------------------------------------------------------------------
 
@@ -39,18 +42,30 @@ enum Section : int {
   kFluid,
   kWall,
   kProbe,
+  kFlume,
+  kReservoir,
+  kGate,
+  kWeir,
+  kTailgate,
+  kObstacle,
+  kPorous,
+  kInlet,
+  kOutlet,
+  kJump,
   kDerived  // [derived]: output only (the resolved-case echo of `froude check`); ignored on input
 };
 
 constexpr KeyDef kRootKeys[] = {{"case", kCase},         {"domain", kDomain},     {"physics", kPhysics},
                                 {"numerics", kNumerics}, {"time", kTime},         {"fluid", kFluid, true},
-                                {"wall", kWall, true},   {"probe", kProbe, true}, {"derived", kDerived}};
+                                {"wall", kWall, true},   {"probe", kProbe, true}, {"flume", kFlume},
+                                {"jump", kJump},         {"derived", kDerived}};
 constexpr KeyDef kCaseKeys[] = {{"name"}, {"description"}};
 constexpr KeyDef kDomainKeys[] = {{"min"}, {"max"}, {"periodic"}};
 constexpr KeyDef kPhysicsKeys[] = {{"gravity"},      {"rho0"},
                                    {"gamma"},        {"coef_sound"},
                                    {"h_swl"},        {"artificial_viscosity"},
                                    {"xsph_epsilon"}, {"density_diffusion"},
+                                   {"wall_artificial_viscosity"},
                                    {"delta_sph"},    {"laminar_viscosity"},
                                    {"turbulence"},   {"monaghan_kos", kMonaghanKos}};
 constexpr KeyDef kMonaghanKosKeys[] = {{"wall_viscosity"}, {"bed_level"}};
@@ -66,6 +81,24 @@ constexpr KeyDef kFluidKeys[] = {{"shape"},   {"min"},     {"max"},     {"vertic
 constexpr KeyDef kWallKeys[] = {{"shape"},  {"min"},        {"max"},     {"open_top"},
                                 {"points"}, {"fluid_side"}, {"velocity"}};
 constexpr KeyDef kProbeKeys[] = {{"kind"}, {"name"}, {"at"}};
+constexpr KeyDef kFlumeKeys[] = {{"length"},      {"wall_height"},         {"bed_slope"},      {"initial_depth"},
+                                 {"jump_start"},  {"lattice"},             {"end"}, {"reservoir", kReservoir},
+                                 {"sluice_gate", kGate}, {"weir", kWeir},  {"tailgate", kTailgate},
+                                 {"obstacle", kObstacle}, {"porous", kPorous}, {"inlet", kInlet},
+                                 {"outlet", kOutlet}};
+constexpr KeyDef kReservoirKeys[] = {{"length"}, {"depth"}};
+constexpr KeyDef kGateKeys[] = {{"x"}, {"opening"}, {"thickness"}};
+constexpr KeyDef kWeirKeys[] = {{"x"}, {"crest"}, {"thickness"}};
+constexpr KeyDef kTailgateKeys[] = {{"x"}, {"height"}, {"thickness"}};
+constexpr KeyDef kObstacleKeys[] = {{"x"}, {"thickness"}, {"height"}};
+constexpr KeyDef kPorousKeys[] = {{"x"},    {"length"},   {"height"},            {"diameter"},
+                                  {"rows"}, {"porosity"}, {"porosity_tolerance"}};
+constexpr KeyDef kInletKeys[] = {{"depth"}, {"velocity"}, {"froude"}, {"discharge"}, {"length"}};
+constexpr KeyDef kOutletKeys[] = {{"depth"}, {"length"}, {"hold_toe_at"}, {"toe_response_time"}};
+constexpr KeyDef kJumpKeys[] = {{"x_range"},           {"bin"},
+                                {"y1_section"},        {"y2_section"},
+                                {"gauges"},            {"velocity_stations"},
+                                {"discharge_sections"}};
 
 std::span<const KeyDef> section_keys(int section) {
   switch (section) {
@@ -91,6 +124,26 @@ std::span<const KeyDef> section_keys(int section) {
       return kWallKeys;
     case kProbe:
       return kProbeKeys;
+    case kFlume:
+      return kFlumeKeys;
+    case kReservoir:
+      return kReservoirKeys;
+    case kGate:
+      return kGateKeys;
+    case kWeir:
+      return kWeirKeys;
+    case kTailgate:
+      return kTailgateKeys;
+    case kObstacle:
+      return kObstacleKeys;
+    case kPorous:
+      return kPorousKeys;
+    case kInlet:
+      return kInletKeys;
+    case kOutlet:
+      return kOutletKeys;
+    case kJump:
+      return kJumpKeys;
     default:
       return {};
   }
@@ -243,6 +296,7 @@ void read_physics(const Reader& top, CaseSpec& s) {
   r.read("h_swl", s.h_swl);
   r.read("artificial_viscosity", s.artificial_viscosity);
   r.read("xsph_epsilon", s.xsph_epsilon);
+  r.read("wall_artificial_viscosity", s.wall_artificial_viscosity);
   r.read_enum("density_diffusion", s.density_diffusion);
   r.read("delta_sph", s.delta_sph);
   r.read("laminar_viscosity", s.laminar_viscosity);
@@ -337,6 +391,130 @@ Probe read_probe(const Reader& r) {
   return p;
 }
 
+template <class T, class F>
+void read_feature(const Reader& parent, std::string_view name, std::span<const KeyDef> keys, std::optional<T>& out,
+                  F&& fill) {
+  if (!parent.has(name)) return;
+  const Reader r(parent.table(name), parent.key(name));
+  r.allow(keys);
+  T v;
+  fill(r, v);
+  out = v;
+}
+
+void read_flume(const Reader& top, CaseSpec& s) {
+  if (!top.has("flume")) return;
+  const Reader r(top.table("flume"), "flume");
+  r.allow(kFlumeKeys);
+  Flume f;
+  r.require("length", "the basin length in m");
+  r.read("length", f.length);
+  r.read("wall_height", f.wall_height);
+  r.read("bed_slope", f.bed_slope);
+  r.read("initial_depth", f.initial_depth);
+  r.read("jump_start", f.jump_start);
+  r.read_enum("lattice", f.lattice);
+  r.read_enum("end", f.end);
+  read_feature(r, "reservoir", kReservoirKeys, f.reservoir, [](const Reader& t, Reservoir& v) {
+    t.require("length", "the reservoir length upstream of the gate, m");
+    t.require("depth", "the still-water depth, m");
+    t.read("length", v.length);
+    t.read("depth", v.depth);
+  });
+  read_feature(r, "sluice_gate", kGateKeys, f.sluice_gate, [](const Reader& t, SluiceGate& v) {
+    t.require("opening", "the gap under the gate, m");
+    t.read("x", v.x);
+    t.read("opening", v.opening);
+    t.read("thickness", v.thickness);
+  });
+  read_feature(r, "weir", kWeirKeys, f.weir, [](const Reader& t, Weir& v) {
+    t.require("x", "the weir's upstream face, m");
+    t.require("crest", "the crest height above the bed, m");
+    t.read("x", v.x);
+    t.read("crest", v.crest);
+    t.read("thickness", v.thickness);
+  });
+  read_feature(r, "tailgate", kTailgateKeys, f.tailgate, [](const Reader& t, Tailgate& v) {
+    t.require("x", "the tailgate's upstream face, m");
+    t.require("height", "the tailgate height above the bed, m");
+    t.read("x", v.x);
+    t.read("height", v.height);
+    t.read("thickness", v.thickness);
+  });
+  read_feature(r, "obstacle", kObstacleKeys, f.obstacle, [](const Reader& t, Obstacle& v) {
+    t.read("x", v.x);
+    t.read("thickness", v.thickness);
+    t.read("height", v.height);
+  });
+  read_feature(r, "porous", kPorousKeys, f.porous, [](const Reader& t, PorousArray& v) {
+    t.require("porosity", "the target porosity phi = 1 - V_s/V_t, (0, 1]");
+    t.read("x", v.x);
+    t.read("length", v.length);
+    t.read("height", v.height);
+    t.read("diameter", v.diameter);
+    t.read("rows", v.rows, case_limits::porous_rows);
+    t.read("porosity", v.porosity);
+    t.read("porosity_tolerance", v.porosity_tolerance);
+  });
+  const double g = std::hypot(s.gravity[0], s.gravity[1]);
+  read_feature(r, "inlet", kInletKeys, f.inlet, [g](const Reader& t, Inlet& v) {
+    t.read("length", v.length);
+    const int given = (t.has("depth") ? 1 : 0) + (t.has("velocity") ? 1 : 0) + (t.has("froude") ? 1 : 0) +
+                      (t.has("discharge") ? 1 : 0);
+    if (given != 2 || (t.has("velocity") && !t.has("depth")))
+      throw CaseError(t.key("depth"), "give the depth (y1, m) and one of velocity (V1, m/s), froude (F1 = "
+                                      "V1/sqrt(g y1)) and discharge (q = V1 y1, m^2/s); or discharge and froude "
+                                      "(the seed's study: q fixed, F1 varied, y1 = (q / (F1 sqrt g))^(2/3))");
+    if (!t.has("depth")) {  // q and F1 given: y1 from q = F1 sqrt(g) y1^(3/2)
+      double q = 0.0, F = 0.0;
+      t.read("discharge", q);
+      t.read("froude", F);
+      check_range(t.key("discharge"), q, positive());
+      check_range(t.key("froude"), F, case_limits::inlet_froude);
+      v.depth = std::pow(q / (F * std::sqrt(g)), 2.0 / 3.0);
+      v.velocity = q / v.depth;
+      return;
+    }
+    t.read("depth", v.depth);
+    check_range(t.key("depth"), v.depth, positive());
+    if (t.has("velocity")) t.read("velocity", v.velocity);
+    if (t.has("froude")) {
+      double F = 0.0;
+      t.read("froude", F);
+      check_range(t.key("froude"), F, case_limits::inlet_froude);
+      v.velocity = F * std::sqrt(g * v.depth);
+    }
+    if (t.has("discharge")) {
+      double q = 0.0;
+      t.read("discharge", q);
+      check_range(t.key("discharge"), q, positive());
+      v.velocity = q / v.depth;
+    }
+  });
+  read_feature(r, "outlet", kOutletKeys, f.outlet, [](const Reader& t, Outlet& v) {
+    t.read("depth", v.depth);
+    t.read("length", v.length);
+    t.read("hold_toe_at", v.hold_toe_at);
+    t.read("toe_response_time", v.toe_response_time);
+  });
+  s.flume = f;
+}
+
+void read_jump(const Reader& top, CaseSpec& s) {
+  if (!top.has("jump")) return;
+  const Reader r(top.table("jump"), "jump");
+  r.allow(kJumpKeys);
+  JumpDiagnosticsSpec j;
+  r.read("x_range", j.x_range);
+  r.read("bin", j.bin);
+  r.read("y1_section", j.y1_section);
+  r.read("y2_section", j.y2_section);
+  r.read("gauges", j.gauges);
+  r.read("velocity_stations", j.velocity_stations);
+  r.read("discharge_sections", j.discharge_sections);
+  s.jump = j;
+}
+
 CaseSpec convert(const toml::table& root) {
   CaseSpec s;
   const Reader top(&root, "");
@@ -350,8 +528,13 @@ CaseSpec convert(const toml::table& root) {
 
   const Reader d(top.table("domain"), "domain");
   d.allow(kDomainKeys);
-  d.require("min", "the domain is required: [domain] min = [x, z], max = [x, z]");
-  d.require("max", "the domain is required: [domain] min = [x, z], max = [x, z]");
+  if (!top.has("flume")) {  // a flume derives its domain when none is given
+    d.require("min", "the domain is required: [domain] min = [x, z], max = [x, z]");
+    d.require("max", "the domain is required: [domain] min = [x, z], max = [x, z]");
+  } else if (d.has("min") != d.has("max")) {
+    d.require("min", "give both domain.min and domain.max, or neither (the flume's extent)");
+    d.require("max", "give both domain.min and domain.max, or neither (the flume's extent)");
+  }
   d.read("min", s.domain_min);
   d.read("max", s.domain_max);
   d.read_enum("periodic", s.periodic);
@@ -368,8 +551,11 @@ CaseSpec convert(const toml::table& root) {
   t.read("progress_interval", s.progress_interval);
   t.read("average_from", s.average_from);
 
+  read_flume(top, s);
+  read_jump(top, s);
+  if (s.flume && !d.has("min")) s.domain_auto = true;
   const auto fluids = top.table_array("fluid");
-  if (fluids.empty()) throw CaseError("fluid", "at least one [[fluid]] block is required");
+  if (fluids.empty() && !s.flume) throw CaseError("fluid", "at least one [[fluid]] block (or a [flume]) is required");
   for (std::size_t i = 0; i < fluids.size(); ++i)
     s.fluid.push_back(read_fluid(Reader(fluids[i], index_key("fluid", i))));
   const auto walls = top.table_array("wall");

@@ -204,6 +204,20 @@ void Reader::read(std::string_view name, std::vector<Point2>& out) const {
   out = std::move(points);
 }
 
+void Reader::read(std::string_view name, std::optional<Point2>& out) const {
+  if (const toml::node* n = table_->get(name)) out = node_to_point(*n, key(name));
+}
+
+void Reader::read(std::string_view name, std::vector<double>& out) const {
+  const toml::node* n = table_->get(name);
+  if (!n) return;
+  const toml::array* arr = n->as_array();
+  if (!arr) throw_type(key(name), "an array of numbers", *n);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < arr->size(); ++i) values.push_back(node_to_double(*arr->get(i), index_key(key(name), i)));
+  out = std::move(values);
+}
+
 const toml::table* Reader::table(std::string_view name) const {
   const toml::node* n = table_->get(name);
   if (!n) return nullptr;

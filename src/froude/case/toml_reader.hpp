@@ -85,6 +85,8 @@ class Reader {
   void read(std::string_view name, std::string& out) const;
   void read(std::string_view name, Point2& out) const;               // [x, z]
   void read(std::string_view name, std::vector<Point2>& out) const;  // [[x, z], ...]
+  void read(std::string_view name, std::optional<Point2>& out) const;
+  void read(std::string_view name, std::vector<double>& out) const;  // [a, b, ...]
 
   template <class E>
   void read_enum(std::string_view name, E& out, std::span<const EnumName<E>> table) const {

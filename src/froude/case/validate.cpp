@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "froude/case/case_limits.hpp"
@@ -80,9 +81,88 @@ void check_polygon_area(const std::string& key, const std::vector<Point2>& v) {
     throw CaseError(key, "the polygon is degenerate (zero area)");
 }
 
+void check_numerics_rest(const CaseSpec& s);
+
+void check_section(const std::string& key, const Point2& p) {
+  check_finite(key, p);
+  if (!(p[1] > p[0]))
+    throw CaseError(key, fmt::format("must be [x_a, x_b] with x_b > x_a; got {}", fmt_point(p)));
+}
+
+void check_flume(const CaseSpec& s) {
+  const Flume& f = *s.flume;
+  const Range pos = case_detail::positive();
+  const Range nonneg = case_detail::closed(0.0, std::numeric_limits<double>::infinity());
+  check_range("flume.length", f.length, pos);
+  check_range("flume.wall_height", f.wall_height, pos);
+  check_range("flume.bed_slope", f.bed_slope, case_detail::closed(-1.0, 1.0));
+  if (to_string(f.end) == "<invalid>") throw CaseError("flume.end", "invalid enum value");
+  if (f.outlet && f.end == FlumeEnd::open)
+    throw CaseError("flume.end", "\"open\" and [flume.outlet] both end the flume; choose one");
+  check_range("flume.initial_depth", f.initial_depth, case_detail::closed(0.0, f.wall_height));
+  if (f.jump_start) check_range("flume.jump_start", *f.jump_start, case_detail::closed(0.0, f.length));
+  if (f.reservoir) {
+    check_range("flume.reservoir.length", f.reservoir->length, pos);
+    check_range("flume.reservoir.depth", f.reservoir->depth, case_detail::Range{0.0, f.wall_height, true, false});
+  }
+  if (f.sluice_gate) {
+    check_finite("flume.sluice_gate.x", f.sluice_gate->x);
+    check_range("flume.sluice_gate.opening", f.sluice_gate->opening, case_detail::Range{0.0, f.wall_height, true, true});
+    check_range("flume.sluice_gate.thickness", f.sluice_gate->thickness, nonneg);
+  }
+  if (f.weir) {
+    check_finite("flume.weir.x", f.weir->x);
+    check_range("flume.weir.crest", f.weir->crest, case_detail::Range{0.0, f.wall_height, true, false});
+    check_range("flume.weir.thickness", f.weir->thickness, nonneg);
+  }
+  if (f.tailgate) {
+    check_finite("flume.tailgate.x", f.tailgate->x);
+    check_range("flume.tailgate.height", f.tailgate->height, case_detail::Range{0.0, f.wall_height, true, false});
+    check_range("flume.tailgate.thickness", f.tailgate->thickness, nonneg);
+  }
+  if (f.obstacle) {
+    check_finite("flume.obstacle.x", f.obstacle->x);
+    check_range("flume.obstacle.thickness", f.obstacle->thickness, pos);
+    check_range("flume.obstacle.height", f.obstacle->height, case_detail::Range{0.0, f.wall_height, true, false});
+  }
+  if (f.porous) {
+    check_finite("flume.porous.x", f.porous->x);
+    check_range("flume.porous.length", f.porous->length, pos);
+    check_range("flume.porous.height", f.porous->height, case_detail::Range{0.0, f.wall_height, true, false});
+    check_range("flume.porous.diameter", f.porous->diameter, pos);
+    check_range("flume.porous.rows", f.porous->rows, lim::porous_rows);
+    check_range("flume.porous.porosity", f.porous->porosity, case_detail::Range{0.0, 1.0, true, false});
+    check_range("flume.porous.porosity_tolerance", f.porous->porosity_tolerance, case_detail::Range{0.0, 0.5, true, false});
+  }
+  if (f.inlet) {
+    check_range("flume.inlet.depth", f.inlet->depth, case_detail::Range{0.0, f.wall_height, true, false});
+    check_range("flume.inlet.velocity", f.inlet->velocity, pos);
+    check_range("flume.inlet.length", f.inlet->length, nonneg);
+  }
+  if (f.outlet) {
+    check_range("flume.outlet.depth", f.outlet->depth, case_detail::closed(0.0, f.wall_height));
+    check_range("flume.outlet.length", f.outlet->length, nonneg);
+    if (f.outlet->hold_toe_at) check_range("flume.outlet.hold_toe_at", *f.outlet->hold_toe_at, case_detail::closed(0.0, f.length));
+    check_range("flume.outlet.toe_response_time", f.outlet->toe_response_time, pos);
+  }
+  if (s.jump) {
+    const JumpDiagnosticsSpec& j = *s.jump;
+    if (j.x_range) check_section("jump.x_range", *j.x_range);
+    if (j.y1_section) check_section("jump.y1_section", *j.y1_section);
+    if (j.y2_section) check_section("jump.y2_section", *j.y2_section);
+    check_range("jump.bin", j.bin, nonneg);
+    for (std::size_t i = 0; i < j.gauges.size(); ++i) check_finite(index_key("jump.gauges", i), j.gauges[i]);
+    for (std::size_t i = 0; i < j.velocity_stations.size(); ++i)
+      check_finite(index_key("jump.velocity_stations", i), j.velocity_stations[i]);
+    for (std::size_t i = 0; i < j.discharge_sections.size(); ++i)
+      check_finite(index_key("jump.discharge_sections", i), j.discharge_sections[i]);
+  }
+}
+
 void check_numerics(const CaseSpec& s) {
   check_range("numerics.h_over_dx", s.h_over_dx, lim::h_over_dx);
   check_range("numerics.dx", s.dx, lim::dx);
+  if (s.domain_auto) return check_numerics_rest(s);
   // The domain must hold >= 2 cells of 4h each way and <= 2e8 cells in all.
   const double lx = s.domain_max[0] - s.domain_min[0];
   const double lz = s.domain_max[1] - s.domain_min[1];
@@ -97,6 +177,10 @@ void check_numerics(const CaseSpec& s) {
                     "(the domain must hold at least {} cells of {}h each way and at most {} cells)",
                     format_number(s.dx), dx_lo, dx_hi, format_number(s.h_over_dx), lim::min_cells_each_way,
                     lim::cell_over_h, format_number(lim::max_cells)));
+  check_numerics_rest(s);
+}
+
+void check_numerics_rest(const CaseSpec& s) {
   check_range("numerics.cfl", s.cfl, lim::cfl);
   if (s.dt_max) check_range("numerics.dt_max", *s.dt_max, lim::dt_max);
   check_range("numerics.dt_min", s.dt_min, lim::dt_min);
@@ -134,8 +218,8 @@ void check_fluid(const CaseSpec& s, std::size_t i) {
     throw CaseError(key + ".shape", fmt::format("unknown value \"{}\"; allowed: {}", to_string(f.shape),
                                                 enum_name_list<ShapeKind>(enum_tables::fluid_shape)));
   }
-  if (lo[0] < s.domain_min[0] || lo[1] < s.domain_min[1] || hi[0] > s.domain_max[0] ||
-      hi[1] > s.domain_max[1])
+  if (!s.domain_auto && (lo[0] < s.domain_min[0] || lo[1] < s.domain_min[1] || hi[0] > s.domain_max[0] ||
+      hi[1] > s.domain_max[1]))
     throw CaseError(key, fmt::format("the block {} is not inside the domain {}", fmt_box(lo, hi),
                                      fmt_box(s.domain_min, s.domain_max)));
   if (to_string(f.lattice) == "<invalid>") throw CaseError(key + ".lattice", "invalid enum value");
@@ -206,7 +290,9 @@ void validate_case(const CaseSpec& s) {
     throw CaseError("time.average_from",
                     fmt::format("value {} is out of range; allowed [0, {}] (time.end)", s.average_from, s.t_end));
 
-  if (s.fluid.empty()) throw CaseError("fluid", "at least one [[fluid]] block is required");
+  if (s.fluid.empty() && !s.flume) throw CaseError("fluid", "at least one [[fluid]] block (or a [flume]) is required");
+  if (s.jump && !s.flume) throw CaseError("jump", "jump diagnostics need a [flume]");
+  if (s.flume) check_flume(s);
   for (std::size_t i = 0; i < s.fluid.size(); ++i) check_fluid(s, i);
   for (std::size_t i = 0; i < s.walls_geom.size(); ++i) check_wall(s, i);
 

@@ -103,12 +103,24 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   std::vector<double> dbm, dbp;
   std::vector<char> two;
   std::vector<Vec2> wv;
+  std::vector<std::int32_t> wb;
+  out.bodies = {""};
+  auto body_index = [&](const std::string& name) {
+    for (std::size_t b = 0; b < out.bodies.size(); ++b)
+      if (out.bodies[b] == name) return static_cast<std::int32_t>(b);
+    out.bodies.push_back(name);
+    return static_cast<std::int32_t>(out.bodies.size() - 1);
+  };
+  std::vector<Polyline> solids;  // closed walls with the fluid outside: no fluid starts inside them
   const bool mk = spec.walls == WallKind::monaghan_kos;
   // Enough layers to cover the kernel support 2h (the tolerance keeps 2h/dx = 3 + round-off at 3).
   const int layers = spec.wall_layers > 0 ? spec.wall_layers : static_cast<int>(std::ceil(2.0 * h / dx - 1e-9));
   out.wall_layers = mk ? 1 : layers;
   for (const auto& w : spec.walls_geom) {
     const WallLine wl = wall_line(w);
+    const std::int32_t body = body_index(w.body);
+    const std::size_t first = wx.size();
+    if (wl.line.closed && w.fluid_side == FluidSide::outside) solids.push_back(wl.line);
     if (mk) {  // one chain on the line (seed-methods 2.1)
       const auto pts = resample(wl.line, dx);
       const auto normals = chain_left_normals(pts, wl.line.closed);
@@ -125,9 +137,16 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
         wv.push_back(P(w.velocity));
       }
     } else {  // dynamic boundary: layers at (k + 1/2) dx on the dry side, or centred when wet both sides
+      const double area0 = wl.line.closed ? signed_area(wl.line.pts) : 0.0;
       for (int k = 0; k < layers; ++k) {
         const double off = wl.both ? (k - 0.5 * (layers - 1)) * dx : -(k + 0.5) * dx;
         const Polyline layer = offset(wl.line, off);
+        // A closed body thinner than the layers: an inward offset past its middle turns inside out
+        // (opposite orientation) or collapses; the layers that fit already fill it.
+        if (wl.line.closed) {
+          const double a = signed_area(layer.pts);
+          if (a * area0 <= 0.0 || std::abs(a) < 0.25 * dx * dx) break;
+        }
         const auto pts = resample(layer, dx);
         const auto normals = chain_left_normals(pts, layer.closed);  // towards the fluid (one-sided walls)
         for (std::size_t q = 0; q < pts.size(); ++q) {
@@ -141,6 +160,8 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
         }
       }
     }
+    wb.resize(wx.size(), body);
+    (void)first;
   }
 
   // Fluid lattices.
@@ -169,8 +190,12 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
         }
   }
 
-  // Drop fluid points that sit on a wall particle (closer than 0.2 dx).
+  // Drop fluid points that sit on a wall particle (closer than 0.2 dx), and those inside a solid body
+  // or within 0.45 dx of its outline (cylinders do not align with the lattice).
   std::vector<char> keep(fx.size(), 1);
+  for (const auto& sol : solids)
+    for (std::size_t i = 0; i < fx.size(); ++i)
+      if (keep[i] && (point_in_polygon(sol.pts, fx[i]) || distance_to(sol, fx[i]) < 0.45 * dx)) keep[i] = 0;
   if (!wx.empty() && !fx.empty()) {
     Vec2 lo, hi;
     std::vector<Vec2> all = wx;
@@ -213,6 +238,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
     W.db_minus[k] = dbm[k];
     W.db_plus[k] = dbp[k];
     W.two_sided[k] = two[k];
+    W.body[k] = wb[k];
     W.mass[k] = rho0 * dx * dx;
     double rho = rho0;
     if (!mk)

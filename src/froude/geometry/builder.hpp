@@ -3,6 +3,8 @@
 // normals towards the fluid) or dynamic-boundary layers (parallel offset curves on the dry side).
 #pragma once
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "froude/case/case.hpp"
 #include "froude/particles/particle_set.hpp"
@@ -15,6 +17,7 @@ struct BuiltParticles {
   WallSet<2> walls;
   std::size_t fluid_removed_overlap = 0;  // fluid lattice points dropped for lying on a wall
   int wall_layers = 0;                    // dynamic walls: layers generated
+  std::vector<std::string> bodies;        // body names; WallSet::body indexes this ("" = unnamed walls)
 };
 
 // Reference depth H for c0 and the Monaghan-Kos depth factor: the case's h_swl, else the largest

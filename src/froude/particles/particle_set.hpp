@@ -59,6 +59,7 @@ struct FluidSet : detail::ParticleArrays<FluidSet<Dim>> {
   std::vector<double> rho, mass;       // density (kg/m^3), mass (kg per metre in 2D)
   std::vector<double> p, c;            // pressure (Pa) and sound speed (m/s), from the EoS
   std::vector<std::int64_t> id;        // creation index, stable across re-sorting
+  std::vector<std::int8_t> zone;       // 0 fluid; open-boundary buffers (kZoneInlet, kZoneOutlet) move kinematically
   // Rates from the last force sweep.
   std::vector<V> acc;                  // dv/dt, gravity included
   std::vector<V> vmove;                // dx/dt: v + XSPH correction (seed eq. 9)
@@ -78,9 +79,11 @@ struct FluidSet : detail::ParticleArrays<FluidSet<Dim>> {
   void for_each_field(F&& f) {
     f(x); f(v); f(acc); f(vmove); f(x_n); f(v_n); f(acc_n); f(acc_prev); f(vmove_n);
     f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
-    f(id); f(tau); f(nu_t);
+    f(id); f(zone); f(tau); f(nu_t);
   }
 };
+
+inline constexpr std::int8_t kZoneFluid = 0, kZoneInlet = 1, kZoneOutlet = 2;
 
 // Wall particles. Dynamic walls (Crespo et al. 2007) use rho/p/c/mass/drho; Monaghan-Kos walls use
 // the normal, tangent spacings and the two-sided flag. Walls do not move in this version; v is kept
@@ -96,12 +99,13 @@ struct WallSet : detail::ParticleArrays<WallSet<Dim>> {
                                           // dynamic walls: db_minus = distance behind the wall surface
   std::vector<char> two_sided;         // fluid on both sides: the normal flips to the fluid's side
   std::vector<std::int64_t> id;
+  std::vector<std::int32_t> body;      // index of the named body (flume feature) the particle belongs to
 
   std::size_t size() const { return x.size(); }
   template <class F>
   void for_each_field(F&& f) {
     f(x); f(v); f(normal); f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
-    f(db_minus); f(db_plus); f(two_sided); f(id);
+    f(db_minus); f(db_plus); f(two_sided); f(id); f(body);
   }
 };
 

@@ -1,5 +1,8 @@
 #include "froude/sim/engine.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "froude/integrators/integrators.hpp"
 #include "froude/kernels/cubic_spline.hpp"
 #include "froude/kernels/wendland_c2.hpp"
@@ -16,7 +19,13 @@ class Engine final : public EngineBase<Dim> {
         integ_(opt.integrator, opt.beeman_position, opt.beeman_start),
         sort_every_(opt.sort_every),
         filter_(opt.density_filter),
-        filter_every_(opt.filter_every) {}
+        filter_every_(opt.filter_every) {
+    std::int64_t next = 0;
+    for (auto id : sys_.fluid().id) next = std::max(next, id + 1);
+    next_id_ = next;
+    classify_zones();
+    sys_.update_eos();
+  }
 
   void step(double dt) override {
     if (steps_ > 0 && steps_ % sort_every_ == 0) sys_.sort_by_cell();
@@ -24,7 +33,8 @@ class Engine final : public EngineBase<Dim> {
     integ_.step(sys_, dt);
     ++steps_;
     sys_.wrap_periodic();
-    removed_last_ = sys_.remove_outside();
+    open_boundaries(dt);
+    removed_last_ = sys_.remove_outside(mass_lost_);
     removed_ += removed_last_;
     // Density filter between steps, every N steps (seed-methods 1.2 item 8); it leaves the rate history alone.
     if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) filter_singular_ += sys_.filter_density(filter_);
@@ -51,6 +61,20 @@ class Engine final : public EngineBase<Dim> {
     cells_step_ = -1;  // the fluid cell list is rebuilt
     return sys_.wall_viscous_forces();
   }
+  std::vector<Vec<Dim>> wall_forces() override {
+    cells_step_ = -1;
+    return sys_.wall_forces();
+  }
+  double mass_in() const override { return mass_in_; }
+  double mass_out() const override { return mass_out_; }
+  double mass_lost() const override { return mass_lost_; }
+  double outlet_velocity() const override { return sys_.params().open.out_velocity; }
+  void set_outlet_velocity(double u) override {
+    sys_.set_outlet_velocity(u);
+    auto& f = sys_.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.zone[i] == kZoneOutlet) f.v[i][0] = f.vmove[i][0] = u;
+  }
   std::int64_t sweeps() const override { return sys_.sweeps(); }
   double neighbour_seconds() const override { return sys_.neighbour_seconds(); }
   double sweep_seconds() const override { return sys_.sweep_seconds(); }
@@ -58,6 +82,88 @@ class Engine final : public EngineBase<Dim> {
   std::size_t removed_last_step() const override { return removed_last_; }
 
  private:
+  // Zone of every particle from its position: the inlet buffer [in_x_lo, in_x_hi) and the outlet buffer
+  // [out_x_start, ...). Used once at the start; afterwards particles only move inlet -> fluid -> outlet.
+  void classify_zones() {
+    auto& f = sys_.fluid();
+    const OpenBoundaryParams& ob = sys_.params().open;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      f.zone[i] = kZoneFluid;
+      if (ob.inlet && f.x[i][0] < ob.in_x_hi) {
+        f.zone[i] = kZoneInlet;
+        f.v[i] = V{};
+        f.v[i][0] = ob.in_velocity;
+        f.vmove[i] = f.v[i];
+      } else if (ob.outlet && f.x[i][0] >= ob.out_x_start) {
+        enter_outlet(i);
+      }
+    }
+  }
+  void enter_outlet(std::size_t i) {
+    auto& f = sys_.fluid();
+    f.zone[i] = kZoneOutlet;
+    f.v[i] = V{};
+    f.v[i][0] = sys_.params().open.out_velocity;
+    f.vmove[i] = f.v[i];
+  }
+  // After each step: release inlet particles that crossed x_hi, capture fluid entering the outlet
+  // buffer, remove what passed the outlet's end (mass out), and insert a new inlet column whenever
+  // the buffer has advanced one dx (mass in). The buffer moves rigidly at V1, so new columns keep the
+  // lattice spacing exactly (the phase s is the distance moved since the last insertion).
+  void open_boundaries(double dt) {
+    const OpenBoundaryParams& ob = sys_.params().open;
+    if (!ob.inlet && !ob.outlet) return;
+    auto& f = sys_.fluid();
+    const std::size_t n = f.size();
+    if (ob.outlet) {
+      std::vector<char> keep(n, 1);
+      bool any = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (f.zone[i] == kZoneFluid && f.x[i][0] >= ob.out_x_start) enter_outlet(i);
+        if (f.x[i][0] > ob.out_x_end) {
+          keep[i] = 0;
+          any = true;
+        }
+      }
+      if (any) mass_out_ += sys_.remove(keep);
+    }
+    if (ob.inlet) {
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.zone[i] == kZoneInlet && f.x[i][0] >= ob.in_x_hi) f.zone[i] = kZoneFluid;
+      const double dx = sys_.params().dx;
+      const TaitEos& eos = sys_.params().eos;
+      const double g = std::abs(sys_.params().gravity[Dim - 1]);
+      const int rows = static_cast<int>(std::lround(ob.in_depth / dx));
+      phase_ += ob.in_velocity * dt;
+      while (phase_ >= dx) {
+        phase_ -= dx;
+        const std::size_t first = sys_.append(static_cast<std::size_t>(rows));
+        auto& F = sys_.fluid();
+        for (int k = 0; k < rows; ++k) {
+          const std::size_t i = first + static_cast<std::size_t>(k);
+          V x{}, v{};
+          x[0] = ob.in_x_lo + 0.5 * dx + phase_;
+          x[Dim - 1] = ob.in_z_bed + (k + 0.5) * dx;
+          v[0] = ob.in_velocity;
+          // Hydrostatic density below the inflow's free surface (seed-methods 7.3), mass rho dx^2.
+          const double rho = eos.density(eos.rho0 * g * (ob.in_depth - (k + 0.5) * dx));
+          F.x[i] = F.x_n[i] = x;
+          F.v[i] = F.v_n[i] = F.vmove[i] = F.vmove_n[i] = v;
+          F.acc[i] = F.acc_n[i] = F.acc_prev[i] = V{};
+          F.rho[i] = F.rho_n[i] = rho;
+          F.drho[i] = F.drho_n[i] = F.drho_prev[i] = 0.0;
+          F.mass[i] = rho * std::pow(dx, Dim);
+          F.tau[i] = {};
+          F.nu_t[i] = 0.0;
+          F.id[i] = next_id_++;
+          F.zone[i] = kZoneInlet;
+          mass_in_ += F.mass[i];
+        }
+      }
+    }
+  }
+
+  using V = Vec<Dim>;
   SphSystem<Dim, Kernel> sys_;
   TimeIntegrator integ_;
   int sort_every_;
@@ -66,6 +172,8 @@ class Engine final : public EngineBase<Dim> {
   std::size_t filter_singular_ = 0;
   std::int64_t steps_ = 0, cells_step_ = -1;
   std::size_t removed_ = 0, removed_last_ = 0;
+  std::int64_t next_id_ = 0;
+  double phase_ = 0.0, mass_in_ = 0.0, mass_out_ = 0.0, mass_lost_ = 0.0;
 };
 
 }  // namespace

@@ -31,6 +31,16 @@ class EngineBase {
   virtual double pressure_at(const Vec<Dim>& x) = 0;
   // Viscous force of the fluid on each wall particle (SphSystem::wall_viscous_forces).
   virtual std::vector<Vec<Dim>> wall_viscous_forces() = 0;
+  // Total force of the fluid on each wall particle (SphSystem::wall_forces).
+  virtual std::vector<Vec<Dim>> wall_forces() = 0;
+  // Mass accounting (kg/m in 2D): created at the inlet, left through the outlet, removed elsewhere
+  // (outside the domain). held = initial + in - out - lost, exactly.
+  virtual double mass_in() const = 0;
+  virtual double mass_out() const = 0;
+  virtual double mass_lost() const = 0;
+  // Outlet buffer velocity (open boundaries); the tailwater control changes it during the run.
+  virtual double outlet_velocity() const = 0;
+  virtual void set_outlet_velocity(double u) = 0;
   virtual std::int64_t sweeps() const = 0;
   virtual double neighbour_seconds() const = 0;
   virtual double sweep_seconds() const = 0;

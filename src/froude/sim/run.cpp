@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
@@ -13,6 +14,7 @@
 #include "froude/io/csv.hpp"
 #include "froude/io/json.hpp"
 #include "froude/io/vtk.hpp"
+#include "froude/sim/jump_monitor.hpp"
 #include "froude/sim/simulation.hpp"
 
 namespace froude {
@@ -100,6 +102,11 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   std::vector<std::string> cols = {"time", "steps", "dt", "fluid_particles", "mass", "kinetic_energy",
                                    "potential_energy", "mechanical_energy"};
   for (const auto& p : spec.probes) cols.push_back(p.name);
+  std::optional<JumpMonitor> jump;
+  if (sim.derived().flume) {
+    jump.emplace(sim);
+    for (const auto& c : jump->columns()) cols.push_back(c);
+  }
   io::CsvSeries series(dir / "series.csv", cols);
   io::PvdCollection pvd(dir / "frames.pvd");
 
@@ -124,6 +131,10 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     std::vector<double> row = {sim.time(), static_cast<double>(sim.steps()), sim.dt(),
                                static_cast<double>(sim.engine().fluid().size()), sim.total_mass(), ek, ep, ek + ep};
     for (double v : sim.probe_values()) row.push_back(v);
+    if (jump) {
+      for (double v : jump->sample(sim, sim.time() >= spec.average_from)) row.push_back(v);
+      jump->control(sim);
+    }
     series.row(row);
   };
   auto outputs_due = [&](bool force) {
@@ -226,11 +237,17 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   const auto pv = sim.probe_values();
   for (std::size_t k = 0; k < spec.probes.size(); ++k) probes[spec.probes[k].name] = pv[k];
   js["probes"] = probes;
+  if (jump) js["jump"] = jump->finish(sim, dir, res.report);
   io::Json files = io::Json::object();
   files["resolved_case"] = "resolved.toml";
   files["series"] = "series.csv";
   if (opt.frames) files["frames"] = "frames.pvd";
   if (shear && shear_samples > 0) files["wall_shear"] = "wall_shear.csv";
+  if (jump) {
+    files["jump_profile"] = "jump_profile.csv";
+    files["bed_shear"] = "bed_shear.csv";
+    if (spec.jump && !spec.jump->velocity_stations.empty()) files["velocity_profiles"] = "velocity_profiles.csv";
+  }
   js["files"] = files;
   io::write_json_file(dir / "summary.json", js);
   return res;

@@ -24,6 +24,7 @@ enum class RunStatus { completed, interrupted, unstable };
 struct RunResult {
   RunStatus status = RunStatus::completed;
   std::string message;           // diagnosis when unstable
+  std::string report;            // flumes: the jump's characteristics, as printed at the end
   double t = 0.0;
   std::int64_t steps = 0, sweeps = 0;
   std::size_t n_fluid = 0, n_wall = 0, removed = 0;

@@ -11,10 +11,40 @@
 
 namespace froude {
 
-Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
+namespace {
+
+// A flume expands into walls, fluid blocks and (when not given) the domain: its extent with a
+// margin of two kernel supports, and room above the walls for splashes.
+CaseSpec with_flume(const CaseSpec& in, DerivedValues& d) {
+  CaseSpec s = in;
+  if (!in.flume) return s;
+  d.flume = geometry::expand_flume(*in.flume, in.walls, in.dx, d.h);
+  const geometry::FlumeLayout& L = *d.flume;
+  s.walls_geom.insert(s.walls_geom.end(), L.walls.begin(), L.walls.end());
+  s.fluid.insert(s.fluid.end(), L.fluid.begin(), L.fluid.end());
+  if (in.domain_auto) {
+    const double m = 2.0 * d.support + in.dx;
+    s.domain_min = {L.x_min - m, L.z_min - m};
+    s.domain_max = {L.x_max + m, L.z_max + 0.5 * in.flume->wall_height + m};
+  }
+  // An inflow faster than sqrt(g H): the reference depth grows to V1^2 / g so that
+  // c0 = coef sqrt(g h_swl) >= coef V1 (the seed's c0 >= 10 v_max, seed-methods 7.1).
+  if (!s.h_swl && L.expected_speed > 0.0) {
+    const double H = geometry::reference_depth(s);
+    s.h_swl = std::max(H, L.expected_speed * L.expected_speed / d.g);
+  }
+  return s;
+}
+
+}  // namespace
+
+Simulation::Simulation(const CaseSpec& in) {
   DerivedValues& d = derived_;
-  d.g = std::hypot(spec.gravity[0], spec.gravity[1]);
-  d.h = spec.h_over_dx * spec.dx;
+  d.g = std::hypot(in.gravity[0], in.gravity[1]);
+  d.h = in.h_over_dx * in.dx;
+  d.support = 2.0 * d.h;
+  spec_ = with_flume(in, d);
+  const CaseSpec& spec = spec_;
   d.h_swl = geometry::reference_depth(spec);
   if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");
   if (!(d.g > 0.0)) throw CaseError("physics.gravity", "zero gravity needs physics.h_swl and a sound speed; not supported");
@@ -22,7 +52,6 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   d.c0 = spec.coef_sound * std::sqrt(d.g * d.h_swl);
   const TaitEos eos(spec.rho0, spec.gamma, d.c0);
   d.B = eos.B;
-  d.support = 2.0 * d.h;
 
   auto built = geometry::build_particles(spec, eos, d.h);
   // Along a periodic axis, a shape that spans the period puts particles on both ends: those at or
@@ -48,6 +77,7 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   d.n_wall = built.walls.size();
   d.fluid_removed_overlap = built.fluid_removed_overlap;
   d.wall_layers = built.wall_layers;
+  d.bodies = built.bodies;
   d.mass_min = *std::min_element(built.fluid.mass.begin(), built.fluid.mass.end());
   d.mass_max = *std::max_element(built.fluid.mass.begin(), built.fluid.mass.end());
   d.wall_mass = built.walls.size() ? built.walls.mass[0] : 0.0;
@@ -59,6 +89,7 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
   p.gravity = Vec2{{spec.gravity[0], spec.gravity[1]}};
   p.eos = eos;
   p.alpha = spec.artificial_viscosity;
+  p.wall_av = spec.wall_artificial_viscosity;
   p.xsph_eps = spec.xsph_epsilon;
   p.nu = spec.laminar_viscosity;
   p.sps = spec.turbulence == Turbulence::sps;
@@ -101,6 +132,19 @@ Simulation::Simulation(const CaseSpec& spec) : spec_(spec) {
                                                    d.support));
   p.grid_lo = lo;
   p.grid_hi = hi;
+  if (d.flume) {
+    const geometry::FlumeLayout& L = *d.flume;
+    p.open.inlet = L.inlet;
+    p.open.in_x_lo = L.in_x_lo;
+    p.open.in_x_hi = L.in_x_hi;
+    p.open.in_z_bed = 0.0;
+    p.open.in_depth = L.in_depth;
+    p.open.in_velocity = L.in_velocity;
+    p.open.outlet = L.outlet;
+    p.open.out_x_start = L.out_x_start;
+    p.open.out_x_end = L.out_x_end;
+    p.open.out_velocity = L.out_velocity;
+  }
 
   EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every, spec.density_filter,
                     spec.filter_every};

@@ -4,10 +4,12 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "froude/case/case.hpp"
+#include "froude/geometry/flume.hpp"
 #include "froude/sim/engine.hpp"
 
 namespace froude {
@@ -26,13 +28,15 @@ struct DerivedValues {
   double wall_mass = 0.0;
   double dt_acoustic_bound = 0.0;  // CFL h / c0, s (advisory)
   double dt_initial = 0.0;         // first time step, s
+  std::vector<std::string> bodies; // wall body names (WallSet::body indexes this)
+  std::optional<geometry::FlumeLayout> flume;  // the expanded [flume], when there is one
 };
 
 class Simulation {
  public:
   explicit Simulation(const CaseSpec& spec);  // throws CaseError for cases that cannot be built
 
-  const CaseSpec& spec() const { return spec_; }
+  const CaseSpec& spec() const { return spec_; }  // the case with a flume expanded (walls, fluid, domain)
   const DerivedValues& derived() const { return derived_; }
   EngineBase<2>& engine() { return *engine_; }
   const EngineBase<2>& engine() const { return *engine_; }

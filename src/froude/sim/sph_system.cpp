@@ -85,7 +85,7 @@ void SphSystem<Dim, Kernel>::sweep() {
   const V* __restrict wx = walls_.x.data();
   const V* __restrict wv = walls_.v.data();
   const double support2 = support2_, eta2 = eta2_, eps = p_.xsph_eps;
-  const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic;
+  const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic, wall_av = p_.wall_av;
   const DensityDiffusionTerm diff = p_.diffusion;
   const bool diffuse = diff.coef > 0.0;
   const double four_nu = 4.0 * p_.nu;
@@ -168,7 +168,7 @@ void SphSystem<Dim, Kernel>::sweep() {
           const double vr = dot(vij, rij);
           const double inv_r2e = 1.0 / (r2 + eta2);
           double s = pressure_term(wm[j], pi, wpr2[j]);
-          if (vr < 0.0) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
+          if (vr < 0.0 && wall_av) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
           a += (s * F) * rij;
           if (laminar) {
             const V& nw = walls_.normal[j];
@@ -196,6 +196,11 @@ void SphSystem<Dim, Kernel>::sweep() {
       });
     }
     a += g;
+    if (fluid_.zone[i] != kZoneFluid) {  // open-boundary buffer: kinematic, rates overridden
+      a = V{};
+      xs = V{};
+      if (fluid_.zone[i] == kZoneInlet) dr = 0.0;  // inlet density held hydrostatic
+    }
     if constexpr (Dim == 2)
       if (sps) fluid_.tau[i] = sps_model.stress(grad, fluid_.nu_t[i]);  // read by the next sweep (packed copy)
     fluid_.acc[i] = a;
@@ -260,34 +265,40 @@ void SphSystem<Dim, Kernel>::sort_by_cell() {
 }
 
 template <int Dim, class Kernel>
-std::size_t SphSystem<Dim, Kernel>::remove_outside() {
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
   const std::size_t n = fluid_.size();
+  std::vector<char> keep(n, 1);
   std::size_t removed = 0;
 #pragma omp parallel for schedule(static) reduction(+ : removed)
   for (std::size_t i = 0; i < n; ++i) {
-    bool inside = true;
     for (int d = 0; d < Dim; ++d) {
       const double xd = fluid_.x[i][d];
       if (p_.periodic[static_cast<std::size_t>(d)]) continue;
-      inside = inside && !(xd < p_.domain_lo[d] || xd > p_.domain_hi[d]);  // NaN stays: check_state reports it
+      if (xd < p_.domain_lo[d] || xd > p_.domain_hi[d]) keep[i] = 0;  // NaN stays: check_state reports it
     }
-    removed += inside ? 0 : 1;
+    removed += keep[i] ? 0 : 1;
   }
-  std::vector<char> keep;
-  if (removed > 0) {
-    keep.assign(n, 1);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < Dim; ++d)
-        if (!p_.periodic[static_cast<std::size_t>(d)] &&
-            (fluid_.x[i][d] < p_.domain_lo[d] || fluid_.x[i][d] > p_.domain_hi[d]))
-          keep[i] = 0;
-  }
-  if (removed > 0) {
-    fluid_.compact(keep);
-    cells_.build(fluid_.x);
-    p_rho2_.resize(fluid_.size());
-  }
+  if (removed > 0) mass += remove(keep);
   return removed;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::remove(const std::vector<char>& keep) {
+  double mass = 0.0;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (!keep[i]) mass += fluid_.mass[i];
+  fluid_.compact(keep);
+  cells_.build(fluid_.x);
+  p_rho2_.resize(fluid_.size());
+  return mass;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::append(std::size_t n) {
+  const std::size_t first = fluid_.size();
+  fluid_.resize(first + n);
+  p_rho2_.resize(fluid_.size());
+  return first;
 }
 
 template <int Dim, class Kernel>
@@ -329,6 +340,53 @@ std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_viscous_forces() {
         factor = mk.friction(fluid_.mass[i] / fluid_.rho[i], r2, F);
       }
       f -= (fluid_.mass[i] * factor) * vik;  // reaction of the force on the fluid particle
+    });
+    force[k] = f;
+  }
+  return force;
+}
+
+template <int Dim, class Kernel>
+std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_forces() {
+  update_eos();
+  cells_.build(fluid_.x);
+  const std::size_t nw = walls_.size();
+  std::vector<V> force(nw);
+  const bool dyn = p_.walls == WallKind::dynamic;
+  const double four_nu = 4.0 * p_.nu, support2 = support2_, eta2 = eta2_, h = p_.h;
+  const Kernel K = kernel_;
+  const ArtificialViscosity av = av_;
+  const MonaghanKosWall<Dim> mk = p_.mk;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < nw; ++k) {
+    const V xk = walls_.x[k], vk = walls_.v[k], nk = walls_.normal[k];
+    V f{};
+    cells_.for_each_candidate(xk, [&](std::uint32_t i, const V& shift) {
+      const V xi = fluid_.x[i] + shift;
+      const V rik = xi - xk;  // r_ij of the fluid particle i and wall particle k
+      const double r2 = norm2(rik);
+      if (r2 >= support2) return;
+      const double r = std::sqrt(r2);
+      const double F = K.grad_factor(r);
+      const V vik = fluid_.v[i] - vk;
+      const double rhoi = fluid_.rho[i];
+      V a{};  // acceleration of fluid particle i due to wall particle k, exactly as in sweep()
+      if (dyn) {
+        const double vr = dot(vik, rik), inv_r2e = 1.0 / (r2 + eta2);
+        double s = pressure_term(walls_.mass[k], p_rho2_[i], wall_p_rho2_[k]);
+        if (vr < 0.0 && p_.wall_av) s += av.from_mu(walls_.mass[k], h * vr * inv_r2e, fluid_.c[i], walls_.c[k], rhoi, walls_.rho[k]);
+        a += (s * F) * rik;
+        if (four_nu > 0.0) {
+          const double d_w = walls_.db_minus[k];
+          const double beta = norm2(nk) > 0.0 ? no_slip_factor(d_w, dot(rik, nk) - d_w) : 1.0;
+          a += (beta * laminar_viscosity_factor(four_nu, walls_.mass[k], rhoi, walls_.rho[k], F)) * vik;
+        }
+      } else {
+        a += mk.repulsion(xi, fluid_.v[i], fluid_.c[i], xk, vk, nk, walls_.db_minus[k], walls_.db_plus[k],
+                          walls_.two_sided[k] != 0);
+        a += mk.friction(fluid_.mass[i] / rhoi, r2, F) * vik;
+      }
+      f -= fluid_.mass[i] * a;  // Newton's third law: the wall feels -m_i a_ik
     });
     force[k] = f;
   }

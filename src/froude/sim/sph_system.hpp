@@ -21,6 +21,19 @@
 
 namespace froude {
 
+// Open boundaries (inlet/outlet flumes): buffer zones whose particles move kinematically (no
+// pressure or gravity acceleration), seen by the fluid as ordinary neighbours. Inlet: particles carry
+// the prescribed velocity and hydrostatic density; outlet: the prescribed velocity, density from
+// continuity. Zones are tagged per particle (FluidSet::zone); engine.cpp moves particles between them.
+struct OpenBoundaryParams {
+  bool inlet = false;
+  double in_x_lo = 0.0, in_x_hi = 0.0;   // buffer [x_lo, x_hi]; particles are released at x_hi
+  double in_z_bed = 0.0, in_depth = 0.0, in_velocity = 0.0;
+  bool outlet = false;
+  double out_x_start = 0.0, out_x_end = 0.0;  // buffer [x_start, x_end]; particles past x_end leave
+  double out_velocity = 0.0;
+};
+
 template <int Dim>
 struct SphParams {
   using V = Vec<Dim>;
@@ -28,6 +41,7 @@ struct SphParams {
   V gravity{};
   TaitEos eos;
   double alpha = 0.0;       // artificial viscosity (seed eq. 6)
+  bool wall_av = true;      // artificial viscosity in fluid-wall pairs too (dynamic walls); off = free-slip bed
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
   double nu = 0.0;          // laminar kinematic viscosity (Lo & Shao), m^2/s; 0 = off
@@ -40,6 +54,7 @@ struct SphParams {
   V grid_lo{}, grid_hi{};      // neighbour grid (covers walls and domain)
   V domain_lo{}, domain_hi{};  // fluid particles leaving this box are removed (open axes)
   std::array<bool, Dim> periodic{};  // periodic axes: the domain extent is the period
+  OpenBoundaryParams open;
 };
 
 // Maxima over one sweep, for the time step (seed-methods 1.4).
@@ -60,6 +75,7 @@ class SphSystem {
   WallSet<Dim>& walls() { return walls_; }
   const WallSet<Dim>& walls() const { return walls_; }
   const SphParams<Dim>& params() const { return p_; }
+  void set_outlet_velocity(double u) { p_.open.out_velocity = u; }
   const Kernel& kernel() const { return kernel_; }
 
   // Dynamic walls integrate their density with the fluid's scheme; Monaghan-Kos walls do not.
@@ -80,8 +96,13 @@ class SphSystem {
   std::size_t filter_density(DensityFilterKind kind);
   // Bring positions back into the domain along periodic axes.
   void wrap_periodic();
-  // Remove fluid particles outside the domain box (non-finite ones stay, for check_state); returns how many.
-  std::size_t remove_outside();
+  // Remove fluid particles outside the domain box (non-finite ones stay, for check_state); returns how
+  // many, and adds their mass to `mass`.
+  std::size_t remove_outside(double& mass);
+  // Remove the fluid particles for which keep[i] == 0; returns their mass.
+  double remove(const std::vector<char>& keep);
+  // Append n fluid particles (every field sized; the caller fills them). Returns the first new index.
+  std::size_t append(std::size_t n);
 
   // Rebuild the fluid cell list at the current positions (before diagnostics that search neighbours).
   void rebuild_cells() { cells_.build(fluid_.x); }
@@ -89,6 +110,9 @@ class SphSystem {
   // (dynamic walls, with the no-slip extrapolation) or of the Monaghan-Kos friction. Summed along a
   // wall and divided by its length it is the wall shear stress tau_w = rho nu du_t/dn.
   std::vector<V> wall_viscous_forces();
+  // Total force of the fluid on each wall particle (N/m in 2D): the reaction of every fluid-wall pair
+  // term (dynamic walls: pressure, artificial and laminar viscosity; Monaghan-Kos: repulsion and friction).
+  std::vector<V> wall_forces();
   // Pressure interpolated at a point (Shepard-normalised kernel sum over fluid); 0 with no fluid near.
   double pressure_at(const V& x) const;
 

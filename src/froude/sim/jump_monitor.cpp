@@ -1,0 +1,385 @@
+#include "froude/sim/jump_monitor.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/io/csv.hpp"
+
+namespace froude {
+
+namespace d = diagnostics;
+
+namespace {
+
+std::vector<char> free_fluid_mask(const FluidSet<2>& f) {
+  std::vector<char> m(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) m[i] = f.zone[i] == kZoneFluid ? 1 : 0;
+  return m;
+}
+
+double json_num(double v) { return std::isfinite(v) ? v : std::nan(""); }
+
+io::Json pair(double a, double b) {
+  io::Json j = io::Json::array();
+  j.push_back(json_num(a));
+  j.push_back(json_num(b));
+  return j;
+}
+
+bool is_channel(const Simulation& sim, std::int32_t body) {
+  const auto& names = sim.derived().bodies;
+  return body >= 0 && static_cast<std::size_t>(body) < names.size() && names[static_cast<std::size_t>(body)] == "channel";
+}
+
+}  // namespace
+
+JumpMonitor::JumpMonitor(const Simulation& sim) {
+  const CaseSpec& s = sim.spec();
+  const DerivedValues& dv = sim.derived();
+  spec_ = s.jump ? *s.jump : JumpDiagnosticsSpec{};
+  dx_ = s.dx;
+  g_ = dv.g;
+  rho0_ = s.rho0;
+  const auto& L = *dv.flume;
+  q_inlet_ = L.q;
+  const double x0 = spec_.x_range ? (*spec_.x_range)[0] : L.basin_x0;
+  const double x1 = spec_.x_range ? (*spec_.x_range)[1] : L.basin_x1;
+  const double bin = spec_.bin > 0.0 ? spec_.bin : 2.0 * dx_;
+  bins_ = d::Bins::cover(x0, x1, bin);
+  shear_bins_ = bins_;
+  bed_ = d::Bed{0.0, -s.flume->bed_slope};
+  for (std::size_t b = 0; b < dv.bodies.size(); ++b)
+    if (!dv.bodies[b].empty() && dv.bodies[b] != "channel") {
+      bodies_.push_back(dv.bodies[b]);
+      body_index_.push_back(static_cast<int>(b));
+    }
+  body_force_.resize(bodies_.size());
+  if (s.flume->outlet && s.flume->outlet->hold_toe_at && L.outlet && L.q > 0.0) {
+    // A jump whose tailwater is dy too high moves upstream at c ~ dy sqrt(g/y1)/sqrt(2) (moving-jump
+    // momentum balance with Belanger's asymptote Y ~ sqrt(2) F1 - 1/2), so K = sqrt(2 y1/g) / tau
+    // makes the toe settle with time scale tau; a slow integral term removes the offset. The held
+    // depth ends where the jump needs it, so the measured y2 is the jump's own, not a setting.
+    control_ = true;
+    target_ = *s.flume->outlet->hold_toe_at;
+    tau_ = s.flume->outlet->toe_response_time;
+    yt0_ = L.out_depth;
+    gain_ = std::sqrt(2.0 * L.in_depth / g_) / tau_;
+  }
+  vel_u_.resize(spec_.velocity_stations.size());
+  vel_w_.resize(spec_.velocity_stations.size());
+}
+
+std::vector<std::string> JumpMonitor::columns() const {
+  std::vector<std::string> c = {"jump_toe", "jump_y1", "jump_y2", "jump_F1"};
+  for (double x : spec_.gauges) c.push_back(fmt::format("depth_at_{:g}", x));
+  for (double x : spec_.discharge_sections) c.push_back(fmt::format("discharge_at_{:g}", x));
+  for (const auto& b : bodies_) c.push_back("force_x_" + b);
+  c.insert(c.end(), {"mass_in", "mass_out", "mass_lost", "outlet_depth"});
+  return c;
+}
+
+d::SurfaceProfile JumpMonitor::profile(const Simulation& sim) const {
+  const auto& f = sim.engine().fluid();
+  const auto mask = free_fluid_mask(f);
+  return d::surface_profile(f.x, f.v, bins_, d::SurfaceSpec{dx_, bed_}, mask);
+}
+
+d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
+                                     double force) const {
+  d::JumpOptions o;
+  o.g = g_;
+  o.rho = rho0_;
+  o.obstacle_force = force;
+  if (toe_margin_ > 0.0 && y1_.count() > 0) o.y1_gap = std::max(o.y1_gap, toe_margin_ / y1_.mean());
+  if (spec_.y1_section) o.y1_section = d::Range{(*spec_.y1_section)[0], (*spec_.y1_section)[1]};
+  if (spec_.y2_section) o.y2_section = d::Range{(*spec_.y2_section)[0], (*spec_.y2_section)[1]};
+  const auto x = bins_.centres();
+  return d::analyse_jump(x, depth, q, o, u_s);
+}
+
+// Discharge: the inlet's, or measured through the middle of the y1 section (reservoir flumes).
+double JumpMonitor::measured_q(const Simulation& sim, const d::JumpAnalysis& a) const {
+  if (q_inlet_ > 0.0) return q_inlet_;
+  if (!a.depths_found) return std::nan("");
+  const auto& f = sim.engine().fluid();
+  return d::discharge(f.x, f.v, f.mass, f.rho, 0.5 * (a.y1_section.lo + a.y1_section.hi), dx_);
+}
+
+// Streamwise force of the fluid on every wall particle inside the control volume between the middles
+// of the y1 and y2 sections (obstacle, porous array, bed friction): the F of the momentum balance.
+double JumpMonitor::control_volume_force(const std::vector<Vec2>& forces, const WallSet<2>& w,
+                                         const d::JumpAnalysis& a) const {
+  if (!a.depths_found || forces.size() != w.size()) return 0.0;
+  const double xa = 0.5 * (a.y1_section.lo + a.y1_section.hi), xb = 0.5 * (a.y2_section.lo + a.y2_section.hi);
+  double F = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (w.x[k][0] >= xa && w.x[k][0] <= xb) F += forces[k][0];
+  return F;
+}
+
+std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
+  const auto prof = profile(sim);
+  d::JumpAnalysis a = analyse(prof.depth, prof.u_s, q_inlet_ > 0.0 ? q_inlet_ : 1.0, 0.0);
+  const double q = measured_q(sim, a);
+  if (q_inlet_ <= 0.0 && std::isfinite(q) && q > 0.0) a = analyse(prof.depth, prof.u_s, q, 0.0);
+  std::vector<double> row = {a.x_toe, a.y1, a.y2, a.F1};
+  const auto& f = sim.engine().fluid();
+  const auto mask = free_fluid_mask(f);
+  for (double x : spec_.gauges) row.push_back(d::depth_gauge(f.x, f.v, x, d::SurfaceSpec{dx_, bed_}, mask).depth);
+  for (double x : spec_.discharge_sections) row.push_back(d::discharge(f.x, f.v, f.mass, f.rho, x, dx_));
+  std::vector<Vec2> forces;
+  if (!bodies_.empty() || average) forces = sim.engine().wall_forces();
+  const auto& w = sim.engine().walls();
+  std::vector<double> body_fx(bodies_.size(), 0.0);
+  for (std::size_t k = 0; k < forces.size(); ++k)
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      if (w.body[k] == body_index_[b]) body_fx[b] += forces[k][0];
+  row.insert(row.end(), body_fx.begin(), body_fx.end());
+  const auto& e = sim.engine();
+  const double u_out = e.outlet_velocity();
+  row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), q_inlet_ > 0.0 && u_out > 0.0 ? q_inlet_ / u_out : std::nan("")});
+  last_toe_ = a.x_toe;
+
+  if (average) {
+    if (samples_ == 0) {
+      mass_held_first_ = sim.total_mass();
+      mass_in_first_ = e.mass_in();
+      mass_out_first_ = e.mass_out();
+      t_first_ = sim.time();
+      force_sum_.assign(w.size(), Vec2{});
+    }
+    ++samples_;
+    mass_held_last_ = sim.total_mass();
+    mass_in_last_ = e.mass_in();
+    mass_out_last_ = e.mass_out();
+    t_last_ = sim.time();
+    depth_avg_.add(prof.depth);
+    us_avg_.add(prof.u_s);
+    // Discharge and momentum flux through each bin, per unit width (slab = the bin):
+    // q = sum V_i u_i / w, S = sum V_i (p_i/rho_i + u_i^2) / w (m^3/s^2), V_i = m_i/rho_i. Steady and
+    // frictionless, S is the same at every section (momentum conservation), whatever the velocity and
+    // pressure profiles; the depth formula g y^2/2 + q^2/y assumes them uniform and hydrostatic.
+    std::vector<double> qb(bins_.n, 0.0), Sb(bins_.n, 0.0);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (!mask[i]) continue;
+      const auto b = bins_.index(f.x[i][0]);
+      if (!b) continue;
+      const double V = f.mass[i] / f.rho[i], u = f.v[i][0];
+      qb[*b] += V * u / bins_.width;
+      Sb[*b] += V * (f.p[i] / f.rho[i] + u * u) / bins_.width;
+    }
+    q_avg_.add(qb);
+    S_avg_.add(Sb);
+    for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[k] += forces[k];
+    // Bed shear: the streamwise viscous force (laminar with the no-slip extrapolation, or Monaghan-Kos
+    // friction) on the bed's particles (upward normal), per bin width: tau_b = rho nu du/dn at the bed.
+    // The pressure term's tangential part (lattice noise of the dynamic boundary) is left out.
+    std::vector<d::WallForceRow> bed;
+    const auto visc = sim.engine().wall_viscous_forces();
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (w.normal[k][1] > 0.7 && is_channel(sim, w.body[k]))
+        bed.push_back({w.x[k][0], visc[k][0]});
+    shear_avg_.add(d::bed_shear_profile(bed, shear_bins_));
+    const double height = sim.spec().flume->wall_height;
+    for (std::size_t k = 0; k < spec_.velocity_stations.size(); ++k) {
+      d::VelocityProfileSpec vs;
+      vs.x_s = spec_.velocity_stations[k];
+      vs.dz = dx_;
+      vs.dx = dx_;
+      vs.bed = bed_;
+      vs.height = height;
+      const auto vp = d::velocity_profile(f.x, f.v, vs, mask);
+      vel_u_[k].add(vp.u);
+      vel_w_[k].add(vp.w);
+    }
+    auto add = [](d::RunningStats& st, double v) {
+      if (std::isfinite(v)) st.add(v);
+    };
+    add(toe_, a.x_toe);
+    add(y1_, a.y1);
+    add(y2_, a.y2);
+    add(F1_, a.F1);
+    add(ratio_, a.y2 / a.y1);
+    add(loss_, a.EL_over_E1);
+    add(Lj_, a.Lj);
+    add(q_, q);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) body_force_[b].add(body_fx[b]);
+  }
+  return row;
+}
+
+void JumpMonitor::control(Simulation& sim) {
+  if (!control_) return;
+  const double t = sim.time(), dt = t - last_time_;
+  last_time_ = t;
+  if (!std::isfinite(last_toe_)) return;  // no toe in this sample: keep the setting
+  if (!std::isfinite(toe_filtered_)) toe_filtered_ = last_toe_;
+  const double w = std::min(1.0, dt / (0.5 * tau_));
+  toe_filtered_ += w * (last_toe_ - toe_filtered_);
+  const double e = toe_filtered_ - target_;
+  integral_ += e * dt;
+  double yt = yt0_ + gain_ * (e + integral_ / (4.0 * tau_));
+  yt = std::clamp(yt, 0.5 * yt0_, 1.5 * yt0_);
+  sim.engine().set_outlet_velocity(q_inlet_ / yt);
+}
+
+io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, std::string& report) {
+  io::Json js = io::Json::object();
+  js["samples"] = static_cast<long long>(samples_);
+  js["window"] = pair(t_first_, t_last_);
+  const auto& L = *sim.derived().flume;
+  if (L.cylinders > 0 || L.porosity_target < 1.0) {
+    io::Json p = io::Json::object();
+    p["cylinders"] = L.cylinders;
+    p["rows"] = L.cylinder_rows;
+    p["porosity_target"] = L.porosity_target;
+    p["porosity_geometric"] = L.porosity_geometric;
+    p["porosity_particles"] = L.porosity_particles;
+    p["pitch_longitudinal"] = L.cylinder_pitch_x;
+    p["pitch_transverse"] = L.cylinder_pitch_z;
+    p["min_gap"] = L.cylinder_min_gap;
+    js["porous"] = p;
+  }
+  // Mass: the bookkeeping identity, and over the window the outflow against the inflow.
+  const auto& e = sim.engine();
+  io::Json m = io::Json::object();
+  m["initial"] = sim.initial_mass();
+  m["in"] = e.mass_in();
+  m["out"] = e.mass_out();
+  m["lost"] = e.mass_lost();
+  m["held"] = sim.total_mass();
+  const double identity = sim.total_mass() - (sim.initial_mass() + e.mass_in() - e.mass_out() - e.mass_lost());
+  m["identity_error"] = identity;
+  const double din = mass_in_last_ - mass_in_first_, dout = mass_out_last_ - mass_out_first_;
+  const double dheld = mass_held_last_ - mass_held_first_;
+  if (din > 0.0) {
+    m["window_in"] = din;
+    m["window_out"] = dout;
+    m["window_held_change"] = dheld;
+    m["window_out_over_in"] = dout / din;
+  }
+  js["mass_balance"] = m;
+  if (samples_ == 0) {
+    js["message"] = "no samples in the averaging window";
+    report = "jump: no samples in the averaging window (time.average_from)\n";
+    return js;
+  }
+
+  const auto depth = depth_avg_.mean(), depth_sd = depth_avg_.stddev(), us = us_avg_.mean();
+  const double q = q_inlet_ > 0.0 ? q_inlet_ : q_.mean();
+  // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean
+  // toe (at least one y1), so that the oscillating roller does not enter it.
+  toe_margin_ = toe_.count() > 1 ? 2.0 * toe_.stddev() : 0.0;
+  d::JumpAnalysis a = analyse(depth, us, q, 0.0);
+  // Mean wall forces; the control-volume force enters the momentum balance.
+  std::vector<Vec2> mean_force(force_sum_.size());
+  for (std::size_t k = 0; k < force_sum_.size(); ++k) mean_force[k] = force_sum_[k] * (1.0 / static_cast<double>(samples_));
+  const double F = control_volume_force(mean_force, sim.engine().walls(), a);
+  a = analyse(depth, us, q, F);
+  // Flux form of the momentum balance between the middles of the y1 and y2 sections.
+  const auto qmean = q_avg_.mean(), Smean = S_avg_.mean();
+  double S1 = std::nan(""), S2 = std::nan("");
+  if (a.depths_found) {
+    if (auto b = bins_.index(0.5 * (a.y1_section.lo + a.y1_section.hi))) S1 = Smean[*b];
+    if (auto b = bins_.index(0.5 * (a.y2_section.lo + a.y2_section.hi))) S2 = Smean[*b];
+  }
+
+  {
+    io::CsvSeries c(dir / "jump_profile.csv", {"x", "depth_mean", "depth_std", "eta_mean", "surface_u_mean",
+                                               "discharge_mean", "momentum_flux_mean", "samples"});
+    const auto cnt = depth_avg_.count();
+    for (std::size_t i = 0; i < bins_.n; ++i)
+      c.row({bins_.centre(i), depth[i], depth_sd[i], bed_.z(bins_.centre(i)) + depth[i], us[i], qmean[i], Smean[i],
+             static_cast<double>(cnt[i])});
+  }
+  {
+    io::CsvSeries c(dir / "bed_shear.csv", {"x", "tau_b_mean", "tau_b_std"});
+    const auto mean = shear_avg_.mean(), sd = shear_avg_.stddev();
+    for (std::size_t i = 0; i < shear_bins_.n; ++i) c.row({shear_bins_.centre(i), mean[i], sd[i]});
+  }
+  if (!spec_.velocity_stations.empty()) {
+    io::CsvSeries c(dir / "velocity_profiles.csv", {"x", "z", "u_mean", "u_std", "w_mean", "samples"});
+    for (std::size_t k = 0; k < vel_u_.size(); ++k) {
+      const auto u = vel_u_[k].mean(), usd = vel_u_[k].stddev(), wv = vel_w_[k].mean();
+      const auto cnt = vel_u_[k].count();
+      for (std::size_t j = 0; j < u.size(); ++j)
+        c.row({spec_.velocity_stations[k], bed_.z(spec_.velocity_stations[k]) + (static_cast<double>(j) + 0.5) * dx_, u[j],
+               usd[j], wv[j], static_cast<double>(cnt[j])});
+    }
+  }
+
+  auto spread = [](const d::RunningStats& st) { return st.count() ? json_num(st.stddev()) : std::nan(""); };
+  js["toe_found"] = a.toe_found;
+  js["depths_found"] = a.depths_found;
+  if (!a.message.empty()) js["message"] = a.message;
+  js["x_toe"] = json_num(a.x_toe);
+  js["x_toe_spread"] = spread(toe_);
+  js["y1"] = json_num(a.y1);
+  js["y1_spread"] = spread(y1_);
+  js["y1_section"] = pair(a.y1_section.lo, a.y1_section.hi);
+  js["y2"] = json_num(a.y2);
+  js["y2_spread"] = spread(y2_);
+  js["y2_section"] = pair(a.y2_section.lo, a.y2_section.hi);
+  js["q"] = json_num(q);
+  js["q_source"] = q_inlet_ > 0.0 ? "inlet" : "measured at the y1 section";
+  js["V1"] = json_num(a.V1);
+  js["F1"] = json_num(a.F1);
+  js["F1_spread"] = spread(F1_);
+  js["y2_over_y1"] = json_num(a.y2 / a.y1);
+  js["y2_over_y1_spread"] = spread(ratio_);
+  js["y2_over_y1_belanger"] = json_num(a.Y_B);
+  js["belanger_deviation"] = json_num(a.belanger_deviation);
+  js["E1"] = json_num(a.E1);
+  js["E2"] = json_num(a.E2);
+  js["EL_over_E1"] = json_num(a.EL_over_E1);
+  js["EL_over_E1_spread"] = spread(loss_);
+  js["EL_over_E1_belanger"] = json_num(a.EL_over_E1_belanger);
+  js["jump_length"] = json_num(a.Lj);
+  js["jump_length_spread"] = spread(Lj_);
+  js["jump_length_over_y2"] = json_num(a.Lj / a.y2);
+  js["roller_length"] = json_num(a.Lr);
+  io::Json mb = io::Json::object();
+  mb["M"] = json_num(a.M);
+  mb["F_over_rho"] = json_num(a.F_over_rho);
+  mb["residual"] = json_num(a.momentum_residual);
+  mb["closure"] = json_num(a.momentum_closure);
+  mb["residual_over_S1"] = json_num(a.momentum_residual_rel);
+  mb["flux_S1"] = json_num(S1);
+  mb["flux_S2"] = json_num(S2);
+  mb["flux_residual"] = json_num(S1 - S2 - a.F_over_rho);
+  mb["flux_residual_over_S1"] = json_num((S1 - S2 - a.F_over_rho) / S1);
+  js["momentum_balance"] = mb;
+  io::Json bf = io::Json::object();
+  for (std::size_t b = 0; b < bodies_.size(); ++b) bf[bodies_[b]] = json_num(body_force_[b].mean());
+  js["body_force_x_mean"] = bf;
+
+  report = fmt::format("hydraulic jump (averaged over {} samples, t = {:.3g}..{:.3g} s):\n", samples_, t_first_, t_last_);
+  if (!a.depths_found) {
+    report += fmt::format("  no jump found: {}\n", a.message);
+  } else {
+    report += fmt::format("  toe at x = {:.3f} m (+- {:.3f}); y1 = {:.4f} m, y2 = {:.4f} m, q = {:.4f} m^2/s\n", a.x_toe,
+                          toe_.count() ? toe_.stddev() : 0.0, a.y1, a.y2, q);
+    report += fmt::format("  F1 = {:.3f}   y2/y1 = {:.3f}  (Belanger {:.3f}, {:+.1f} %)\n", a.F1, a.y2 / a.y1, a.Y_B,
+                          100.0 * a.belanger_deviation);
+    report += fmt::format("  E_L/E1 = {:.3f}  (Belanger {:.3f});  jump length {:.3f} m = {:.2f} y2\n", a.EL_over_E1,
+                          a.EL_over_E1_belanger, a.Lj, a.Lj / a.y2);
+    report += fmt::format("  momentum balance: M = {:.4g} m^3/s^2, F/rho = {:.4g}, residual {:.3g} ({:+.1f} % of S1",
+                          a.M, a.F_over_rho, a.momentum_residual, 100.0 * a.momentum_residual_rel);
+    report += std::abs(a.F_over_rho) > 0.05 * std::abs(a.M) || std::abs(a.F_over_rho) > 1e-12
+                  ? fmt::format(", closure {:+.1f} %)\n", 100.0 * a.momentum_closure)
+                  : ")\n";
+    report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
+                          "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
+  }
+  if (din > 0.0)
+    report += fmt::format("  mass: in {:.5g}, out {:.5g}, held {:.5g} kg/m; over the window out/in = {:.4f}\n",
+                          e.mass_in(), e.mass_out(), sim.total_mass(), dout / din);
+  if (L.cylinders > 0)
+    report += fmt::format("  porous array: {} cylinders in {} rows, porosity {:.3f} (target {:.3f}, particles {:.3f})\n",
+                          L.cylinders, L.cylinder_rows, L.porosity_geometric, L.porosity_target, L.porosity_particles);
+  return js;
+}
+
+}  // namespace froude

@@ -1,0 +1,69 @@
+// Hydraulic-jump monitoring for flume runs: what run_case samples and writes besides the engine's
+// own output. Every sample (one per series.csv row) gives series.csv columns (jump toe, depth
+// gauges, discharges, forces on the named bodies, mass in/out); samples at or after
+// time.average_from also enter the time averages: free-surface profile, surface velocity, wall
+// forces per particle (bed shear, obstacle force), velocity profiles, and the spread of every
+// instantaneous jump characteristic. At the end the averaged profile is analysed
+// (diagnostics::analyse_jump): y1, y2, F1, E_L/E1, lengths, momentum balance.
+// Files: jump_profile.csv, velocity_profiles.csv, bed_shear.csv; a "jump" block in summary.json.
+#pragma once
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "froude/diagnostics/jump.hpp"
+#include "froude/io/json.hpp"
+#include "froude/sim/simulation.hpp"
+
+namespace froude {
+
+class JumpMonitor {
+ public:
+  explicit JumpMonitor(const Simulation& sim);
+
+  std::vector<std::string> columns() const;  // series.csv columns, after the engine's
+  // Values for the columns; `average` adds the sample to the time averages.
+  std::vector<double> sample(Simulation& sim, bool average);
+  std::size_t averaged_samples() const { return samples_; }
+  // Tailwater control (flume.outlet.hold_toe_at): after a sample, y_t = y_t0 + K e + (K / 4 tau) int e dt
+  // with e = x_toe - x_target and the toe low-pass filtered over half the response time; the outlet
+  // moves at q / y_t.
+  void control(Simulation& sim);
+
+  // Analyse the averages, write the CSV files into `dir`, return the summary block; `report` gets the
+  // lines the command line prints.
+  io::Json finish(Simulation& sim, const std::filesystem::path& dir, std::string& report);
+
+ private:
+  diagnostics::SurfaceProfile profile(const Simulation& sim) const;
+  diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
+                                    double force) const;
+  double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
+  double control_volume_force(const std::vector<Vec2>& forces, const WallSet<2>& w,
+                              const diagnostics::JumpAnalysis& a) const;
+
+  JumpDiagnosticsSpec spec_;
+  double dx_ = 0.0, g_ = 9.81, rho0_ = 1000.0;
+  double q_inlet_ = 0.0;
+  diagnostics::Bins bins_;
+  diagnostics::Bed bed_;
+  std::vector<std::string> bodies_;       // named bodies other than the channel, for force columns
+  std::vector<int> body_index_;
+  // Averages.
+  std::size_t samples_ = 0;
+  diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_;
+  std::vector<Vec2> force_sum_;          // per wall particle
+  std::vector<diagnostics::ProfileAverager> vel_u_, vel_w_;
+  diagnostics::RunningStats toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, q_;
+  std::vector<diagnostics::RunningStats> body_force_;
+  double mass_held_first_ = 0.0, mass_in_first_ = 0.0, mass_out_first_ = 0.0, t_first_ = 0.0;
+  double mass_held_last_ = 0.0, mass_in_last_ = 0.0, mass_out_last_ = 0.0, t_last_ = 0.0;
+  diagnostics::Bins shear_bins_;
+  double last_toe_ = std::nan(""), toe_filtered_ = std::nan(""), last_time_ = 0.0;
+  double yt0_ = 0.0, gain_ = 0.0, target_ = 0.0, tau_ = 0.0, integral_ = 0.0;
+  bool control_ = false;
+  double toe_margin_ = 0.0;
+};
+
+}  // namespace froude

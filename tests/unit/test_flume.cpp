@@ -1,0 +1,221 @@
+// Flume features ([flume], geometry/flume.hpp) and their particles: inlet parameters against the
+// seed's own numbers, buffers and outlet depth, solid bodies without fluid inside, porous arrays, the
+// named bodies, the thin-wall and resolution errors, and the case round trip.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "froude/case/parse.hpp"
+#include "froude/core/error.hpp"
+#include "froude/diagnostics/jump.hpp"
+#include "froude/geometry/builder.hpp"
+#include "froude/geometry/flume.hpp"
+#include "froude/geometry/porous.hpp"
+#include "froude/sim/simulation.hpp"
+
+using namespace froude;
+
+namespace {
+
+const std::string kInletFlume = R"(
+[case]
+name = "t"
+[numerics]
+dx = 0.02
+[time]
+end = 0.1
+[flume]
+length = 2.5
+wall_height = 0.6
+jump_start = 0.8
+[flume.inlet]
+depth = 0.1
+froude = 3.5
+[flume.outlet]
+depth = 0.0
+)";
+
+std::string expect_case_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    const CaseSpec s = parse_case_string(text, overrides, "test");
+    Simulation sim(s);
+  } catch (const CaseError& e) {
+    return e.key + " | " + e.what();
+  }
+  ADD_FAILURE() << "no CaseError";
+  return {};
+}
+
+}  // namespace
+
+TEST(Flume, InletFromDischargeAndFroudeMatchesTheSeed) {
+  // Seed section 3.2: q = 10.96 m^2/s gives y1 = 1.76, 1.0, 0.846, 0.788 m for F1 = 1.5, 3.5, 4.5, 5.0
+  // (y1 = (q / (F1 sqrt g))^(2/3)); the seed prints them to 2-3 digits.
+  const double expect[][2] = {{1.5, 1.76}, {3.5, 1.0}, {4.5, 0.846}, {5.0, 0.788}};
+  for (const auto& e : expect) {
+    const std::string text = "[case]\nname = \"t\"\n[numerics]\ndx = 0.1\n[time]\nend = 1.0\n[flume]\nlength = 20.0\n"
+                             "wall_height = 12.0\n[flume.inlet]\ndischarge = 10.96\nfroude = " + std::to_string(e[0]) + "\n";
+    const CaseSpec s = parse_case_string(text, {}, "test");
+    ASSERT_TRUE(s.flume && s.flume->inlet);
+    EXPECT_NEAR(s.flume->inlet->depth, e[1], 0.005) << "F1 = " << e[0];
+    EXPECT_NEAR(s.flume->inlet->velocity * s.flume->inlet->depth, 10.96, 1e-12);
+    EXPECT_NEAR(s.flume->inlet->velocity / std::sqrt(9.81 * s.flume->inlet->depth), e[0], 1e-12);
+  }
+}
+
+TEST(Flume, InletVelocityAndBuffers) {
+  const CaseSpec s = parse_case_string(kInletFlume, {}, "test");
+  ASSERT_TRUE(s.flume && s.flume->inlet);
+  const double V1 = 3.5 * std::sqrt(9.81 * 0.1);  // F1 = V1 / sqrt(g y1)
+  EXPECT_NEAR(s.flume->inlet->velocity, V1, 1e-12);
+  Simulation sim(s);
+  const auto& L = *sim.derived().flume;
+  EXPECT_NEAR(L.q, V1 * 0.1, 1e-12);
+  // Buffers: 2h + dx rounded up to whole dx (h = 1.3 dx: 3.6 dx -> 4 dx).
+  EXPECT_NEAR(L.in_x_hi - L.in_x_lo, 0.08, 1e-12);
+  EXPECT_NEAR(L.out_x_end - L.out_x_start, 0.08, 1e-12);
+  // Outlet depth: Belanger's conjugate depth 4.475 y1 rounded to whole dx = 0.44 m; u_out = q / y_t.
+  EXPECT_NEAR(diagnostics::belanger_ratio(3.5), (std::sqrt(99.0) - 1.0) / 2.0, 1e-12);
+  EXPECT_NEAR(L.out_depth, 0.44, 1e-12);
+  EXPECT_NEAR(L.out_velocity, L.q / 0.44, 1e-12);
+  // c0 >= coef V1: the reference depth becomes V1^2 / g (seed-methods 7.1, c0 >= 10 v_max).
+  EXPECT_NEAR(sim.derived().c0, 10.0 * V1, 1e-9);
+  // Particles: the supercritical strip (5 rows) from the buffer to the jump start, then 22 rows.
+  const auto& f = sim.engine().fluid();
+  std::size_t inlet = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) inlet += f.zone[i] == kZoneInlet ? 1 : 0;
+  EXPECT_EQ(inlet, 4u * 5u);
+  EXPECT_EQ(f.size(), 4u * 5u + 40u * 5u + (85u + 4u) * 22u);
+  // The engine starts with the buffer particles at V1.
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.zone[i] == kZoneInlet) {
+      EXPECT_DOUBLE_EQ(f.v[i][0], V1);
+    }
+}
+
+TEST(Flume, InletInsertsColumnsAndCountsMass) {
+  // After the buffer has moved n dx, n new columns have been created: mass_in = n * rows * rho dx^2,
+  // and held = initial + in - out - lost exactly (a conservation identity of the bookkeeping).
+  const CaseSpec s = parse_case_string(kInletFlume, {"flume.length=0.6", "flume.jump_start=0.3"}, "test");
+  Simulation sim(s);
+  const double V1 = s.flume->inlet->velocity;
+  while (sim.time() < 0.02) sim.step();
+  const double moved = V1 * sim.time();
+  const auto columns = static_cast<int>(std::floor(moved / 0.02 + 1e-9));
+  const double m_col_lo = 5 * 1000.0 * 0.02 * 0.02, m_col_hi = 5 * 1001.0 * 0.02 * 0.02;
+  EXPECT_GE(sim.engine().mass_in(), columns * m_col_lo * 0.999);
+  EXPECT_LE(sim.engine().mass_in(), columns * m_col_hi * 1.001);
+  const auto& e = sim.engine();
+  EXPECT_NEAR(sim.total_mass(), sim.initial_mass() + e.mass_in() - e.mass_out() - e.mass_lost(),
+              1e-9 * sim.total_mass());
+}
+
+TEST(Flume, ReservoirGateWeirAndObstacleHaveNoFluidInside) {
+  const std::string text = R"(
+[case]
+name = "t"
+[numerics]
+dx = 0.1
+[time]
+end = 0.1
+[flume]
+length = 10.0
+wall_height = 3.0
+initial_depth = 0.5
+[flume.reservoir]
+length = 3.0
+depth = 2.0
+[flume.sluice_gate]
+opening = 0.5
+[flume.obstacle]
+x = 4.0
+thickness = 0.8
+height = 1.0
+[flume.weir]
+x = 8.0
+crest = 0.6
+)";
+  const CaseSpec s = parse_case_string(text, {}, "test");
+  Simulation sim(s);
+  const auto& f = sim.engine().fluid();
+  const double t_gate = std::ceil(2 * 0.13 / 0.1) * 0.1;  // default thickness: 2h rounded up to dx
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double x = f.x[i][0], z = f.x[i][1];
+    EXPECT_FALSE(x > 0.0 && x < t_gate && z > 0.5) << "fluid inside the gate at " << x << ", " << z;
+    EXPECT_FALSE(x > 4.0 && x < 4.8 && z < 1.0) << "fluid inside the obstacle at " << x << ", " << z;
+    EXPECT_FALSE(x > 8.0 && z < 0.6 && x < 8.0 + t_gate) << "fluid inside the weir";
+    EXPECT_FALSE(x > 8.0 + t_gate) << "initial basin water stops at the weir";
+  }
+  // Reservoir: 30 x 20 particles; basin water from the gate to the weir: (8 - t_gate)/dx x 5, less the obstacle 8 x 5.
+  const auto nres = 30u * 20u, nbasin = static_cast<unsigned>(std::lround((8.0 - t_gate) / 0.1)) * 5u - 8u * 5u;
+  EXPECT_EQ(f.size(), nres + nbasin);
+  const auto& names = sim.derived().bodies;
+  for (const char* b : {"channel", "gate", "obstacle", "weir"})
+    EXPECT_NE(std::find(names.begin(), names.end(), b), names.end()) << b;
+}
+
+TEST(Flume, PorousArrayAsBuilt) {
+  const std::string text = kInletFlume + R"(
+[flume.porous]
+x = 0.9
+length = 1.15
+height = 0.46
+diameter = 0.1
+rows = 0
+porosity = 0.88
+)";
+  const CaseSpec s = parse_case_string(text, {}, "test");
+  Simulation sim(s);
+  const auto& L = *sim.derived().flume;
+  ASSERT_GT(L.cylinders, 0);
+  // Geometric porosity from the count: 1 - N pi D^2 / (4 L H) (seed eq. 18).
+  EXPECT_NEAR(L.porosity_geometric, 1.0 - L.cylinders * M_PI * 0.01 / (4 * 1.15 * 0.46), 1e-12);
+  EXPECT_NEAR(L.porosity_geometric, 0.88, 0.02);
+  EXPECT_NEAR(L.porosity_particles, L.porosity_geometric, 0.03);
+  EXPECT_GE(L.cylinder_min_gap, 3 * 0.02 - 1e-12);
+  // No fluid particle starts inside a cylinder (or within 0.45 dx of its surface).
+  geometry::CylinderArraySpec cs{0.9, 1.15, 0.0, 0.46, 0.1, 0, 0.88, 0.02};
+  const auto arr = geometry::design_cylinder_array(cs, 0.02, "flume.porous");
+  const auto& f = sim.engine().fluid();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (const auto& c : arr.centres) ASSERT_GT(norm(f.x[i] - c), 0.05 + 0.4 * 0.02);
+  // Every cylinder's outline carries wall particles of the body "porous".
+  const auto& w = sim.engine().walls();
+  const auto& names = sim.derived().bodies;
+  const auto porous = std::find(names.begin(), names.end(), "porous") - names.begin();
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) n += w.body[k] == porous ? 1 : 0;
+  EXPECT_GE(n, static_cast<std::size_t>(L.cylinders) * 8u);
+}
+
+TEST(Flume, ErrorsNameTheKey) {
+  // Dynamic walls thinner than the support 2h let fluid interact through them.
+  EXPECT_NE(expect_case_error(kInletFlume + "[flume.obstacle]\nx = 1.0\nthickness = 0.03\nheight = 0.2\n")
+                .find("flume.obstacle.thickness"),
+            std::string::npos);
+  // Under-resolved inflow and porous gaps.
+  EXPECT_NE(expect_case_error(kInletFlume, {"flume.inlet.depth=0.04"}).find("flume.inlet.depth"), std::string::npos);
+  const std::string porous = kInletFlume + "[flume.porous]\nx = 1.0\nlength = 0.8\nheight = 0.4\ndiameter = 0.1\n"
+                                           "rows = 6\nporosity = 0.6\n";
+  const std::string msg = expect_case_error(porous);
+  EXPECT_NE(msg.find("flume.porous.porosity"), std::string::npos) << msg;
+  // Inlet needs exactly the documented pairs.
+  EXPECT_NE(expect_case_error(kInletFlume, {"flume.inlet.velocity=3"}).find("flume.inlet"), std::string::npos);
+  // Unknown keys name their path.
+  EXPECT_NE(expect_case_error(kInletFlume, {"flume.outlet.dept=0.3"}).find("flume.outlet.dept"), std::string::npos);
+  EXPECT_NE(expect_case_error(kInletFlume, {"flume.end=\"closed\""}).find("flume.end"), std::string::npos);
+}
+
+TEST(Flume, CaseRoundTrip) {
+  const CaseSpec s = parse_case_string(kInletFlume + "[jump]\ngauges = [0.5, 1.5]\ny1_section = [0.2, 0.6]\n", {},
+                                       "test");
+  const CaseSpec back = parse_case_string(case_to_toml(s), {}, "echo");
+  ASSERT_TRUE(back.flume && back.flume->inlet && back.flume->outlet && back.jump);
+  EXPECT_EQ(back.flume->inlet->velocity, s.flume->inlet->velocity);
+  EXPECT_EQ(back.flume->length, s.flume->length);
+  EXPECT_EQ(back.jump->gauges, s.jump->gauges);
+  EXPECT_TRUE(back.domain_auto);
+  EXPECT_EQ(case_to_toml(back), case_to_toml(s));
+}
