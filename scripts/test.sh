@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: install missing packages, then build and run the whole test suite twice:
 #  1. developer build (Release, warnings as errors): unit, CLI and verification tests;
-#  2. sanitizer build (address + undefined behaviour, warnings as errors): the same suite.
+#  2. sanitizer build (address + undefined behaviour, warnings as errors): the same suite, less the
+#     whole-flume runs (label "long"; their code paths are in the unit tests).
 # Usage: scripts/test.sh [--fast]   (--fast: skip the sanitizer build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,5 +25,6 @@ if [ "${1:-}" != "--fast" ]; then
   cmake --build build-asan -j"$jobs"
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE verification
-  ctest --test-dir build-asan --output-on-failure -j1 -L verification
+  # The whole-flume runs (label "long") take minutes in the developer build; here they are left out.
+  ctest --test-dir build-asan --output-on-failure -j1 -L verification -LE long
 fi

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "froude/case/parse.hpp"
@@ -13,6 +14,7 @@
 #include "froude/geometry/builder.hpp"
 #include "froude/geometry/flume.hpp"
 #include "froude/geometry/porous.hpp"
+#include "froude/sim/run.hpp"
 #include "froude/sim/simulation.hpp"
 
 using namespace froude;
@@ -218,4 +220,30 @@ TEST(Flume, CaseRoundTrip) {
   EXPECT_EQ(back.jump->gauges, s.jump->gauges);
   EXPECT_TRUE(back.domain_auto);
   EXPECT_EQ(case_to_toml(back), case_to_toml(s));
+}
+
+TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
+  // The quick-start flume for a few steps: every flume output exists and the summary has the jump
+  // block with the porous array as built (the code paths of the long verification runs, cheap enough
+  // for the sanitizer build).
+  CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_coarse.toml",
+                               {"time.end=0.02", "time.average_from=0.0", "time.series_interval=0.005", "time.output_interval=0"});
+  RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() / "froude_unit_flume_run";
+  o.progress = false;
+  o.frames = false;
+  const RunResult r = run_case(s, o);
+  ASSERT_EQ(r.status, RunStatus::completed) << r.message;
+  for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "series.csv", "summary.json"})
+    EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
+  const io::Json* j = r.summary.find("jump");
+  ASSERT_NE(j, nullptr);
+  ASSERT_NE(j->find("porous"), nullptr);
+  EXPECT_GT(j->find("porous")->find("cylinders")->as_number(), 0.0);
+  const io::Json* m = j->find("mass_balance");
+  ASSERT_NE(m, nullptr);
+  // held = initial + in - out - lost, to round-off.
+  EXPECT_NEAR(m->find("identity_error")->as_number(), 0.0, 1e-9 * m->find("held")->as_number());
+  EXPECT_GT(m->find("in")->as_number(), 0.0);
+  EXPECT_NE(r.report.find("hydraulic jump"), std::string::npos);
 }

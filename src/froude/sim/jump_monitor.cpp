@@ -56,15 +56,22 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
       body_index_.push_back(static_cast<int>(b));
     }
   body_force_.resize(bodies_.size());
-  if (s.flume->outlet && s.flume->outlet->hold_toe_at && L.outlet && L.q > 0.0) {
+  if (s.flume->outlet && L.outlet && L.q > 0.0) {
+    outlet_ = true;
+    yt_ = yt0_ = L.out_depth;
+    // Gauge two tailwater depths upstream of the buffer: the flow's adjustment to the buffer's
+    // uniform velocity raises the surface right at its entrance.
+    x_out_gauge_ = L.out_x_start - std::max(3.0 * dx_, 2.0 * L.out_depth);
+  }
+  if (outlet_ && s.flume->outlet->hold_toe_at) {
     // A jump whose tailwater is dy too high moves upstream at c ~ dy sqrt(g/y1)/sqrt(2) (moving-jump
     // momentum balance with Belanger's asymptote Y ~ sqrt(2) F1 - 1/2), so K = sqrt(2 y1/g) / tau
-    // makes the toe settle with time scale tau; a slow integral term removes the offset. The held
-    // depth ends where the jump needs it, so the measured y2 is the jump's own, not a setting.
+    // makes the toe settle with time scale tau. Proportional only (an integral term beats against the
+    // basin's own filling time L/u): the toe settles offset from the target by (y_needed - y_t0)/K,
+    // with the held depth where the jump needs it, so the measured y2 is the jump's own.
     control_ = true;
     target_ = *s.flume->outlet->hold_toe_at;
     tau_ = s.flume->outlet->toe_response_time;
-    yt0_ = L.out_depth;
     gain_ = std::sqrt(2.0 * L.in_depth / g_) / tau_;
   }
   vel_u_.resize(spec_.velocity_stations.size());
@@ -139,8 +146,10 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   row.insert(row.end(), body_fx.begin(), body_fx.end());
   const auto& e = sim.engine();
   const double u_out = e.outlet_velocity();
-  row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), q_inlet_ > 0.0 && u_out > 0.0 ? q_inlet_ / u_out : std::nan("")});
+  (void)u_out;
+  row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
   last_toe_ = a.x_toe;
+  if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, d::SurfaceSpec{dx_, bed_}, mask).depth;
 
   if (average) {
     if (samples_ == 0) {
@@ -211,18 +220,25 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 }
 
 void JumpMonitor::control(Simulation& sim) {
-  if (!control_) return;
+  if (!outlet_) return;
   const double t = sim.time(), dt = t - last_time_;
   last_time_ = t;
-  if (!std::isfinite(last_toe_)) return;  // no toe in this sample: keep the setting
-  if (!std::isfinite(toe_filtered_)) toe_filtered_ = last_toe_;
-  const double w = std::min(1.0, dt / (0.5 * tau_));
-  toe_filtered_ += w * (last_toe_ - toe_filtered_);
-  const double e = toe_filtered_ - target_;
-  integral_ += e * dt;
-  double yt = yt0_ + gain_ * (e + integral_ / (4.0 * tau_));
-  yt = std::clamp(yt, 0.5 * yt0_, 1.5 * yt0_);
-  sim.engine().set_outlet_velocity(q_inlet_ / yt);
+  if (control_ && std::isfinite(last_toe_)) {  // no toe in this sample: keep the setting
+    if (!std::isfinite(toe_filtered_)) toe_filtered_ = last_toe_;
+    const double w = std::min(1.0, dt / (0.5 * tau_));
+    toe_filtered_ += w * (last_toe_ - toe_filtered_);
+    const double e = toe_filtered_ - target_;
+    yt_ = std::clamp(yt0_ + gain_ * e, 0.5 * yt0_, 1.5 * yt0_);
+  }
+  // The outlet drains like a weir: u = (q / y_t) (h / y_t)^4, h the depth 2 y_t upstream of the outlet
+  // (filtered over 0.25 s). Its outflow q (h/y_t)^5 equals the inflow only at h = y_t, and the basin
+  // relaxes to it five times faster than with a fixed u = q / y_t (time scale L / (5 u)).
+  if (std::isfinite(h_out_)) {
+    if (!std::isfinite(h_filtered_)) h_filtered_ = h_out_;
+    h_filtered_ += std::min(1.0, dt / 0.25) * (h_out_ - h_filtered_);
+  }
+  const double r = std::isfinite(h_filtered_) ? std::clamp(h_filtered_ / yt_, 0.7, 1.3) : 1.0;
+  sim.engine().set_outlet_velocity(q_inlet_ / yt_ * std::pow(r, 4.0));
 }
 
 io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, std::string& report) {

@@ -26,9 +26,9 @@ class JumpMonitor {
   // Values for the columns; `average` adds the sample to the time averages.
   std::vector<double> sample(Simulation& sim, bool average);
   std::size_t averaged_samples() const { return samples_; }
-  // Tailwater control (flume.outlet.hold_toe_at): after a sample, y_t = y_t0 + K e + (K / 4 tau) int e dt
-  // with e = x_toe - x_target and the toe low-pass filtered over half the response time; the outlet
-  // moves at q / y_t.
+  // Outlet control after each sample. The held depth y_t: fixed, or with flume.outlet.hold_toe_at
+  // y_t = y_t0 + K e, e = x_toe - x_target (toe low-pass filtered over tau/2).
+  // The outlet buffer moves at u = (q / y_t) (h / y_t)^4, h the depth 2 y_t upstream of it.
   void control(Simulation& sim);
 
   // Analyse the averages, write the CSV files into `dir`, return the summary block; `report` gets the
@@ -61,8 +61,9 @@ class JumpMonitor {
   double mass_held_last_ = 0.0, mass_in_last_ = 0.0, mass_out_last_ = 0.0, t_last_ = 0.0;
   diagnostics::Bins shear_bins_;
   double last_toe_ = std::nan(""), toe_filtered_ = std::nan(""), last_time_ = 0.0;
-  double yt0_ = 0.0, gain_ = 0.0, target_ = 0.0, tau_ = 0.0, integral_ = 0.0;
-  bool control_ = false;
+  double yt0_ = 0.0, yt_ = 0.0, gain_ = 0.0, target_ = 0.0, tau_ = 0.0;
+  double x_out_gauge_ = 0.0, h_out_ = std::nan(""), h_filtered_ = std::nan("");
+  bool outlet_ = false, control_ = false;
   double toe_margin_ = 0.0;
 };
 

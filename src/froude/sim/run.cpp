@@ -250,6 +250,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   }
   js["files"] = files;
   io::write_json_file(dir / "summary.json", js);
+  res.summary = js;
   return res;
 }
 

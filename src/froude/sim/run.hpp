@@ -9,6 +9,7 @@
 #include <string>
 
 #include "froude/case/case.hpp"
+#include "froude/io/json.hpp"
 
 namespace froude {
 
@@ -32,6 +33,7 @@ struct RunResult {
   double particle_steps_per_s = 0.0;
   double kinetic = 0.0, potential = 0.0, mass = 0.0, mass_initial = 0.0;
   std::filesystem::path out_dir;
+  io::Json summary;              // what summary.json holds
 };
 
 // Runs the case to t_end. Throws CaseError when the case cannot be built (nothing is written then);

@@ -1,0 +1,108 @@
+// Hydraulic-jump validation (issue 4): whole flume runs through run_case, so the numbers checked are
+// the ones a user gets in summary.json. References: Belanger's sequent depths and the energy loss
+// (shared/docs/validation-references.md 1.2), the sluice-gate contraction coefficient (1.7), the
+// momentum balance of a forced jump (1.8), and mass conservation of the open boundaries.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "froude/diagnostics/jump.hpp"
+#include "froude/io/csv.hpp"
+#include "froude/sim/run.hpp"
+#include "../verification/verification_util.hpp"
+
+using namespace froude;
+
+namespace {
+
+io::Json run(const CaseSpec& spec, const std::string& tag, RunResult* out = nullptr) {
+  RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() / ("froude_vjump_" + tag);
+  o.progress = false;
+  o.frames = false;
+  RunResult r = run_case(spec, o);
+  EXPECT_EQ(r.status, RunStatus::completed) << r.message;
+  std::printf("%s", r.report.c_str());
+  if (out) *out = r;
+  return r.summary;
+}
+
+double num(const io::Json& j, std::initializer_list<const char*> path) {
+  const io::Json* p = &j;
+  for (const char* k : path) {
+    p = p->find(k);
+    if (!p) {
+      ADD_FAILURE() << "summary.json has no " << k;
+      return std::nan("");
+    }
+  }
+  return p->is_null() ? std::nan("") : p->as_number();
+}
+
+}  // namespace
+
+// Free jump at F1 = 3.5 between an inlet and an outlet, y1/dx = 5. The outlet's depth is adjusted to
+// hold the toe (flume.outlet.hold_toe_at), so y2 is the depth the jump itself needs.
+// References: Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 within 5 %, E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2))
+// within 5 points (both with the measured F1); mass: held = initial + in - out to round-off, and over the
+// averaging window the outflow matches the inflow within 1 % (a steady jump).
+TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
+  const CaseSpec spec = test::load_case("free_jump_inlet.toml");
+  const io::Json s = run(spec, "free");
+  const io::Json& j = *s.find("jump");
+  const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"});
+  const double Y = diagnostics::belanger_ratio(F1);
+  EXPECT_NEAR(F1, 3.5, 0.35) << "the supercritical stream keeps (within 10 %) the inlet's Froude number";
+  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
+  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
+  const io::Json& m = *s.find("mass_balance");
+  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
+  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.01);
+}
+
+// Sluice gate: the time-averaged depth just downstream of the gate reaches its minimum, the vena
+// contracta, at y1 = Cc a with Cc = pi/(pi + 2) = 0.611 (Kirchhoff); tolerance 10 % (the issue's).
+TEST(HydraulicJump, SluiceGateContraction) {
+  const CaseSpec spec = test::load_case("sluice_gate_2d.toml");
+  RunResult r;
+  run(spec, "sluice", &r);
+  const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
+  const double a = spec.flume->sluice_gate->opening;
+  const double x_gate = 0.0;  // upstream face of the gate; the profile starts past its downstream face
+  // The contraction: the smallest 5-bin running mean of the averaged depth within 6 a of the gate.
+  double y_min = 1e300, x_min = 0.0;
+  const auto& x = t.col("x");
+  const auto& d = t.col("depth_mean");
+  for (std::size_t i = 2; i + 2 < x.size(); ++i) {
+    if (!(x[i] > x_gate && x[i] < x_gate + 6 * a)) continue;
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t k = i - 2; k <= i + 2; ++k)
+      if (std::isfinite(d[k])) {
+        sum += d[k];
+        ++n;
+      }
+    if (n == 5 && sum / n < y_min) {
+      y_min = sum / n;
+      x_min = x[i];
+    }
+  }
+  const double Cc = M_PI / (M_PI + 2.0);
+  std::printf("vena contracta: y1 = %.4f m at x = %.3f m; Cc a = %.4f m (%+.1f %%)\n", y_min, x_min, Cc * a,
+              100.0 * (y_min / (Cc * a) - 1.0));
+  EXPECT_NEAR(y_min / (Cc * a), 1.0, 0.10);
+}
+
+// Forced jump on a solid block (the seed's obstacle case, coarse): the momentum balance between the
+// y1 and y2 sections, g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2) = F/rho with F the force of the fluid on
+// the block and the bed in between (validation-references 1.8), closes within 10 % of F/rho.
+TEST(HydraulicJump, ObstacleMomentumBalance) {
+  const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
+  const io::Json s = run(spec, "obstacle");
+  const io::Json& mb = *s.find("jump")->find("momentum_balance");
+  const double F = num(mb, {"F_over_rho"}), M = num(mb, {"M"});
+  EXPECT_GT(F, 0.0) << "the block is pushed downstream";
+  EXPECT_NEAR((M - F) / F, 0.0, 0.10) << "M = " << M << ", F/rho = " << F;
+}
