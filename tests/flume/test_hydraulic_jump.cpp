@@ -41,6 +41,17 @@ double num(const io::Json& j, std::initializer_list<const char*> path) {
   return p->is_null() ? std::nan("") : p->as_number();
 }
 
+// A member table of the summary; a missing one fails the test instead of crashing it.
+const io::Json& obj(const io::Json& j, const char* key) {
+  static const io::Json empty = io::Json::object();
+  const io::Json* p = j.find(key);
+  if (!p) {
+    ADD_FAILURE() << "summary.json has no " << key;
+    return empty;
+  }
+  return *p;
+}
+
 }  // namespace
 
 // Free jump at F1 = 3.5 between an inlet and an outlet, y1/dx = 5. The outlet's depth is adjusted to
@@ -61,15 +72,15 @@ TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
   const CaseSpec spec = test::load_case("free_jump_inlet.toml");
   RunResult r;
   const io::Json s = run(spec, "free", &r);
-  const io::Json& j = *s.find("jump");
+  const io::Json& j = obj(s, "jump");
   const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"});
   const double Y = diagnostics::belanger_ratio(F1);
   EXPECT_NEAR(F1, 3.5, 0.35);
-  const io::Json& mb = *j.find("momentum_balance");
+  const io::Json& mb = obj(j, "momentum_balance");
   EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
   EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.12) << "y2/y1 = " << ratio << ", Belanger " << Y;
   EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.08);
-  const io::Json& m = *s.find("mass_balance");
+  const io::Json& m = obj(j, "mass_balance");
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
   const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
   const auto& x = t.col("x");
@@ -123,7 +134,7 @@ TEST(HydraulicJump, SluiceGateContraction) {
 TEST(HydraulicJump, ObstacleMomentumBalance) {
   const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
   const io::Json s = run(spec, "obstacle");
-  const io::Json& mb = *s.find("jump")->find("momentum_balance");
+  const io::Json& mb = obj(obj(s, "jump"), "momentum_balance");
   const double F = num(mb, {"F_over_rho"});
   EXPECT_GT(F, 0.0) << "the block is pushed downstream";
   EXPECT_NEAR(num(mb, {"flux_residual"}) / F, 0.0, 0.10)

@@ -58,15 +58,10 @@ struct Probe {
 struct SluiceGate {
   double x = 0.0;                     // m, upstream face of the gate
   double opening = 1.0;               // m, gap between the bed and the gate's lower edge
-  double thickness = 0.0;             // m; 0 = the kernel support 2h (dynamic walls need >= 2h)
-  std::vector<Point2> schedule;       // [[t, opening], ...]: opening over time (linear), empty = fixed
+  double thickness = 0.0;             // m; 0 = the kernel support 2h rounded up to dx (dynamic walls need >= 2h)
 };
 struct Weir { double x = 0.0, crest = 1.0, thickness = 0.0; };      // crest height above the bed
-struct Tailgate {
-  double x = 0.0, height = 1.0, thickness = 0.0;
-  std::optional<double> target_depth;  // m: the gate top moves to hold this depth just upstream of it
-  double response_time = 2.0;          // s, time scale of that adjustment
-};
+struct Tailgate { double x = 0.0, height = 1.0, thickness = 0.0; };  // fixed; [flume.outlet] holds a depth
 struct Obstacle { double x = 0.0, thickness = 0.79, height = 1.58; };  // solid block on the bed
 struct PorousArray {                   // staggered cylinder array (seed section 3.2, eq. 18)
   double x = 13.88, length = 4.0, height = 1.0, diameter = 0.16;
