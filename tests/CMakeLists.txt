@@ -19,15 +19,14 @@ if(verification_sources)
   gtest_discover_tests(froude_verification PROPERTIES LABELS verification TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 endif()
 
-# Whole flume runs (minutes each): labelled "long" as well, so that the sanitizer build, 5-10x slower,
-# can leave them out (scripts/test.sh); its unit tests still run the flume code paths.
+# Whole flume runs (minutes each): label "flume", so that the sanitizer build, 5-10x slower, can
+# leave them out (scripts/test.sh); its unit tests still run the flume code paths.
 file(GLOB flume_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flume/*.cpp)
 if(flume_sources)
   add_executable(froude_flume_verification ${flume_sources})
   target_link_libraries(froude_flume_verification PRIVATE froude_lib GTest::gtest_main froude_warnings)
   target_compile_definitions(froude_flume_verification PRIVATE ${test_defs})
-  gtest_discover_tests(froude_flume_verification PROPERTIES LABELS "verification;long" TIMEOUT 1800
-                       DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(froude_flume_verification PROPERTIES LABELS flume TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 endif()
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
