@@ -119,7 +119,6 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   for (const auto& w : spec.walls_geom) {
     const WallLine wl = wall_line(w);
     const std::int32_t body = body_index(w.body);
-    const std::size_t first = wx.size();
     if (wl.line.closed && w.fluid_side == FluidSide::outside) solids.push_back(wl.line);
     if (mk) {  // one chain on the line (seed-methods 2.1)
       const auto pts = resample(wl.line, dx);
@@ -161,7 +160,6 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
       }
     }
     wb.resize(wx.size(), body);
-    (void)first;
   }
 
   // Fluid lattices.

@@ -64,10 +64,9 @@ FluidBlock fluid_strip(const Flume& f, double x0, double x1, double depth, doubl
 
 }  // namespace
 
-FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h) {
+FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, double g) {
   FlumeLayout L;
   const double support = 2.0 * h;
-  const double g = 9.81;  // only for the derived discharge of the default tailwater (Belanger)
   if (f.reservoir && f.inlet) throw CaseError("flume.inlet", "a flume has either a reservoir or an inlet, not both");
   if (f.reservoir && !f.sluice_gate)
     throw CaseError("flume.reservoir", "a reservoir needs a [flume.sluice_gate] to hold it");

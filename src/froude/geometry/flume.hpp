@@ -45,7 +45,8 @@ struct FlumeLayout {
 // Bed elevation of the flume at x.
 inline double bed_z(const Flume& f, double x) { return -f.bed_slope * x; }
 
-// Expand the flume. `h` is the smoothing length; errors are CaseErrors under "flume.".
-FlumeLayout expand_flume(const Flume& flume, WallKind walls, double dx, double h);
+// Expand the flume. `h` is the smoothing length, `g` = |gravity| (the inlet's F1 for the default
+// tailwater); errors are CaseErrors under "flume.".
+FlumeLayout expand_flume(const Flume& flume, WallKind walls, double dx, double h, double g);
 
 }  // namespace froude::geometry

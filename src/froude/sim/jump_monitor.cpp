@@ -145,8 +145,6 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
       if (w.body[k] == body_index_[b]) body_fx[b] += forces[k][0];
   row.insert(row.end(), body_fx.begin(), body_fx.end());
   const auto& e = sim.engine();
-  const double u_out = e.outlet_velocity();
-  (void)u_out;
   row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
   last_toe_ = a.x_toe;
   if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, d::SurfaceSpec{dx_, bed_}, mask).depth;

@@ -18,7 +18,7 @@ namespace {
 CaseSpec with_flume(const CaseSpec& in, DerivedValues& d) {
   CaseSpec s = in;
   if (!in.flume) return s;
-  d.flume = geometry::expand_flume(*in.flume, in.walls, in.dx, d.h);
+  d.flume = geometry::expand_flume(*in.flume, in.walls, in.dx, d.h, d.g);
   const geometry::FlumeLayout& L = *d.flume;
   s.walls_geom.insert(s.walls_geom.end(), L.walls.begin(), L.walls.end());
   s.fluid.insert(s.fluid.end(), L.fluid.begin(), L.fluid.end());
