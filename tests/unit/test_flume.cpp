@@ -14,6 +14,7 @@
 #include "froude/geometry/builder.hpp"
 #include "froude/geometry/flume.hpp"
 #include "froude/geometry/porous.hpp"
+#include "froude/io/csv.hpp"
 #include "froude/sim/run.hpp"
 #include "froude/sim/simulation.hpp"
 
@@ -227,15 +228,34 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   // block with the porous array as built (the code paths of the long verification runs, cheap enough
   // for the sanitizer build).
   CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_coarse.toml",
-                               {"time.end=0.02", "time.average_from=0.0", "time.series_interval=0.005", "time.output_interval=0"});
+                               {"time.end=0.02", "time.average_from=0.0", "time.series_interval=0.005", "time.output_interval=0.01"});
   RunOptions o;
   o.out_dir = std::filesystem::temp_directory_path() / "froude_unit_flume_run";
   o.progress = false;
   o.frames = false;
   const RunResult r = run_case(s, o);
   ASSERT_EQ(r.status, RunStatus::completed) << r.message;
-  for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "series.csv", "summary.json"})
+  for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "surface_profiles.csv",
+                        "series.csv", "summary.json"})
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
+  // Surface profiles at every output time (0, 0.01, 0.02 s). At t = 0 the supercritical stream
+  // upstream of flume.jump_start is the inlet's lattice of depth y1 = 0.1 m: the top particle sits at
+  // y1 - dx/2, so the measured depth (top + dx/2) is y1 to round-off; allow dx/4.
+  const io::CsvTable sp = io::read_csv(o.out_dir / "surface_profiles.csv");
+  std::vector<double> times;
+  int upstream = 0;
+  for (std::size_t k = 0; k < sp.rows(); ++k) {
+    const double t = sp.col("time")[k], x = sp.col("x")[k];
+    if (times.empty() || times.back() != t) times.push_back(t);
+    if (t == 0.0 && x > 0.1 && x < 1.4 - 0.1) {
+      ++upstream;
+      EXPECT_NEAR(sp.col("depth")[k], 0.1, 0.005) << "x = " << x;
+    }
+  }
+  EXPECT_GT(upstream, 20);
+  ASSERT_EQ(times.size(), 3u);
+  EXPECT_NEAR(times[1], 0.01, 2e-4);
+  EXPECT_NEAR(times[2], 0.02, 2e-4);
   const io::Json* j = r.summary.find("jump");
   ASSERT_NE(j, nullptr);
   ASSERT_NE(j->find("porous"), nullptr);

@@ -93,6 +93,15 @@ d::SurfaceProfile JumpMonitor::profile(const Simulation& sim) const {
   return d::surface_profile(f.x, f.v, bins_, d::SurfaceSpec{dx_, bed_}, mask);
 }
 
+std::vector<std::vector<double>> JumpMonitor::surface_rows(const Simulation& sim) const {
+  const auto prof = profile(sim);
+  std::vector<std::vector<double>> rows;
+  rows.reserve(prof.x.size());
+  for (std::size_t i = 0; i < prof.x.size(); ++i)
+    rows.push_back({sim.time(), prof.x[i], prof.eta[i], prof.depth[i], prof.u_s[i]});
+  return rows;
+}
+
 d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
                                      double force) const {
   d::JumpOptions o;

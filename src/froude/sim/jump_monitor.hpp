@@ -30,6 +30,9 @@ class JumpMonitor {
   // y_t = y_t0 + K e, e = x_toe - x_target (toe low-pass filtered over tau/2).
   // The outlet buffer moves at u = (q / y_t) (h / y_t)^4, h the depth 2 y_t upstream of it.
   void control(Simulation& sim);
+  // The instantaneous free-surface profile (one row per bin: time, x, eta, depth, u_s), for
+  // surface_profiles.csv at every output time.
+  std::vector<std::vector<double>> surface_rows(const Simulation& sim) const;
 
   // Analyse the averages, write the CSV files into `dir`, return the summary block; `report` gets the
   // lines the command line prints.

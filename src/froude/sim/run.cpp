@@ -108,6 +108,15 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     for (const auto& c : jump->columns()) cols.push_back(c);
   }
   io::CsvSeries series(dir / "series.csv", cols);
+  // Flumes: the instantaneous free-surface profile at every output time (time.output_interval),
+  // frames or not; one row per bin.
+  std::optional<io::CsvSeries> surface;
+  if (jump) surface.emplace(dir / "surface_profiles.csv", std::vector<std::string>{"time", "x", "eta", "depth", "u_surface"});
+  double next_surface = 0.0, last_surface_time = -1.0;
+  auto write_surface = [&] {
+    last_surface_time = sim.time();
+    for (const auto& r : jump->surface_rows(sim)) surface->row(r);
+  };
   io::PvdCollection pvd(dir / "frames.pvd");
 
   RunResult res;
@@ -138,6 +147,11 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     series.row(row);
   };
   auto outputs_due = [&](bool force) {
+    if (surface && (force || sim.time() >= next_surface - 1e-12)) {
+      write_surface();
+      next_surface = spec.output_interval > 0.0 ? next_surface + spec.output_interval : 1e300;
+      while (spec.output_interval > 0.0 && next_surface <= sim.time()) next_surface += spec.output_interval;
+    }
     if (opt.frames && (force || sim.time() >= next_frame - 1e-12)) {
       write_frame(sim, dir, pvd, frame++);
       next_frame = spec.output_interval > 0.0 ? next_frame + spec.output_interval : 1e300;
@@ -182,6 +196,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
                      pvd.entries().back().time < sim.time()))
     write_frame(sim, dir, pvd, frame++);
   if (last_row_time < sim.time()) write_row();
+  if (surface && last_surface_time < sim.time()) write_surface();
 
   const double wall = std::chrono::duration<double>(clock::now() - t_start).count();
   res.t = sim.time();
@@ -246,6 +261,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   if (jump) {
     files["jump_profile"] = "jump_profile.csv";
     files["bed_shear"] = "bed_shear.csv";
+    files["surface_profiles"] = "surface_profiles.csv";
     if (spec.jump && !spec.jump->velocity_stations.empty()) files["velocity_profiles"] = "velocity_profiles.csv";
   }
   js["files"] = files;
