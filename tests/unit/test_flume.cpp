@@ -267,3 +267,94 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   EXPECT_GT(m->find("in")->as_number(), 0.0);
   EXPECT_NE(r.report.find("hydraulic jump"), std::string::npos);
 }
+
+namespace {
+const std::string kScheduledGate = R"(
+[case]
+name = "t"
+[numerics]
+dx = 0.02
+[time]
+end = 1.0
+[flume]
+length = 1.5
+wall_height = 0.6
+end = "open"
+[flume.reservoir]
+length = 1.0
+depth = 0.4
+[flume.sluice_gate]
+x = 0.0
+opening_times = [0.0, 0.3, 0.4]
+openings = [0.0, 0.0, 0.1]
+)";
+
+int body_of(const Simulation& sim, const std::string& name) {
+  const auto& b = sim.derived().bodies;
+  return static_cast<int>(std::find(b.begin(), b.end(), name) - b.begin());
+}
+}  // namespace
+
+TEST(Flume, GateOpensOnItsSchedule) {
+  // A closed gate (opening 0 until 0.3 s) lifted at 1 m/s to 0.1 m by 0.4 s. Checks: (1) kinematics:
+  // every gate particle is at its built height + the schedule's offset (to round-off of the summed
+  // steps) and moves with the schedule's velocity; (2) a closed gate holds the reservoir: no fluid
+  // below it or past it before it opens (mass conservation: nothing leaks); (3) once open, water
+  // flows under it (Torricelli: the discharge is checked in the verification run of the case).
+  const CaseSpec s = parse_case_string(kScheduledGate, {}, "test");
+  Simulation sim(s);
+  const int gate = body_of(sim, "gate");
+  ASSERT_LT(static_cast<std::size_t>(gate), sim.derived().bodies.size());
+  ASSERT_EQ(sim.moving_bodies().size(), 1u);
+  const auto& w0 = sim.engine().walls();
+  std::vector<double> z0(w0.size());
+  double zmin0 = 1e9;
+  for (std::size_t k = 0; k < w0.size(); ++k) {
+    z0[static_cast<std::size_t>(w0.id[k])] = w0.x[k][1];
+    if (w0.body[k] == gate) zmin0 = std::min(zmin0, w0.x[k][1]);
+  }
+  EXPECT_LT(zmin0, 0.02);  // closed: the gate's lowest particles within a spacing of the bed
+  auto check_gate = [&](double offset, double w) {
+    const auto& wl = sim.engine().walls();
+    int n = 0;
+    for (std::size_t k = 0; k < wl.size(); ++k) {
+      const double dz = wl.x[k][1] - z0[static_cast<std::size_t>(wl.id[k])];
+      if (wl.body[k] == gate) {
+        ++n;
+        EXPECT_NEAR(dz, offset, 1e-9) << "t = " << sim.time();
+        EXPECT_NEAR(wl.v[k][1], w, 1e-6) << "t = " << sim.time();
+      } else {
+        EXPECT_EQ(dz, 0.0);
+      }
+    }
+    EXPECT_GT(n, 20);
+  };
+  auto past_gate = [&] {
+    int n = 0;
+    for (const auto& x : sim.engine().fluid().x) n += x[0] > 0.0 ? 1 : 0;
+    return n;
+  };
+  auto scheduled = [&] { return std::clamp(sim.time() - 0.3, 0.0, 0.1); };  // the schedule's offset at t
+  while (sim.time() + sim.dt() <= 0.3) sim.step();
+  check_gate(0.0, 0.0);
+  EXPECT_EQ(past_gate(), 0) << "fluid leaked under the closed gate";
+  EXPECT_NEAR(sim.total_mass(), sim.initial_mass(), 1e-12 * sim.initial_mass());
+  while (sim.time() < 0.35) sim.step();
+  // While lifting: offset = (t - 0.3) * 1 m/s, velocity 1 m/s.
+  check_gate(scheduled(), 1.0);
+  while (sim.time() < 0.5) sim.step();
+  check_gate(0.1, 0.0);
+  EXPECT_GT(past_gate(), 20) << "no flow under the opened gate";
+}
+
+TEST(Flume, ScheduleErrorsNameTheKey) {
+  EXPECT_NE(expect_case_error(kScheduledGate, {"flume.sluice_gate.openings=[0.0, 0.1]"}).find("flume.sluice_gate.openings"),
+            std::string::npos);
+  EXPECT_NE(expect_case_error(kScheduledGate, {"flume.sluice_gate.opening_times=[0.0, 0.3, 0.3]"})
+                .find("flume.sluice_gate.opening_times[2]"),
+            std::string::npos);
+  EXPECT_NE(expect_case_error(kScheduledGate, {"flume.sluice_gate.opening=0.1"}).find("flume.sluice_gate.opening"),
+            std::string::npos);
+  EXPECT_NE(expect_case_error(kScheduledGate, {"flume.sluice_gate.openings=[0.0, 0.0, 0.04]"}).find("under-resolved"),
+            std::string::npos);
+}

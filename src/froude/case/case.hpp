@@ -57,11 +57,22 @@ struct Probe {
 // (geometry/flume.hpp). x = 0 is the gate (or the inlet's release plane); the basin runs to x = length.
 struct SluiceGate {
   double x = 0.0;                     // m, upstream face of the gate
-  double opening = 1.0;               // m, gap between the bed and the gate's lower edge
+  double opening = 1.0;               // m, gap between the bed and the gate's lower edge (fixed gate)
   double thickness = 0.0;             // m; 0 = the kernel support 2h rounded up to dx (dynamic walls need >= 2h)
+  // Opening on a schedule: the gap at these times (s, increasing from >= 0), linear between them, held
+  // before the first and after the last; the gate moves vertically as a rigid body. Empty = fixed.
+  std::vector<double> opening_times, openings;
 };
 struct Weir { double x = 0.0, crest = 1.0, thickness = 0.0; };      // crest height above the bed
-struct Tailgate { double x = 0.0, height = 1.0, thickness = 0.0; };  // fixed; [flume.outlet] holds a depth
+struct Tailgate {                      // a plate standing on the bed (it slides in a slot below it)
+  double x = 0.0, height = 1.0, thickness = 0.0;
+  // Adjusted during the run (one of the two, or neither = fixed): hold the depth at depth_gauge_x
+  // (default 2 hold_depth upstream of the gate) at hold_depth, or hold the jump toe at hold_toe_at.
+  std::optional<double> hold_depth, depth_gauge_x, hold_toe_at;
+  double response_time = 2.0;          // s, time scale of the control
+  double min_height = 0.0;             // m, range of the adjusted height; max 0 = flume.wall_height
+  double max_height = 0.0;
+};
 struct Obstacle { double x = 0.0, thickness = 0.79, height = 1.58; };  // solid block on the bed
 struct PorousArray {                   // staggered cylinder array (seed section 3.2, eq. 18)
   double x = 13.88, length = 4.0, height = 1.0, diameter = 0.16;

@@ -195,8 +195,13 @@ std::string case_to_toml(const CaseSpec& s) {
     if (f.sluice_gate) {
       w.table("flume.sluice_gate");
       w.num("x", f.sluice_gate->x);
-      w.num("opening", f.sluice_gate->opening);
       w.num("thickness", f.sluice_gate->thickness);
+      if (f.sluice_gate->opening_times.empty()) {
+        w.num("opening", f.sluice_gate->opening);
+      } else {
+        w.numbers("opening_times", f.sluice_gate->opening_times);
+        w.numbers("openings", f.sluice_gate->openings);
+      }
     }
     if (f.weir) {
       w.table("flume.weir");
@@ -209,6 +214,12 @@ std::string case_to_toml(const CaseSpec& s) {
       w.num("x", f.tailgate->x);
       w.num("height", f.tailgate->height);
       w.num("thickness", f.tailgate->thickness);
+      w.num("hold_depth", f.tailgate->hold_depth);
+      w.num("depth_gauge_x", f.tailgate->depth_gauge_x);
+      w.num("hold_toe_at", f.tailgate->hold_toe_at);
+      w.num("response_time", f.tailgate->response_time);
+      w.num("min_height", f.tailgate->min_height);
+      w.num("max_height", f.tailgate->max_height);
     }
     if (f.obstacle) {
       w.table("flume.obstacle");

@@ -87,9 +87,11 @@ constexpr KeyDef kFlumeKeys[] = {{"length"},      {"wall_height"},         {"bed
                                  {"obstacle", kObstacle}, {"porous", kPorous}, {"inlet", kInlet},
                                  {"outlet", kOutlet}};
 constexpr KeyDef kReservoirKeys[] = {{"length"}, {"depth"}};
-constexpr KeyDef kGateKeys[] = {{"x"}, {"opening"}, {"thickness"}};
+constexpr KeyDef kGateKeys[] = {{"x"}, {"opening"}, {"thickness"}, {"opening_times"}, {"openings"}};
 constexpr KeyDef kWeirKeys[] = {{"x"}, {"crest"}, {"thickness"}};
-constexpr KeyDef kTailgateKeys[] = {{"x"}, {"height"}, {"thickness"}};
+constexpr KeyDef kTailgateKeys[] = {{"x"},           {"height"},        {"thickness"},  {"hold_depth"},
+                                    {"depth_gauge_x"}, {"hold_toe_at"},   {"response_time"}, {"min_height"},
+                                    {"max_height"}};
 constexpr KeyDef kObstacleKeys[] = {{"x"}, {"thickness"}, {"height"}};
 constexpr KeyDef kPorousKeys[] = {{"x"},    {"length"},   {"height"},            {"diameter"},
                                   {"rows"}, {"porosity"}, {"porosity_tolerance"}};
@@ -422,10 +424,20 @@ void read_flume(const Reader& top, CaseSpec& s) {
     t.read("depth", v.depth);
   });
   read_feature(r, "sluice_gate", kGateKeys, f.sluice_gate, [](const Reader& t, SluiceGate& v) {
-    t.require("opening", "the gap under the gate, m");
     t.read("x", v.x);
-    t.read("opening", v.opening);
     t.read("thickness", v.thickness);
+    t.read("opening_times", v.opening_times);
+    t.read("openings", v.openings);
+    if (v.opening_times.empty() && v.openings.empty()) {
+      t.require("opening", "the gap under the gate, m (or a schedule: opening_times and openings)");
+      t.read("opening", v.opening);
+    } else {
+      if (t.has("opening"))
+        throw CaseError(t.key("opening"), "give either a fixed opening or a schedule (opening_times, openings), not both");
+      t.require("opening_times", "the schedule's times, s (with openings)");
+      t.require("openings", "the gap under the gate at each of opening_times, m");
+      v.opening = v.openings.back();
+    }
   });
   read_feature(r, "weir", kWeirKeys, f.weir, [](const Reader& t, Weir& v) {
     t.require("x", "the weir's upstream face, m");
@@ -440,6 +452,12 @@ void read_flume(const Reader& top, CaseSpec& s) {
     t.read("x", v.x);
     t.read("height", v.height);
     t.read("thickness", v.thickness);
+    t.read("hold_depth", v.hold_depth);
+    t.read("depth_gauge_x", v.depth_gauge_x);
+    t.read("hold_toe_at", v.hold_toe_at);
+    t.read("response_time", v.response_time);
+    t.read("min_height", v.min_height);
+    t.read("max_height", v.max_height);
   });
   read_feature(r, "obstacle", kObstacleKeys, f.obstacle, [](const Reader& t, Obstacle& v) {
     t.read("x", v.x);

@@ -107,8 +107,25 @@ void check_flume(const CaseSpec& s) {
   }
   if (f.sluice_gate) {
     check_finite("flume.sluice_gate.x", f.sluice_gate->x);
-    check_range("flume.sluice_gate.opening", f.sluice_gate->opening, case_detail::Range{0.0, f.wall_height, true, true});
     check_range("flume.sluice_gate.thickness", f.sluice_gate->thickness, nonneg);
+    const auto& ts = f.sluice_gate->opening_times;
+    const auto& os = f.sluice_gate->openings;
+    if (ts.empty()) {
+      check_range("flume.sluice_gate.opening", f.sluice_gate->opening, case_detail::Range{0.0, f.wall_height, true, true});
+    } else {
+      if (ts.size() != os.size())
+        throw CaseError("flume.sluice_gate.openings",
+                        fmt::format("has {} values; flume.sluice_gate.opening_times has {}: one opening per time",
+                                    os.size(), ts.size()));
+      for (std::size_t k = 0; k < ts.size(); ++k) {
+        const std::string kt = fmt::format("flume.sluice_gate.opening_times[{}]", k);
+        check_range(kt, ts[k], nonneg);
+        if (k > 0 && !(ts[k] > ts[k - 1]))
+          throw CaseError(kt, fmt::format("value {:.6g} s must be later than the previous time {:.6g} s", ts[k], ts[k - 1]));
+        check_range(fmt::format("flume.sluice_gate.openings[{}]", k), os[k],
+                    case_detail::Range{0.0, f.wall_height, false, true});
+      }
+    }
   }
   if (f.weir) {
     check_finite("flume.weir.x", f.weir->x);
@@ -119,6 +136,21 @@ void check_flume(const CaseSpec& s) {
     check_finite("flume.tailgate.x", f.tailgate->x);
     check_range("flume.tailgate.height", f.tailgate->height, case_detail::Range{0.0, f.wall_height, true, false});
     check_range("flume.tailgate.thickness", f.tailgate->thickness, nonneg);
+    const Tailgate& t = *f.tailgate;
+    if (t.hold_depth && t.hold_toe_at)
+      throw CaseError("flume.tailgate.hold_toe_at", "give hold_depth or hold_toe_at, not both");
+    if (t.hold_depth) check_range("flume.tailgate.hold_depth", *t.hold_depth, case_detail::Range{0.0, f.wall_height, true, false});
+    if (t.depth_gauge_x) {
+      if (!t.hold_depth) throw CaseError("flume.tailgate.depth_gauge_x", "is used only with flume.tailgate.hold_depth");
+      check_range("flume.tailgate.depth_gauge_x", *t.depth_gauge_x, case_detail::closed(0.0, t.x));
+    }
+    if (t.hold_toe_at) check_range("flume.tailgate.hold_toe_at", *t.hold_toe_at, case_detail::closed(0.0, t.x));
+    check_range("flume.tailgate.response_time", t.response_time, pos);
+    const double hmax = t.max_height > 0.0 ? t.max_height : f.wall_height;
+    check_range("flume.tailgate.max_height", t.max_height, case_detail::closed(0.0, f.wall_height));
+    check_range("flume.tailgate.min_height", t.min_height, case_detail::Range{0.0, hmax, false, true});
+    if (t.hold_depth || t.hold_toe_at)
+      check_range("flume.tailgate.height", t.height, case_detail::closed(t.min_height, hmax));
   }
   if (f.obstacle) {
     check_finite("flume.obstacle.x", f.obstacle->x);

@@ -66,6 +66,7 @@ FluidBlock fluid_strip(const Flume& f, double x0, double x1, double depth, doubl
 
 FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, double g) {
   FlumeLayout L;
+  L.z_min = 1e300;  // lowered by a tailgate slot, then by the bed's ends
   const double support = 2.0 * h;
   if (f.reservoir && f.inlet) throw CaseError("flume.inlet", "a flume has either a reservoir or an inlet, not both");
   if (f.reservoir && !f.sluice_gate)
@@ -81,12 +82,15 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
   if (f.sluice_gate) {
     gate_x = f.sluice_gate->x;
     gate_t = feature_thickness(f.sluice_gate->thickness, walls, dx, h, "flume.sluice_gate.thickness");
-    if (!(f.sluice_gate->opening >= 3.0 * dx))
-      throw CaseError("flume.sluice_gate.opening",
-                      fmt::format("value {:.4g} m is under-resolved: at least 3 particle spacings (3 dx = {:.4g} m) "
-                                  "are needed; use numerics.dx <= {:.4g}",
-                                  f.sluice_gate->opening, 3 * dx, f.sluice_gate->opening / 3));
-    if (!(f.sluice_gate->opening < f.wall_height))
+    // With a schedule, the largest opening must be resolved (a closed gate, opening 0, is allowed).
+    const auto& os = f.sluice_gate->openings;
+    const double omax = os.empty() ? f.sluice_gate->opening : *std::max_element(os.begin(), os.end());
+    const std::string okey = os.empty() ? "flume.sluice_gate.opening" : "flume.sluice_gate.openings";
+    if (!(omax >= 3.0 * dx))
+      throw CaseError(okey, fmt::format("value {:.4g} m is under-resolved: at least 3 particle spacings (3 dx = {:.4g} m) "
+                                        "are needed; use numerics.dx <= {:.4g}",
+                                        omax, 3 * dx, omax / 3));
+    if (!(omax < f.wall_height))
       throw CaseError("flume.sluice_gate.opening", fmt::format("value {:.4g} m must be below flume.wall_height = {:.4g} m",
                                                                f.sluice_gate->opening, f.wall_height));
   }
@@ -146,9 +150,25 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     gw.shape = ShapeKind::box;
     gw.fluid_side = FluidSide::outside;
     gw.body = "gate";
-    gw.min = {gate_x, bed_z(f, gate_x) + f.sluice_gate->opening};
+    const SluiceGate& sg = *f.sluice_gate;
+    L.gate_opening0 = sg.openings.empty() ? sg.opening : sg.openings.front();
+    gw.min = {gate_x, bed_z(f, gate_x) + L.gate_opening0};
     gw.max = {gate_x + gate_t, bed_z(f, gate_x) + top};
     L.walls.push_back(gw);
+    if (!sg.opening_times.empty()) {  // rigid vertical motion by the schedule's offsets
+      BodyMotion m;
+      m.body = "gate";
+      m.times = sg.opening_times;
+      double lo = 0.0, hi = 0.0;
+      for (double o : sg.openings) {
+        m.offsets.push_back(o - L.gate_opening0);
+        lo = std::min(lo, m.offsets.back());
+        hi = std::max(hi, m.offsets.back());
+      }
+      m.offset_min = lo;
+      m.offset_max = hi;
+      L.motions.push_back(m);
+    }
   }
   auto check_in_basin = [&](double x, double t, const std::string& key) {
     if (!(x >= L.gate_x && x + t <= f.length))
@@ -165,8 +185,32 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
   if (f.tailgate) {
     const double t = feature_thickness(f.tailgate->thickness, walls, dx, h, "flume.tailgate.thickness");
     check_in_basin(f.tailgate->x, t, "flume.tailgate.x");
-    L.walls.push_back(bed_block(f, f.tailgate->x, t, f.tailgate->height, walls, "tailgate"));
-    x_end_fill = std::min(x_end_fill, f.tailgate->x);
+    const Tailgate& tg = *f.tailgate;
+    L.tailgate_height0 = tg.height;
+    WallBlock b = bed_block(f, tg.x, t, tg.height, walls, "tailgate");
+    if (tg.hold_depth || tg.hold_toe_at) {
+      // A plate that slides vertically in a slot of the bed: it reaches a support (and a spacing)
+      // below the bed at its highest position, and the bed is cut where it passes.
+      const double hmax = tg.max_height > 0.0 ? tg.max_height : f.wall_height;
+      const double below = support + dx + (hmax - tg.height);
+      const double zlo = std::min(bed_z(f, tg.x), bed_z(f, tg.x + t)) - below;
+      if (b.shape == ShapeKind::box) {
+        b.min[1] = zlo;
+      } else {  // Monaghan-Kos chain: down both faces into the slot
+        b.points.front()[1] = zlo;
+        b.points.back()[1] = zlo;
+      }
+      L.bed_slots.push_back({tg.x, tg.x + t});
+      BodyMotion m;
+      m.body = "tailgate";
+      m.controlled = true;
+      m.offset_min = tg.min_height - tg.height;
+      m.offset_max = hmax - tg.height;
+      L.motions.push_back(m);
+      L.z_min = std::min(L.z_min, zlo);
+    }
+    L.walls.push_back(b);
+    x_end_fill = std::min(x_end_fill, tg.x);
   }
   if (f.obstacle) {
     check_in_basin(f.obstacle->x, f.obstacle->thickness, "flume.obstacle.x");
@@ -254,9 +298,21 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
   L.basin_x1 = f.length;
   L.x_min = f.reservoir ? x_left : x_left - support - dx;
   L.x_max = f.outlet ? x_right + support + dx : f.end == FlumeEnd::open ? f.length + support + dx : f.length;
-  L.z_min = std::min(bed_z(f, L.x_min), bed_z(f, L.x_max));
+  L.z_min = std::min(L.z_min, std::min(bed_z(f, L.x_min), bed_z(f, L.x_max)));
   L.z_max = std::max(bed_z(f, L.x_min), bed_z(f, L.x_max)) + top;
+  for (const auto& m : L.motions) L.z_max = std::max(L.z_max, std::max(bed_z(f, L.x_min), bed_z(f, L.x_max)) + top + m.offset_max);
   return L;
+}
+
+double BodyMotion::offset_at(double t) const {
+  if (times.empty()) return 0.0;
+  if (t <= times.front()) return offsets.front();
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (t <= times[k]) {
+      const double w = (t - times[k - 1]) / (times[k] - times[k - 1]);
+      return offsets[k - 1] + w * (offsets[k] - offsets[k - 1]);
+    }
+  return offsets.back();
 }
 
 }  // namespace froude::geometry

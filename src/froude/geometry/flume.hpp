@@ -14,6 +14,7 @@
 // Solid bodies are closed shapes with the fluid outside (dynamic walls: layers inside; Monaghan-Kos:
 // one chain on the outline, the bed side left out so that it does not double the bed's chain).
 #pragma once
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -22,6 +23,18 @@
 #include "froude/case/case.hpp"
 
 namespace froude::geometry {
+
+// Vertical rigid-body motion of a named body (sluice gate on a schedule, adjusted tailgate): its
+// offset from the position it was built at, prescribed at times (linear between, held outside), or
+// set during the run by a controller within [offset_min, offset_max].
+struct BodyMotion {
+  std::string body;
+  std::vector<double> times, offsets;  // prescribed; empty when controlled
+  bool controlled = false;
+  double offset_min = 0.0, offset_max = 0.0;
+  // The prescribed offset at time t.
+  double offset_at(double t) const;
+};
 
 struct FlumeLayout {
   std::vector<WallBlock> walls;
@@ -40,6 +53,12 @@ struct FlumeLayout {
   double porosity_target = 1.0, porosity_geometric = 1.0, porosity_particles = 1.0;
   double cylinder_pitch_x = 0.0, cylinder_pitch_z = 0.0, cylinder_min_gap = 0.0;
   double expected_speed = 0.0;         // m/s, largest speed the flow is expected to reach (for c0)
+  std::vector<BodyMotion> motions;     // moving bodies
+  // A moving tailgate slides in a slot of the bed: channel wall particles with x inside these ranges
+  // are removed after building (the gate's own particles fill the slot).
+  std::vector<std::array<double, 2>> bed_slots;
+  double gate_opening0 = 0.0;          // the sluice gate's opening as built (t = 0)
+  double tailgate_height0 = 0.0;       // the tailgate's height as built
 };
 
 // Bed elevation of the flume at x.

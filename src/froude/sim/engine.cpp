@@ -32,6 +32,7 @@ class Engine final : public EngineBase<Dim> {
     sys_.reset_dt_estimate();
     integ_.step(sys_, dt);
     ++steps_;
+    sys_.move_walls(dt);  // moving gates: positions at t + dt (the step's sweeps saw them at t, with their velocity)
     sys_.wrap_periodic();
     open_boundaries(dt);
     removed_last_ = sys_.remove_outside(mass_lost_);
@@ -75,6 +76,7 @@ class Engine final : public EngineBase<Dim> {
     for (std::size_t i = 0; i < f.size(); ++i)
       if (f.zone[i] == kZoneOutlet) f.v[i][0] = f.vmove[i][0] = u;
   }
+  void set_body_velocity(int body, const Vec<Dim>& v) override { sys_.set_body_velocity(body, v); }
   std::int64_t sweeps() const override { return sys_.sweeps(); }
   double neighbour_seconds() const override { return sys_.neighbour_seconds(); }
   double sweep_seconds() const override { return sys_.sweep_seconds(); }

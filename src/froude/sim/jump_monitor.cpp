@@ -76,6 +76,22 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
   }
   vel_u_.resize(spec_.velocity_stations.size());
   vel_w_.resize(spec_.velocity_stations.size());
+  for (const auto& b : sim.moving_bodies()) {
+    moving_cols_.push_back(b.name == "gate" ? "gate_opening" : b.name == "tailgate" ? "tailgate_height" : "offset_" + b.name);
+    moving_base_.push_back(b.name == "gate" ? L.gate_opening0 : b.name == "tailgate" ? L.tailgate_height0 : 0.0);
+  }
+  if (s.flume->tailgate) {
+    const Tailgate& tg = *s.flume->tailgate;
+    tg_tau_ = tg.response_time;
+    if (tg.hold_depth) {
+      tg_depth_ = true;
+      tg_target_ = *tg.hold_depth;
+      tg_gauge_x_ = tg.depth_gauge_x ? *tg.depth_gauge_x : std::max(L.basin_x0, tg.x - 2.0 * tg_target_);
+    } else if (tg.hold_toe_at) {
+      tg_toe_ = true;
+      tg_target_ = *tg.hold_toe_at;
+    }
+  }
 }
 
 std::vector<std::string> JumpMonitor::columns() const {
@@ -84,6 +100,7 @@ std::vector<std::string> JumpMonitor::columns() const {
   for (double x : spec_.discharge_sections) c.push_back(fmt::format("discharge_at_{:g}", x));
   for (const auto& b : bodies_) c.push_back("force_x_" + b);
   c.insert(c.end(), {"mass_in", "mass_out", "mass_lost", "outlet_depth"});
+  c.insert(c.end(), moving_cols_.begin(), moving_cols_.end());
   return c;
 }
 
@@ -155,7 +172,10 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   row.insert(row.end(), body_fx.begin(), body_fx.end());
   const auto& e = sim.engine();
   row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
+  for (std::size_t k = 0; k < moving_base_.size(); ++k) row.push_back(moving_base_[k] + sim.moving_bodies()[k].offset);
   last_toe_ = a.x_toe;
+  if (std::isfinite(a.y1)) last_y1_ = a.y1;
+  if (tg_depth_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
   if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, d::SurfaceSpec{dx_, bed_}, mask).depth;
 
   if (average) {
@@ -164,7 +184,9 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
       mass_in_first_ = e.mass_in();
       mass_out_first_ = e.mass_out();
       t_first_ = sim.time();
-      force_sum_.assign(w.size(), Vec2{});
+      std::int64_t nid = 0;
+      for (auto id : w.id) nid = std::max(nid, id + 1);
+      force_sum_.assign(static_cast<std::size_t>(nid), Vec2{});
     }
     ++samples_;
     mass_held_last_ = sim.total_mass();
@@ -188,7 +210,11 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     }
     q_avg_.add(qb);
     S_avg_.add(Sb);
-    for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[k] += forces[k];
+    // By wall id: moving gates re-sort the wall storage.
+    for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[static_cast<std::size_t>(w.id[k])] += forces[k];
+    if (tg_depth_ || tg_toe_)
+      for (std::size_t k = 0; k < moving_cols_.size(); ++k)
+        if (moving_cols_[k] == "tailgate_height") tailgate_h_.add(moving_base_[k] + sim.moving_bodies()[k].offset);
     // Bed shear: the streamwise viscous force (laminar with the no-slip extrapolation, or Monaghan-Kos
     // friction) on the bed's particles (upward normal), per bin width: tau_b = rho nu du/dn at the bed.
     // The pressure term's tangential part (lattice noise of the dynamic boundary) is left out.
@@ -226,7 +252,43 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   return row;
 }
 
+// Tailgate control. Holding a depth: integral action on the gate, dh_g/dt = -(y - y_target)/tau, with
+// y the depth at the gauge (low-pass filtered over 0.25 s). The basin answers a change of the gate
+// with the filling time T_f = L_b H / (1.5 q) (storage over the weir's dq/dy for a head H), so the
+// loop is T_f y'' + y' + (y - y_target)/tau = 0: damping 0.5 sqrt(tau/T_f), well damped for
+// tau >= 2 T_f. Holding the toe: the gate height goes to h0 + K e, e = x_toe - x_target (filtered
+// over tau/2), K = sqrt(2 y1/g)/tau as for the outlet (a tailwater dy too high moves the jump upstream
+// at about dy sqrt(g/(2 y1))), approached at rate 4/tau. Speeds are capped at 0.1 sqrt(g y).
+void JumpMonitor::control_tailgate(Simulation& sim) {
+  if (!tg_depth_ && !tg_toe_) return;
+  const double t = sim.time(), dt = t - tg_last_time_;
+  tg_last_time_ = t;
+  double h_now = 0.0;
+  for (std::size_t k = 0; k < moving_cols_.size(); ++k)
+    if (moving_cols_[k] == "tailgate_height") h_now = moving_base_[k] + sim.moving_bodies()[k].offset;
+  double w = 0.0, cap = 0.0;
+  if (tg_depth_) {
+    if (!std::isfinite(tg_h_)) return;
+    if (!std::isfinite(tg_h_filtered_)) tg_h_filtered_ = tg_h_;
+    tg_h_filtered_ += std::min(1.0, dt / 0.25) * (tg_h_ - tg_h_filtered_);
+    w = -(tg_h_filtered_ - tg_target_) / tg_tau_;
+    cap = 0.1 * std::sqrt(g_ * tg_target_);
+  } else {
+    if (!std::isfinite(last_toe_)) return;
+    if (!std::isfinite(tg_toe_filtered_)) tg_toe_filtered_ = last_toe_;
+    tg_toe_filtered_ += std::min(1.0, dt / (0.5 * tg_tau_)) * (last_toe_ - tg_toe_filtered_);
+    const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
+    if (!std::isfinite(y1)) return;
+    const double target_h = moving_base_.empty() ? h_now : sim.derived().flume->tailgate_height0 +
+                                                               std::sqrt(2.0 * y1 / g_) / tg_tau_ * (tg_toe_filtered_ - tg_target_);
+    w = (target_h - h_now) * 4.0 / tg_tau_;
+    cap = 0.1 * std::sqrt(g_ * std::max(y1, dx_));
+  }
+  sim.set_body_velocity("tailgate", std::clamp(w, -cap, cap));
+}
+
 void JumpMonitor::control(Simulation& sim) {
+  control_tailgate(sim);
   if (!outlet_) return;
   const double t = sim.time(), dt = t - last_time_;
   last_time_ = t;
@@ -299,6 +361,12 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   // Mean wall forces; the control-volume force enters the momentum balance.
   std::vector<Vec2> mean_force(force_sum_.size());
   for (std::size_t k = 0; k < force_sum_.size(); ++k) mean_force[k] = force_sum_[k] * (1.0 / static_cast<double>(samples_));
+  std::vector<Vec2> mean_force_k(sim.engine().walls().size());  // in the current storage order
+  for (std::size_t k = 0; k < mean_force_k.size(); ++k) {
+    const auto id = static_cast<std::size_t>(sim.engine().walls().id[k]);
+    if (id < mean_force.size()) mean_force_k[k] = mean_force[id];
+  }
+  mean_force.swap(mean_force_k);
   const double F = control_volume_force(mean_force, sim.engine().walls(), a);
   a = analyse(depth, us, q, F);
   // Flux form of the momentum balance between the middles of the y1 and y2 sections.
@@ -377,6 +445,12 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   io::Json bf = io::Json::object();
   for (std::size_t b = 0; b < bodies_.size(); ++b) bf[bodies_[b]] = json_num(body_force_[b].mean());
   js["body_force_x_mean"] = bf;
+  for (std::size_t k = 0; k < moving_cols_.size(); ++k)
+    js[moving_cols_[k] + "_final"] = moving_base_[k] + sim.moving_bodies()[k].offset;
+  if (tailgate_h_.count()) {
+    js["tailgate_height_mean"] = tailgate_h_.mean();
+    js["tailgate_height_spread"] = json_num(tailgate_h_.stddev());
+  }
 
   report = fmt::format("hydraulic jump (averaged over {} samples, t = {:.3g}..{:.3g} s):\n", samples_, t_first_, t_last_);
   if (!a.depths_found) {
@@ -399,6 +473,11 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   if (din > 0.0)
     report += fmt::format("  mass: in {:.5g}, out {:.5g}, held {:.5g} kg/m; over the window out/in = {:.4f}\n",
                           e.mass_in(), e.mass_out(), sim.total_mass(), dout / din);
+  for (std::size_t k = 0; k < moving_cols_.size(); ++k)
+    report += fmt::format("  {} at the end: {:.4f} m{}\n", moving_cols_[k], moving_base_[k] + sim.moving_bodies()[k].offset,
+                          moving_cols_[k] == "tailgate_height" && tailgate_h_.count()
+                              ? fmt::format(" (mean over the window {:.4f} +- {:.4f})", tailgate_h_.mean(), tailgate_h_.stddev())
+                              : std::string());
   if (L.cylinders > 0)
     report += fmt::format("  porous array: {} cylinders in {} rows, porosity {:.3f} (target {:.3f}, particles {:.3f})\n",
                           L.cylinders, L.cylinder_rows, L.porosity_geometric, L.porosity_target, L.porosity_particles);

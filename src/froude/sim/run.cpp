@@ -133,7 +133,8 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     last_row_time = sim.time();
     if (shear && sim.time() >= spec.average_from) {
       const auto f = sim.engine().wall_viscous_forces();
-      for (std::size_t k = 0; k < f.size(); ++k) shear_sum[k] += f[k];
+      const auto& ids = sim.engine().walls().id;  // by wall id: moving gates re-sort the wall storage
+      for (std::size_t k = 0; k < f.size(); ++k) shear_sum[static_cast<std::size_t>(ids[k])] += f[k];
       ++shear_samples;
     }
     const double ek = sim.kinetic_energy(), ep = sim.potential_energy();
@@ -221,7 +222,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     for (std::size_t k = 0; k < w.size(); ++k) {
       const Vec2 n = w.normal[k];
       const Vec2 xs = spec.walls == WallKind::dynamic ? w.x[k] + w.db_minus[k] * n : w.x[k];
-      const Vec2 f = shear_sum[k] * (1.0 / static_cast<double>(shear_samples));
+      const Vec2 f = shear_sum[static_cast<std::size_t>(w.id[k])] * (1.0 / static_cast<double>(shear_samples));
       ws.row({static_cast<double>(w.id[k]), xs[0], xs[1], n[0], n[1], f[0], f[1], f[0] * n[1] - f[1] * n[0]});
     }
   }

@@ -73,6 +73,30 @@ Simulation::Simulation(const CaseSpec& in) {
     for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = outside_period(built.fluid.x[k]) ? 0 : 1;
     built.fluid.compact(keep);
   }
+  // A tailgate that slides in a slot: the bed is cut where it passes (its own particles fill the slot).
+  if (d.flume && !d.flume->bed_slots.empty()) {
+    const auto ch = std::find(built.bodies.begin(), built.bodies.end(), "channel");
+    const int channel = ch == built.bodies.end() ? -1 : static_cast<int>(ch - built.bodies.begin());
+    std::vector<char> keep(built.walls.size(), 1);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+      for (const auto& s : d.flume->bed_slots)
+        if (built.walls.body[k] == channel && built.walls.x[k][0] > s[0] - 0.25 * spec.dx &&
+            built.walls.x[k][0] < s[1] + 0.25 * spec.dx)
+          keep[k] = 0;
+    built.walls.compact(keep);
+    for (std::size_t k = 0; k < built.walls.size(); ++k) built.walls.id[k] = static_cast<std::int64_t>(k);  // ids stay 0..n-1
+  }
+  if (d.flume)
+    for (const auto& m : d.flume->motions) {
+      const auto it = std::find(built.bodies.begin(), built.bodies.end(), m.body);
+      if (it == built.bodies.end()) continue;
+      MovingBody b;
+      b.name = m.body;
+      b.index = static_cast<int>(it - built.bodies.begin());
+      b.motion = m;
+      b.offset = m.offset_at(0.0);  // 0: built at the schedule's first opening
+      moving_.push_back(b);
+    }
   d.n_fluid = built.fluid.size();
   d.n_wall = built.walls.size();
   d.fluid_removed_overlap = built.fluid_removed_overlap;
@@ -127,6 +151,10 @@ Simulation::Simulation(const CaseSpec& in) {
     lo[k] -= d.support;
     hi[k] += d.support;
   }
+  for (const auto& b : moving_) {  // room for the moving bodies' whole travel
+    lo[1] += std::min(0.0, b.motion.offset_min);
+    hi[1] += std::max(0.0, b.motion.offset_max);
+  }
   if ((p.periodic[0] && (hi[0] - lo[0]) < 3 * d.support) || (p.periodic[1] && (hi[1] - lo[1]) < 3 * d.support))
     throw CaseError("domain.periodic", fmt::format("a periodic axis must span at least 3 kernel supports (3 x {:.4g} m)",
                                                    d.support));
@@ -164,11 +192,39 @@ void Simulation::step() {
   }
   double dt = dt_;
   if (t_ + dt > spec_.t_end) dt = std::max(spec_.t_end - t_, 0.0);  // land on t_end
+  move_bodies(dt);
   engine_->step(dt);
+  for (auto& b : moving_) b.offset += b.velocity * dt;
   t_ += dt;
   ++steps_;
   dt_ = engine_->dt_estimate();
   check_state();
+}
+
+// Velocities of the moving bodies for a step of dt: a schedule's offset is reached exactly at t + dt
+// (up to round-off in the sum of steps); a controlled body keeps its set velocity, stopped at its range.
+void Simulation::move_bodies(double dt) {
+  if (!(dt > 0.0)) return;
+  for (auto& b : moving_) {
+    double w = b.velocity;
+    if (!b.motion.controlled) {
+      w = (b.motion.offset_at(t_ + dt) - b.offset) / dt;
+    } else {
+      const double next = std::clamp(b.offset + w * dt, b.motion.offset_min, b.motion.offset_max);
+      w = (next - b.offset) / dt;
+    }
+    if (w != b.velocity || w != 0.0) engine_->set_body_velocity(b.index, Vec2{{0.0, w}});
+    b.velocity = w;
+  }
+}
+
+void Simulation::set_body_velocity(const std::string& name, double w) {
+  for (auto& b : moving_)
+    if (b.name == name && b.motion.controlled) {
+      b.velocity = w;
+      return;
+    }
+  throw std::invalid_argument("no controlled moving body named " + name);
 }
 
 void Simulation::check_state() const {

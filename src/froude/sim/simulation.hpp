@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,10 +54,25 @@ class Simulation {
   double initial_mass() const { return mass0_; }
   std::vector<double> probe_values();  // in spec().probes order
 
+  // Bodies that move vertically as rigid bodies (a sluice gate on a schedule, an adjusted tailgate):
+  // offset (m) from the position built at t = 0, and the velocity of the last step.
+  struct MovingBody {
+    std::string name;
+    int index = -1;  // WallSet::body
+    geometry::BodyMotion motion;
+    double offset = 0.0, velocity = 0.0;
+  };
+  const std::vector<MovingBody>& moving_bodies() const { return moving_; }
+  // Velocity (m/s, up) of a controlled body for the coming steps; the step stops it at the ends of
+  // its range. Throws std::invalid_argument for a body that is not controlled.
+  void set_body_velocity(const std::string& name, double w);
+
  private:
   void check_state() const;
+  void move_bodies(double dt);
   CaseSpec spec_;
   DerivedValues derived_;
+  std::vector<MovingBody> moving_;
   std::unique_ptr<EngineBase<2>> engine_;
   double t_ = 0.0, dt_ = 0.0, mass0_ = 0.0;
   std::int64_t steps_ = 0;

@@ -256,6 +256,32 @@ double SphSystem<Dim, Kernel>::dt_estimate() const {
 }
 
 template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::set_body_velocity(int body, const V& v) {
+  if (body < 0) return;
+  const auto b = static_cast<std::size_t>(body);
+  if (body_v_.size() <= b) body_v_.resize(b + 1, V{});
+  body_v_[b] = v;
+  moving_ = false;
+  for (const V& u : body_v_) moving_ = moving_ || norm2(u) > 0.0;
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if (walls_.body[k] == body) walls_.v[k] = v;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::move_walls(double dt) {
+  if (!moving_ || dt == 0.0) return;
+  const double t0 = omp_get_wtime();
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const auto b = walls_.body[k];
+    if (b >= 0 && static_cast<std::size_t>(b) < body_v_.size()) walls_.x[k] += dt * body_v_[static_cast<std::size_t>(b)];
+  }
+  wall_cells_.build(walls_.x);
+  walls_.permute(wall_cells_.order());
+  wall_cells_.build(walls_.x);
+  t_neigh_ += omp_get_wtime() - t0;
+}
+
+template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::sort_by_cell() {
   const double t0 = omp_get_wtime();
   cells_.build(fluid_.x);

@@ -104,6 +104,13 @@ class SphSystem {
   // Append n fluid particles (every field sized; the caller fills them). Returns the first new index.
   std::size_t append(std::size_t n);
 
+  // Moving bodies (gates): the velocity of every wall particle of body b, seen by the sweep (continuity,
+  // viscosity, Monaghan-Kos repulsion); move_walls advances those particles by v dt and re-sorts the
+  // wall storage by cell (wall indices change: accumulate per-wall data by WallSet::id).
+  void set_body_velocity(int body, const V& v);
+  void move_walls(double dt);
+  bool walls_moving() const { return moving_; }
+
   // Rebuild the fluid cell list at the current positions (before diagnostics that search neighbours).
   void rebuild_cells() { cells_.build(fluid_.x); }
   // Viscous force of the fluid on each wall particle (N/m in 2D): the reaction of the laminar term
@@ -140,6 +147,8 @@ class SphSystem {
     std::array<double, 3> tau_rho;  // SPS: (tau/rho) / rho (2D components xx, zz, xz)
   };
   std::vector<Packed> packed_;
+  std::vector<V> body_v_;  // per body index
+  bool moving_ = false;
   SweepStats stats_;
   double dt_est_ = 1e300;
   std::int64_t sweeps_ = 0;
