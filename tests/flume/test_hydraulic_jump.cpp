@@ -140,3 +140,27 @@ TEST(HydraulicJump, ObstacleMomentumBalance) {
   EXPECT_NEAR(num(mb, {"flux_residual"}) / F, 0.0, 0.10)
       << "S1 = " << num(mb, {"flux_S1"}) << ", S2 = " << num(mb, {"flux_S2"}) << ", F/rho = " << F;
 }
+
+// Tailgate adjusted to hold a depth (cases/tailgate_control.toml): subcritical inflow q = 0.056 m^2/s,
+// target 0.2 m at x = 1.0 m, averages over 8-12 s. References:
+//  - the control objective: the held depth within 3 % of the target;
+//  - the gate's crest height against the sharp-crested weir equation q = Cd (2/3) sqrt(2 g) H^(3/2)
+//    with Rehbock's Cd = 0.611 + 0.08 H/P (P the crest height, H the head over it; e.g. Henderson 1966,
+//    Open Channel Flow, section 6.6): the head H = y - P within 10 %;
+//  - steady state: outflow / inflow over the window within 2 % of 1.
+TEST(HydraulicJump, TailgateHoldsDepth) {
+  const CaseSpec spec = test::load_case("tailgate_control.toml");
+  const io::Json s = run(spec, "tailgate");
+  const io::Json& j = obj(s, "jump");
+  const double y = num(j, {"tailgate_gauge_depth_mean"}), P = num(j, {"tailgate_height_mean"});
+  EXPECT_NEAR(y / 0.2, 1.0, 0.03);
+  const double q = 0.2 * 0.28, g = 9.81;
+  // Solve q = (0.611 + 0.08 H/P) (2/3) sqrt(2g) H^1.5 for H by fixed-point iteration (P from the run).
+  double H = 0.1;
+  for (int it = 0; it < 50; ++it) H = std::pow(q / ((0.611 + 0.08 * H / P) * (2.0 / 3.0) * std::sqrt(2.0 * g)), 2.0 / 3.0);
+  const double H_run = y - P;
+  std::printf("tailgate: depth %.4f m, crest %.4f m, head %.4f m; Rehbock head %.4f m (%+.1f %%)\n", y, P, H_run, H,
+              100.0 * (H_run / H - 1.0));
+  EXPECT_NEAR(H_run / H, 1.0, 0.10);
+  EXPECT_NEAR(num(obj(j, "mass_balance"), {"window_out_over_in"}), 1.0, 0.02);
+}

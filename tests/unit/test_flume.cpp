@@ -275,7 +275,7 @@ name = "t"
 [numerics]
 dx = 0.02
 [time]
-end = 1.0
+end = 1.2
 [flume]
 length = 1.5
 wall_height = 0.6
@@ -345,6 +345,33 @@ TEST(Flume, GateOpensOnItsSchedule) {
   while (sim.time() < 0.5) sim.step();
   check_gate(0.1, 0.0);
   EXPECT_GT(past_gate(), 20) << "no flow under the opened gate";
+  // Free flow under the opened gate, 0.7-1.2 s: the discharge through x = 0.25 m against the
+  // Torricelli / contraction estimate q = Cc a sqrt(2 g (H - Cc a)), Cc = 0.61 (validation-references
+  // 1.7), H the reservoir's mean depth (its volume over its length). Measured: -15.6 % at a/dx = 5
+  // (the fixed-gate case at a/dx = 10 gives -7 %, docs/validation-jump.md): the dynamic boundary's
+  // particles stand about dx/2 off the gate's edge and off the bed, so the effective opening is about
+  // a - dx. The guard is 20 %; the deficit is reported in the validation document.
+  double q_sum = 0.0, H_sum = 0.0;
+  int n = 0;
+  std::int64_t last = -1;
+  while (sim.time() < 1.2 - 1e-9) {  // time.end = 1.2
+    sim.step();
+    if (sim.time() < 0.7 || sim.steps() - last < 20) continue;
+    last = sim.steps();
+    const auto& f = sim.engine().fluid();
+    double vol = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.x[i][0] < 0.0) vol += f.mass[i] / f.rho[i];
+    H_sum += vol / 1.0;
+    q_sum += diagnostics::discharge(f.x, f.v, f.mass, f.rho, 0.25, 0.02);
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  const double H = H_sum / n, q = q_sum / n, cca = 0.61 * 0.1;
+  const double q_ref = cca * std::sqrt(2.0 * 9.81 * (H - cca));
+  std::printf("scheduled gate: H = %.4f m, q = %.4f m^2/s, Cc a sqrt(2 g (H - Cc a)) = %.4f (%+.1f %%)\n", H, q, q_ref,
+              100.0 * (q / q_ref - 1.0));
+  EXPECT_NEAR(q / q_ref, 1.0, 0.20);
 }
 
 TEST(Flume, ScheduleErrorsNameTheKey) {

@@ -215,6 +215,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     if (tg_depth_ || tg_toe_)
       for (std::size_t k = 0; k < moving_cols_.size(); ++k)
         if (moving_cols_[k] == "tailgate_height") tailgate_h_.add(moving_base_[k] + sim.moving_bodies()[k].offset);
+    if (tg_depth_ && std::isfinite(tg_h_)) tailgate_depth_.add(tg_h_);
     // Bed shear: the streamwise viscous force (laminar with the no-slip extrapolation, or Monaghan-Kos
     // friction) on the bed's particles (upward normal), per bin width: tau_b = rho nu du/dn at the bed.
     // The pressure term's tangential part (lattice noise of the dynamic boundary) is left out.
@@ -451,6 +452,12 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     js["tailgate_height_mean"] = tailgate_h_.mean();
     js["tailgate_height_spread"] = json_num(tailgate_h_.stddev());
   }
+  if (tailgate_depth_.count()) {
+    js["tailgate_gauge_x"] = tg_gauge_x_;
+    js["tailgate_gauge_depth_mean"] = tailgate_depth_.mean();
+    js["tailgate_gauge_depth_spread"] = json_num(tailgate_depth_.stddev());
+    js["tailgate_hold_depth"] = tg_target_;
+  }
 
   report = fmt::format("hydraulic jump (averaged over {} samples, t = {:.3g}..{:.3g} s):\n", samples_, t_first_, t_last_);
   if (!a.depths_found) {
@@ -478,6 +485,9 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
                           moving_cols_[k] == "tailgate_height" && tailgate_h_.count()
                               ? fmt::format(" (mean over the window {:.4f} +- {:.4f})", tailgate_h_.mean(), tailgate_h_.stddev())
                               : std::string());
+  if (tailgate_depth_.count())
+    report += fmt::format("  tailgate holds the depth at x = {:.3f} m: {:.4f} +- {:.4f} m (target {:.4f})\n", tg_gauge_x_,
+                          tailgate_depth_.mean(), tailgate_depth_.stddev(), tg_target_);
   if (L.cylinders > 0)
     report += fmt::format("  porous array: {} cylinders in {} rows, porosity {:.3f} (target {:.3f}, particles {:.3f})\n",
                           L.cylinders, L.cylinder_rows, L.porosity_geometric, L.porosity_target, L.porosity_particles);

@@ -71,7 +71,7 @@ class JumpMonitor {
   // Moving bodies: series columns (gate opening, tailgate height) and the tailgate controller.
   std::vector<std::string> moving_cols_;
   std::vector<double> moving_base_;       // opening / height as built, per moving body
-  diagnostics::RunningStats tailgate_h_;  // over the averaging window
+  diagnostics::RunningStats tailgate_h_, tailgate_depth_;  // over the averaging window
   bool tg_depth_ = false, tg_toe_ = false;
   double tg_target_ = 0.0, tg_tau_ = 2.0, tg_gauge_x_ = 0.0, tg_h_ = std::nan(""), tg_h_filtered_ = std::nan("");
   double tg_toe_filtered_ = std::nan(""), tg_last_time_ = 0.0, last_y1_ = std::nan("");
