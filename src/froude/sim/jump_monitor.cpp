@@ -257,9 +257,12 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 // y the depth at the gauge (low-pass filtered over 0.25 s). The basin answers a change of the gate
 // with the filling time T_f = L_b H / (1.5 q) (storage over the weir's dq/dy for a head H), so the
 // loop is T_f y'' + y' + (y - y_target)/tau = 0: damping 0.5 sqrt(tau/T_f), well damped for
-// tau >= 2 T_f. Holding the toe: the gate height goes to h0 + K e, e = x_toe - x_target (filtered
-// over tau/2), K = sqrt(2 y1/g)/tau as for the outlet (a tailwater dy too high moves the jump upstream
-// at about dy sqrt(g/(2 y1))), approached at rate 4/tau. Speeds are capped at 0.1 sqrt(g y).
+// tau >= 2 T_f. Holding the toe: proportional-integral, the gate height goes to
+// h0 + K (e + (1/T_i) int e dt), e = x_toe - x_target (filtered over tau/2), K = sqrt(2 y1/g)/tau as
+// for the outlet (a tailwater dy too high moves the jump upstream at about dy sqrt(g/(2 y1))),
+// T_i = 4 tau (the integral removes the offset a wrong initial height leaves, slowly enough not to
+// beat against the wave travel time from the gate to the jump); approached at rate 4/tau. Speeds are
+// capped at 0.1 sqrt(g y).
 void JumpMonitor::control_tailgate(Simulation& sim) {
   if (!tg_depth_ && !tg_toe_) return;
   const double t = sim.time(), dt = t - tg_last_time_;
@@ -280,8 +283,9 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
     tg_toe_filtered_ += std::min(1.0, dt / (0.5 * tg_tau_)) * (last_toe_ - tg_toe_filtered_);
     const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
     if (!std::isfinite(y1)) return;
-    const double target_h = moving_base_.empty() ? h_now : sim.derived().flume->tailgate_height0 +
-                                                               std::sqrt(2.0 * y1 / g_) / tg_tau_ * (tg_toe_filtered_ - tg_target_);
+    const double e = tg_toe_filtered_ - tg_target_;
+    tg_integral_ += e * dt / (4.0 * tg_tau_);
+    const double target_h = sim.derived().flume->tailgate_height0 + std::sqrt(2.0 * y1 / g_) / tg_tau_ * (e + tg_integral_);
     w = (target_h - h_now) * 4.0 / tg_tau_;
     cap = 0.1 * std::sqrt(g_ * std::max(y1, dx_));
   }

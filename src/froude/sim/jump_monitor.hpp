@@ -74,7 +74,7 @@ class JumpMonitor {
   diagnostics::RunningStats tailgate_h_, tailgate_depth_;  // over the averaging window
   bool tg_depth_ = false, tg_toe_ = false;
   double tg_target_ = 0.0, tg_tau_ = 2.0, tg_gauge_x_ = 0.0, tg_h_ = std::nan(""), tg_h_filtered_ = std::nan("");
-  double tg_toe_filtered_ = std::nan(""), tg_last_time_ = 0.0, last_y1_ = std::nan("");
+  double tg_toe_filtered_ = std::nan(""), tg_last_time_ = 0.0, last_y1_ = std::nan(""), tg_integral_ = 0.0;
   void control_tailgate(Simulation& sim);
 };
 
