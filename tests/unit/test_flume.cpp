@@ -385,3 +385,46 @@ TEST(Flume, ScheduleErrorsNameTheKey) {
   EXPECT_NE(expect_case_error(kScheduledGate, {"flume.sluice_gate.openings=[0.0, 0.0, 0.04]"}).find("under-resolved"),
             std::string::npos);
 }
+
+TEST(Flume, TailgateSlidesInABedSlot) {
+  // cases/tailgate_control.toml: a tailgate at x = 1.4 m (0.06 m thick) with depth control. The bed is
+  // cut where the plate passes, the plate reaches a support + dx below the bed at its highest
+  // (wall_height 0.5 m, built at 0.08 m), and a controlled velocity moves it rigidly, stopped at
+  // min_height (0).
+  const CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/tailgate_control.toml", {});
+  const CaseSpec back = parse_case_string(case_to_toml(s), {}, "echo");
+  EXPECT_EQ(case_to_toml(back), case_to_toml(s));
+  ASSERT_TRUE(back.flume->tailgate && back.flume->tailgate->hold_depth);
+  EXPECT_EQ(*back.flume->tailgate->hold_depth, 0.2);
+  Simulation sim(s);
+  const int tg = body_of(sim, "tailgate"), ch = body_of(sim, "channel");
+  const auto& w = sim.engine().walls();
+  const double support = 2.0 * 1.3 * 0.02;
+  double zmin = 1e9, ztop = -1e9;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (w.body[k] == ch) {
+      EXPECT_FALSE(w.x[k][0] > 1.4 && w.x[k][0] < 1.46) << "bed particle in the slot at " << w.x[k][0];
+    }
+    if (w.body[k] == tg) {
+      zmin = std::min(zmin, w.x[k][1]);
+      ztop = std::max(ztop, w.x[k][1]);
+    }
+  }
+  EXPECT_LE(zmin, -(support + (0.5 - 0.08)) + 0.02);
+  EXPECT_NEAR(ztop, 0.08, 0.02);
+  ASSERT_EQ(sim.moving_bodies().size(), 1u);
+  EXPECT_TRUE(sim.moving_bodies()[0].motion.controlled);
+  EXPECT_THROW(sim.set_body_velocity("gate", 1.0), std::invalid_argument);
+  sim.set_body_velocity("tailgate", -0.1);
+  for (int i = 0; i < 20; ++i) sim.step();
+  EXPECT_NEAR(sim.moving_bodies()[0].offset, -0.1 * sim.time(), 1e-12);
+  double ztop2 = -1e9;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (sim.engine().walls().body[k] == tg) ztop2 = std::max(ztop2, sim.engine().walls().x[k][1]);
+  EXPECT_NEAR(ztop2 - ztop, -0.1 * sim.time(), 1e-9);
+  sim.set_body_velocity("tailgate", -1e3);  // far past the range: stopped at min_height = 0
+  sim.step();
+  sim.step();
+  EXPECT_NEAR(sim.moving_bodies()[0].offset, -0.08, 1e-12);
+  EXPECT_NEAR(sim.moving_bodies()[0].velocity, 0.0, 1e-6);
+}
