@@ -77,6 +77,7 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
   vel_u_.resize(spec_.velocity_stations.size());
   vel_w_.resize(spec_.velocity_stations.size());
   for (const auto& b : sim.moving_bodies()) {
+    if (b.name == "tailgate") tg_k_ = static_cast<int>(moving_cols_.size());
     moving_cols_.push_back(b.name == "gate" ? "gate_opening" : b.name == "tailgate" ? "tailgate_height" : "offset_" + b.name);
     moving_base_.push_back(b.name == "gate" ? L.gate_opening0 : b.name == "tailgate" ? L.tailgate_height0 : 0.0);
   }
@@ -172,7 +173,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   row.insert(row.end(), body_fx.begin(), body_fx.end());
   const auto& e = sim.engine();
   row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
-  for (std::size_t k = 0; k < moving_base_.size(); ++k) row.push_back(moving_base_[k] + sim.moving_bodies()[k].offset);
+  for (std::size_t k = 0; k < moving_base_.size(); ++k) row.push_back(position(sim, k));
   last_toe_ = a.x_toe;
   if (std::isfinite(a.y1)) last_y1_ = a.y1;
   if (tg_depth_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
@@ -212,9 +213,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     S_avg_.add(Sb);
     // By wall id: moving gates re-sort the wall storage.
     for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[static_cast<std::size_t>(w.id[k])] += forces[k];
-    if (tg_depth_ || tg_toe_)
-      for (std::size_t k = 0; k < moving_cols_.size(); ++k)
-        if (moving_cols_[k] == "tailgate_height") tailgate_h_.add(moving_base_[k] + sim.moving_bodies()[k].offset);
+    if ((tg_depth_ || tg_toe_) && tg_k_ >= 0) tailgate_h_.add(position(sim, static_cast<std::size_t>(tg_k_)));
     if (tg_depth_ && std::isfinite(tg_h_)) tailgate_depth_.add(tg_h_);
     // Bed shear: the streamwise viscous force (laminar with the no-slip extrapolation, or Monaghan-Kos
     // friction) on the bed's particles (upward normal), per bin width: tau_b = rho nu du/dn at the bed.
@@ -267,9 +266,8 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
   if (!tg_depth_ && !tg_toe_) return;
   const double t = sim.time(), dt = t - tg_last_time_;
   tg_last_time_ = t;
-  double h_now = 0.0;
-  for (std::size_t k = 0; k < moving_cols_.size(); ++k)
-    if (moving_cols_[k] == "tailgate_height") h_now = moving_base_[k] + sim.moving_bodies()[k].offset;
+  if (tg_k_ < 0) return;
+  const double h_now = position(sim, static_cast<std::size_t>(tg_k_));
   double w = 0.0, cap = 0.0;
   if (tg_depth_) {
     if (!std::isfinite(tg_h_)) return;
@@ -451,7 +449,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   for (std::size_t b = 0; b < bodies_.size(); ++b) bf[bodies_[b]] = json_num(body_force_[b].mean());
   js["body_force_x_mean"] = bf;
   for (std::size_t k = 0; k < moving_cols_.size(); ++k)
-    js[moving_cols_[k] + "_final"] = moving_base_[k] + sim.moving_bodies()[k].offset;
+    js[moving_cols_[k] + "_final"] = position(sim, k);
   if (tailgate_h_.count()) {
     js["tailgate_height_mean"] = tailgate_h_.mean();
     js["tailgate_height_spread"] = json_num(tailgate_h_.stddev());
@@ -485,8 +483,8 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     report += fmt::format("  mass: in {:.5g}, out {:.5g}, held {:.5g} kg/m; over the window out/in = {:.4f}\n",
                           e.mass_in(), e.mass_out(), sim.total_mass(), dout / din);
   for (std::size_t k = 0; k < moving_cols_.size(); ++k)
-    report += fmt::format("  {} at the end: {:.4f} m{}\n", moving_cols_[k], moving_base_[k] + sim.moving_bodies()[k].offset,
-                          moving_cols_[k] == "tailgate_height" && tailgate_h_.count()
+    report += fmt::format("  {} at the end: {:.4f} m{}\n", moving_cols_[k], position(sim, k),
+                          static_cast<int>(k) == tg_k_ && tailgate_h_.count()
                               ? fmt::format(" (mean over the window {:.4f} +- {:.4f})", tailgate_h_.mean(), tailgate_h_.stddev())
                               : std::string());
   if (tailgate_depth_.count())

@@ -213,7 +213,7 @@ void Simulation::move_bodies(double dt) {
       const double next = std::clamp(b.offset + w * dt, b.motion.offset_min, b.motion.offset_max);
       w = (next - b.offset) / dt;
     }
-    if (w != b.velocity || w != 0.0) engine_->set_body_velocity(b.index, Vec2{{0.0, w}});
+    if (w != 0.0 || b.velocity != 0.0) engine_->set_body_velocity(b.index, Vec2{{0.0, w}});
     b.velocity = w;
   }
 }
