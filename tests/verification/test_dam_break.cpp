@@ -86,6 +86,33 @@ TEST(DamBreak, FrontMonaghanKosAndBeemanVariants) {
   EXPECT_LT(bm.max_abs, 0.30);
 }
 
+// Code-to-code: SPHysics 2D's stock Case1 (cases/dam_break_sphysics_case1_2d.toml reproduces its
+// 4,322 fluid positions, kernel, predictor-corrector, MLS/30, alpha = 0.3, dx = 0.03) against the
+// front SPHysics itself computes (seed-methods 8.2: Z = largest fluid x / 1 m at T = t sqrt(2g/a)).
+// froude's walls integrate their density every step where SPHysics does so every 15th step and
+// starts them at rho0 (not options of froude): measured 1.3 % (T = 0.85) to 4.3 % (T = 2.72) ahead,
+// and 0.3 % with those two treatments switched in by hand (docs/validation-engine.md). Tolerance 6 %.
+TEST(DamBreak, SphysicsCase1CodeToCode) {
+  CaseSpec spec = test::load_case("dam_break_sphysics_case1_2d.toml");
+  Simulation sim(spec);
+  const double a = 1.0, dx = spec.dx;
+  const double tscale = std::sqrt(2.0 * sim.derived().g / a);
+  Series s;
+  test::run_until(sim, spec.t_end, [&](Simulation& sm) {
+    if (sm.steps() % 10) return;
+    s.t.push_back(sm.time() * tscale);
+    s.v.push_back((sm.probe_values()[0] - 0.5 * dx) / a);  // the probe adds dx/2; SPHysics does not
+  });
+  const double T[] = {0.85, 1.21, 1.54, 2.00, 2.28, 2.72};
+  const double Z_sphysics[] = {1.30, 1.59, 1.90, 2.40, 2.73, 3.28};
+  for (int k = 0; k < 6; ++k) {
+    const double err = s.at(T[k]) / Z_sphysics[k] - 1.0;
+    std::printf("[SPHysics Case1] T = %.2f  Z_SPHysics = %.2f  Z = %.3f  %+5.1f %%\n", T[k], Z_sphysics[k], s.at(T[k]),
+                100 * err);
+    EXPECT_NEAR(err, 0.0, 0.06) << "T = " << T[k];
+  }
+}
+
 TEST(DamBreak, WallPressureImpactTimeAgainstBuchner) {
   const CaseSpec spec = test::load_case("dam_break_buchner_2d.toml", {"time.end=0.75"});
   Simulation sim(spec);
