@@ -66,6 +66,37 @@ TEST(JumpDiagnostics, BelangerAgainstOracleTable) {
   }
 }
 
+// A moving jump conserves mass and momentum in the ground frame, where the flow is unsteady: with c the
+// toe's speed, (V1 - c) y1 = (V2 - c) y2 and g y1^2/2 + (V1 - c)^2 y1 = g y2^2/2 + (V2 - c)^2 y2. The
+// depth from belanger_ratio_moving must satisfy both with V2 from the first (an independent check of
+// the frame change); c = 0 is Belanger's.
+TEST(JumpDiagnostics, MovingJumpConservesMassAndMomentum) {
+  const double y1 = 0.1, V1 = 3.5 * std::sqrt(kG * y1);
+  EXPECT_DOUBLE_EQ(belanger_ratio_moving(V1, y1, 0.0, kG), belanger_ratio(3.5));
+  for (double c : {-0.5, 0.1, 0.3}) {
+    const double y2 = belanger_ratio_moving(V1, y1, c, kG) * y1;
+    const double V2 = c + (V1 - c) * y1 / y2;  // mass flux through the moving jump
+    const double m1 = 0.5 * kG * y1 * y1 + (V1 - c) * (V1 - c) * y1;
+    const double m2 = 0.5 * kG * y2 * y2 + (V2 - c) * (V2 - c) * y2;
+    EXPECT_NEAR(m1 / m2, 1.0, 1e-12) << "c = " << c;
+  }
+  // A toe moving downstream needs less tailwater: y2 falls with c.
+  EXPECT_LT(belanger_ratio_moving(V1, y1, 0.1, kG), belanger_ratio(3.5));
+}
+
+TEST(JumpDiagnostics, LinearTrendIsTheLeastSquaresSlope) {
+  LinearTrend lt;
+  EXPECT_TRUE(std::isnan(lt.slope()));
+  // Points on x = 2 + 0.1 t (times far from 0, as in a run's window): the slope exactly.
+  for (int k = 0; k < 100; ++k) {
+    const double t = 5.0 + 0.05 * k;
+    lt.add(t, 2.0 + 0.1 * t);
+  }
+  lt.add(7.0, std::nan(""));  // skipped
+  EXPECT_EQ(lt.count(), 100u);
+  EXPECT_NEAR(lt.slope(), 0.1, 1e-12);
+}
+
 TEST(JumpDiagnostics, MomentumBalanceOfConjugateDepthsIsZero) {
   // 1.8: for Belanger-conjugate depths on a free jump, g(y1^2 - y2^2)/2 + q^2(1/y1 - 1/y2) = 0.
   for (double F1 : {1.5, 3.5, 8.0, 13.0}) {

@@ -99,6 +99,19 @@ class RunningStats {
   double mean_ = 0.0, m2_ = 0.0;
 };
 
+// Least-squares straight line x(t) through samples (NaN samples skipped): the drift of the toe over the
+// averaging window. slope() is NaN with fewer than two distinct times.
+class LinearTrend {
+ public:
+  void add(double t, double x);
+  std::size_t count() const { return n_; }
+  double slope() const;
+
+ private:
+  std::size_t n_ = 0;
+  double t0_ = 0.0, st_ = 0.0, sx_ = 0.0, stt_ = 0.0, stx_ = 0.0;  // sums of t - t0 (for conditioning)
+};
+
 // Per-bin RunningStats. The first sample fixes the size; a sample of another size throws std::invalid_argument.
 class ProfileAverager {
  public:
@@ -117,6 +130,10 @@ class ProfileAverager {
 // ---------------------------------------------------------------------------------------------------------
 // 4. Jump analysis. Closed forms (validation-references 1.2, 1.8):
 double belanger_ratio(double F1);                                // Y = (sqrt(1 + 8 F1^2) - 1)/2
+// A jump whose toe moves downstream at c is steady in its own frame: Belanger with the approach Froude
+// number (V1 - c)/sqrt(g y1) (the moving-surge relations, e.g. Chanson 2004, The Hydraulics of Open
+// Channel Flow, section 3.2). c = 0 gives belanger_ratio(F1).
+double belanger_ratio_moving(double V1, double y1, double c, double g);
 double belanger_loss_ratio(double F1);                           // (Y - 1)^3 / (4 Y (1 + F1^2/2))
 double specific_energy(double y, double q, double g);            // E = y + q^2/(2 g y^2)
 double head_loss(double y1, double y2);                          // (y2 - y1)^3 / (4 y1 y2)

@@ -240,6 +240,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
       if (std::isfinite(v)) st.add(v);
     };
     add(toe_, a.x_toe);
+    toe_trend_.add(sim.time(), a.x_toe);
     add(y1_, a.y1);
     add(y2_, a.y2);
     add(F1_, a.F1);
@@ -425,6 +426,13 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   js["y2_over_y1_spread"] = spread(ratio_);
   js["y2_over_y1_belanger"] = json_num(a.Y_B);
   js["belanger_deviation"] = json_num(a.belanger_deviation);
+  // The toe's drift c over the window (least squares); a jump moving at c is steady in its own frame,
+  // where Belanger applies with (V1 - c)/sqrt(g y1).
+  const double c_toe = toe_trend_.slope();
+  const double Y_moving = a.depths_found && std::isfinite(c_toe) ? d::belanger_ratio_moving(a.V1, a.y1, c_toe, g_) : std::nan("");
+  js["toe_velocity"] = json_num(c_toe);
+  js["y2_over_y1_belanger_moving"] = json_num(Y_moving);
+  js["belanger_moving_deviation"] = json_num(a.y2 / a.y1 / Y_moving - 1.0);
   js["E1"] = json_num(a.E1);
   js["E2"] = json_num(a.E2);
   js["EL_over_E1"] = json_num(a.EL_over_E1);
@@ -469,6 +477,9 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
                           toe_.count() ? toe_.stddev() : 0.0, a.y1, a.y2, q);
     report += fmt::format("  F1 = {:.3f}   y2/y1 = {:.3f}  (Belanger {:.3f}, {:+.1f} %)\n", a.F1, a.y2 / a.y1, a.Y_B,
                           100.0 * a.belanger_deviation);
+    if (std::isfinite(Y_moving))
+      report += fmt::format("  toe drift {:+.4f} m/s over the window: Belanger in the toe's frame {:.3f} ({:+.1f} %)\n", c_toe,
+                            Y_moving, 100.0 * (a.y2 / a.y1 / Y_moving - 1.0));
     report += fmt::format("  E_L/E1 = {:.3f}  (Belanger {:.3f});  jump length {:.3f} m = {:.2f} y2\n", a.EL_over_E1,
                           a.EL_over_E1_belanger, a.Lj, a.Lj / a.y2);
     report += fmt::format("  momentum balance: M = {:.4g} m^3/s^2, F/rho = {:.4g}, residual {:.3g} ({:+.1f} % of S1",

@@ -59,6 +59,7 @@ class JumpMonitor {
   std::vector<Vec2> force_sum_;          // per wall particle
   std::vector<diagnostics::ProfileAverager> vel_u_, vel_w_;
   diagnostics::RunningStats toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, q_;
+  diagnostics::LinearTrend toe_trend_;   // the toe's drift over the window (a steady jump: 0)
   std::vector<diagnostics::RunningStats> body_force_;
   double mass_held_first_ = 0.0, mass_in_first_ = 0.0, mass_out_first_ = 0.0, t_first_ = 0.0;
   double mass_held_last_ = 0.0, mass_in_last_ = 0.0, mass_out_last_ = 0.0, t_last_ = 0.0;
