@@ -187,7 +187,7 @@ std::vector<std::size_t> ProfileAverager::count() const {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Belanger sequent-depth ratio (validation-references 1.2; Chow 1959 eq. 3-21): Y = (sqrt(1 + 8 F1^2) - 1)/2.
+// Least-squares slope of x(t); times are taken relative to the first sample for conditioning.
 void LinearTrend::add(double t, double x) {
   if (!std::isfinite(t) || !std::isfinite(x)) return;
   if (n_ == 0) t0_ = t;
@@ -206,10 +206,12 @@ double LinearTrend::slope() const {
   return d > 0.0 ? (n * stx_ - st_ * sx_) / d : kNaN;
 }
 
+// Belanger in the frame of a toe moving at c (the flow is steady there).
 double belanger_ratio_moving(double V1, double y1, double c, double g) {
   return belanger_ratio((V1 - c) / std::sqrt(g * y1));
 }
 
+// Belanger sequent-depth ratio (validation-references 1.2; Chow 1959 eq. 3-21): Y = (sqrt(1 + 8 F1^2) - 1)/2.
 double belanger_ratio(double F1) { return 0.5 * (std::sqrt(1.0 + 8.0 * F1 * F1) - 1.0); }
 // Relative head loss in F1 only (validation-references 1.2 [D], E1 = y1 (1 + F1^2/2)):
 // dE/E1 = (Y - 1)^3 / (4 Y (1 + F1^2/2)).
