@@ -115,6 +115,42 @@ TEST(Flume, InletInsertsColumnsAndCountsMass) {
               1e-9 * sim.total_mass());
 }
 
+// flume.inlet.hold_toe_at adjusts V1 through EngineBase::set_inlet_velocity: the buffer's particles
+// take the new velocity at once, and new columns come at the new rate (mass in = rows rho dx^2 per dx
+// of travel, the same bookkeeping as above with V1 replaced).
+TEST(Flume, InletVelocityCanBeAdjusted) {
+  const CaseSpec s = parse_case_string(kInletFlume, {"flume.length=0.6", "flume.jump_start=0.3"}, "test");
+  Simulation sim(s);
+  const double V = 1.2 * s.flume->inlet->velocity;
+  sim.engine().set_inlet_velocity(V);
+  EXPECT_EQ(sim.engine().inlet_velocity(), V);
+  const auto& f = sim.engine().fluid();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.zone[i] == kZoneInlet) {
+      ASSERT_EQ(f.v[i][0], V) << i;
+    }
+  while (sim.time() < 0.02) sim.step();
+  const auto columns = static_cast<int>(std::floor(V * sim.time() / 0.02 + 1e-9));
+  const double m_col_lo = 5 * 1000.0 * 0.02 * 0.02, m_col_hi = 5 * 1001.0 * 0.02 * 0.02;
+  EXPECT_GE(sim.engine().mass_in(), columns * m_col_lo * 0.999);
+  EXPECT_LE(sim.engine().mass_in(), columns * m_col_hi * 1.001);
+}
+
+TEST(Flume, InletToeControlKeys) {
+  const CaseSpec d = parse_case_string(kInletFlume, {"flume.inlet.hold_toe_at=1.0", "flume.inlet.toe_response_time=2"});
+  const CaseSpec back = parse_case_string(case_to_toml(d));
+  ASSERT_TRUE(back.flume->inlet->hold_toe_at);
+  EXPECT_EQ(*back.flume->inlet->hold_toe_at, 1.0);
+  EXPECT_EQ(back.flume->inlet->toe_response_time, 2.0);
+  // One controller for the toe; ranges name the key.
+  const std::string both = expect_case_error(kInletFlume, {"flume.inlet.hold_toe_at=1.0", "flume.outlet.hold_toe_at=1.0"});
+  EXPECT_NE(both.find("flume.inlet.hold_toe_at"), std::string::npos) << both;
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  EXPECT_NE(expect_case_error(kInletFlume, {"flume.inlet.hold_toe_at=9"}).find("flume.inlet.hold_toe_at"), std::string::npos);
+  EXPECT_NE(expect_case_error(kInletFlume, {"flume.inlet.toe_response_time=0"}).find("flume.inlet.toe_response_time"),
+            std::string::npos);
+}
+
 TEST(Flume, ReservoirGateWeirAndObstacleHaveNoFluidInside) {
   const std::string text = R"(
 [case]

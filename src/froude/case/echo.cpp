@@ -242,6 +242,8 @@ std::string case_to_toml(const CaseSpec& s) {
       w.num("depth", f.inlet->depth);
       w.num("velocity", f.inlet->velocity);
       w.num("length", f.inlet->length);
+      w.num("hold_toe_at", f.inlet->hold_toe_at);
+      w.num("toe_response_time", f.inlet->toe_response_time);
     }
     if (f.outlet) {
       w.table("flume.outlet");

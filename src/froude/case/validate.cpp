@@ -170,6 +170,16 @@ void check_flume(const CaseSpec& s) {
     check_range("flume.inlet.depth", f.inlet->depth, case_detail::Range{0.0, f.wall_height, true, false});
     check_range("flume.inlet.velocity", f.inlet->velocity, pos);
     check_range("flume.inlet.length", f.inlet->length, nonneg);
+    if (f.inlet->hold_toe_at) {
+      check_range("flume.inlet.hold_toe_at", *f.inlet->hold_toe_at, case_detail::closed(0.0, f.length));
+      if (f.outlet && f.outlet->hold_toe_at)
+        throw CaseError("flume.inlet.hold_toe_at", "the toe is held either by the inflow (flume.inlet.hold_toe_at) or by the "
+                                                   "outlet's tailwater (flume.outlet.hold_toe_at), not both");
+      if (f.tailgate && f.tailgate->hold_toe_at)
+        throw CaseError("flume.inlet.hold_toe_at", "the toe is held either by the inflow or by the tailgate "
+                                                   "(flume.tailgate.hold_toe_at), not both");
+    }
+    check_range("flume.inlet.toe_response_time", f.inlet->toe_response_time, pos);
   }
   if (f.outlet) {
     check_range("flume.outlet.depth", f.outlet->depth, case_detail::closed(0.0, f.wall_height));

@@ -76,6 +76,13 @@ class Engine final : public EngineBase<Dim> {
     for (std::size_t i = 0; i < f.size(); ++i)
       if (f.zone[i] == kZoneOutlet) f.v[i][0] = f.vmove[i][0] = u;
   }
+  double inlet_velocity() const override { return sys_.params().open.in_velocity; }
+  void set_inlet_velocity(double u) override {
+    sys_.set_inlet_velocity(u);
+    auto& f = sys_.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.zone[i] == kZoneInlet) f.v[i][0] = f.vmove[i][0] = u;
+  }
   void set_body_velocity(int body, const Vec<Dim>& v) override { sys_.set_body_velocity(body, v); }
   std::int64_t sweeps() const override { return sys_.sweeps(); }
   double neighbour_seconds() const override { return sys_.neighbour_seconds(); }

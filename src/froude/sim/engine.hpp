@@ -41,6 +41,9 @@ class EngineBase {
   // Outlet buffer velocity (open boundaries); the tailwater control changes it during the run.
   virtual double outlet_velocity() const = 0;
   virtual void set_outlet_velocity(double u) = 0;
+  // The inflow velocity V1 (flume.inlet.hold_toe_at): the inlet buffer and its new columns move at u.
+  virtual double inlet_velocity() const = 0;
+  virtual void set_inlet_velocity(double u) = 0;
   // Rigid motion of a named wall body (WallSet::body index): velocity for the coming steps.
   virtual void set_body_velocity(int body, const Vec<Dim>& v) = 0;
   virtual std::int64_t sweeps() const = 0;

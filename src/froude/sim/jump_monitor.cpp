@@ -74,6 +74,13 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
     tau_ = s.flume->outlet->toe_response_time;
     gain_ = std::sqrt(2.0 * L.in_depth / g_) / tau_;
   }
+  if (L.inlet && s.flume->inlet && s.flume->inlet->hold_toe_at) {
+    in_control_ = true;
+    in_target_ = *s.flume->inlet->hold_toe_at;
+    in_tau_ = s.flume->inlet->toe_response_time;
+    in_v0_ = L.in_velocity;
+    in_depth_ = L.in_depth;
+  }
   vel_u_.resize(spec_.velocity_stations.size());
   vel_w_.resize(spec_.velocity_stations.size());
   for (const auto& b : sim.moving_bodies()) {
@@ -102,6 +109,7 @@ std::vector<std::string> JumpMonitor::columns() const {
   for (const auto& b : bodies_) c.push_back("force_x_" + b);
   c.insert(c.end(), {"mass_in", "mass_out", "mass_lost", "outlet_depth"});
   c.insert(c.end(), moving_cols_.begin(), moving_cols_.end());
+  if (in_control_) c.push_back("inlet_velocity");
   return c;
 }
 
@@ -174,6 +182,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   const auto& e = sim.engine();
   row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
   for (std::size_t k = 0; k < moving_base_.size(); ++k) row.push_back(position(sim, k));
+  if (in_control_) row.push_back(e.inlet_velocity());
   last_toe_ = a.x_toe;
   if (std::isfinite(a.y1)) last_y1_ = a.y1;
   if (tg_depth_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
@@ -248,6 +257,10 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     add(loss_, a.EL_over_E1);
     add(Lj_, a.Lj);
     add(q_, q);
+    if (in_control_) {
+      q_in_.add(q_inlet_);
+      v_in_.add(e.inlet_velocity());
+    }
     for (std::size_t b = 0; b < bodies_.size(); ++b) body_force_[b].add(body_fx[b]);
   }
   return row;
@@ -291,8 +304,30 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
   sim.set_body_velocity("tailgate", std::clamp(w, -cap, cap));
 }
 
+// Holding the toe with the inflow (flume.inlet.hold_toe_at). At a fixed y1 and tailwater, raising V1
+// by dV raises the tailwater the jump needs by sqrt(2 y1/g) dV (Belanger's asymptote Y ~ sqrt(2) F1)
+// and so its speed by k sqrt(2 y1/g) dV = dV (k = sqrt(g/(2 y1)), the moving-jump relation of the
+// outlet control). So V1 = V1_0 - e/tau, e = x_toe - x_target (toe filtered over tau/2), gives
+// dx/dt = c0 - e/tau: the toe settles within tau, offset c0 tau from the target (c0 its drift at
+// V1_0). A change of V1 reaches the toe in x_target/V1 (0.4 s for the shipped free jump), against
+// the 3.5 s a change of the outlet takes to cross the subcritical basin; the loop stays
+// non-oscillatory while that delay is under tau/e. V1 is kept within 30 % of the case's value.
+void JumpMonitor::control_inlet(Simulation& sim) {
+  if (!in_control_) return;
+  const double t = sim.time(), dt = t - in_last_time_;
+  in_last_time_ = t;
+  if (!std::isfinite(last_toe_)) return;  // no toe in this sample: keep the setting
+  if (!std::isfinite(in_toe_filtered_)) in_toe_filtered_ = last_toe_;
+  in_toe_filtered_ += std::min(1.0, dt / (0.5 * in_tau_)) * (last_toe_ - in_toe_filtered_);
+  const double e = in_toe_filtered_ - in_target_;
+  const double v = std::clamp(in_v0_ - e / in_tau_, 0.7 * in_v0_, 1.3 * in_v0_);
+  sim.engine().set_inlet_velocity(v);
+  q_inlet_ = v * in_depth_;
+}
+
 void JumpMonitor::control(Simulation& sim) {
   control_tailgate(sim);
+  control_inlet(sim);
   if (!outlet_) return;
   const double t = sim.time(), dt = t - last_time_;
   last_time_ = t;
@@ -357,7 +392,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   }
 
   const auto depth = depth_avg_.mean(), depth_sd = depth_avg_.stddev(), us = us_avg_.mean();
-  const double q = q_inlet_ > 0.0 ? q_inlet_ : q_.mean();
+  const double q = q_inlet_ > 0.0 ? (q_in_.count() ? q_in_.mean() : q_inlet_) : q_.mean();
   // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean
   // toe (at least one y1), so that the oscillating roller does not enter it.
   toe_margin_ = toe_.count() > 1 ? 2.0 * toe_.stddev() : 0.0;
@@ -418,7 +453,12 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   js["y2_spread"] = spread(y2_);
   js["y2_section"] = pair(a.y2_section.lo, a.y2_section.hi);
   js["q"] = json_num(q);
-  js["q_source"] = q_inlet_ > 0.0 ? "inlet" : "measured at the y1 section";
+  js["q_source"] = q_inlet_ > 0.0 ? (in_control_ ? "inlet (mean over the window; V1 adjusted to hold the toe)" : "inlet")
+                                  : "measured at the y1 section";
+  if (in_control_) {
+    js["inlet_velocity_mean"] = json_num(v_in_.mean());
+    js["inlet_velocity_spread"] = spread(v_in_);
+  }
   js["V1"] = json_num(a.V1);
   js["F1"] = json_num(a.F1);
   js["F1_spread"] = spread(F1_);
@@ -490,6 +530,9 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
                           "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
   }
+  if (in_control_ && v_in_.count())
+    report += fmt::format("  inflow adjusted to hold the toe at x = {:.3f} m: V1 = {:.4f} +- {:.4f} m/s (case {:.4f})\n", in_target_,
+                          v_in_.mean(), v_in_.stddev(), in_v0_);
   if (din > 0.0)
     report += fmt::format("  mass: in {:.5g}, out {:.5g}, held {:.5g} kg/m; over the window out/in = {:.4f}\n",
                           e.mass_in(), e.mass_out(), sim.total_mass(), dout / din);

@@ -76,6 +76,7 @@ class SphSystem {
   const WallSet<Dim>& walls() const { return walls_; }
   const SphParams<Dim>& params() const { return p_; }
   void set_outlet_velocity(double u) { p_.open.out_velocity = u; }
+  void set_inlet_velocity(double u) { p_.open.in_velocity = u; }
   const Kernel& kernel() const { return kernel_; }
 
   // Dynamic walls integrate their density with the fluid's scheme; Monaghan-Kos walls do not.
