@@ -72,16 +72,12 @@ class Engine final : public EngineBase<Dim> {
   double outlet_velocity() const override { return sys_.params().open.out_velocity; }
   void set_outlet_velocity(double u) override {
     sys_.set_outlet_velocity(u);
-    auto& f = sys_.fluid();
-    for (std::size_t i = 0; i < f.size(); ++i)
-      if (f.zone[i] == kZoneOutlet) f.v[i][0] = f.vmove[i][0] = u;
+    set_buffer_velocity(kZoneOutlet, u);
   }
   double inlet_velocity() const override { return sys_.params().open.in_velocity; }
   void set_inlet_velocity(double u) override {
     sys_.set_inlet_velocity(u);
-    auto& f = sys_.fluid();
-    for (std::size_t i = 0; i < f.size(); ++i)
-      if (f.zone[i] == kZoneInlet) f.v[i][0] = f.vmove[i][0] = u;
+    set_buffer_velocity(kZoneInlet, u);
   }
   void set_body_velocity(int body, const Vec<Dim>& v) override { sys_.set_body_velocity(body, v); }
   std::int64_t sweeps() const override { return sys_.sweeps(); }
@@ -91,6 +87,12 @@ class Engine final : public EngineBase<Dim> {
   std::size_t removed_last_step() const override { return removed_last_; }
 
  private:
+  // The particles of a kinematic buffer (inlet or outlet zone) move at u along x from now on.
+  void set_buffer_velocity(std::int8_t zone, double u) {
+    auto& f = sys_.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.zone[i] == zone) f.v[i][0] = f.vmove[i][0] = u;
+  }
   // Zone of every particle from its position: the inlet buffer [in_x_lo, in_x_hi) and the outlet buffer
   // [out_x_start, ...). Used once at the start; afterwards particles only move inlet -> fluid -> outlet.
   void classify_zones() {
