@@ -19,6 +19,12 @@ std::vector<char> free_fluid_mask(const FluidSet<2>& f) {
   return m;
 }
 
+// First-order low-pass filter of the controllers: y -> y + min(1, dt/T) (x - y), started at x.
+void low_pass(double& y, double x, double dt, double T) {
+  if (!std::isfinite(y)) y = x;
+  y += std::min(1.0, dt / T) * (x - y);
+}
+
 double json_num(double v) { return std::isfinite(v) ? v : std::nan(""); }
 
 io::Json pair(double a, double b) {
@@ -257,10 +263,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     add(loss_, a.EL_over_E1);
     add(Lj_, a.Lj);
     add(q_, q);
-    if (in_control_) {
-      q_in_.add(q_inlet_);
-      v_in_.add(e.inlet_velocity());
-    }
+    if (in_control_) v_in_.add(e.inlet_velocity());
     for (std::size_t b = 0; b < bodies_.size(); ++b) body_force_[b].add(body_fx[b]);
   }
   return row;
@@ -285,14 +288,12 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
   double w = 0.0, cap = 0.0;
   if (tg_depth_) {
     if (!std::isfinite(tg_h_)) return;
-    if (!std::isfinite(tg_h_filtered_)) tg_h_filtered_ = tg_h_;
-    tg_h_filtered_ += std::min(1.0, dt / 0.25) * (tg_h_ - tg_h_filtered_);
+    low_pass(tg_h_filtered_, tg_h_, dt, 0.25);
     w = -(tg_h_filtered_ - tg_target_) / tg_tau_;
     cap = 0.1 * std::sqrt(g_ * tg_target_);
   } else {
     if (!std::isfinite(last_toe_)) return;
-    if (!std::isfinite(tg_toe_filtered_)) tg_toe_filtered_ = last_toe_;
-    tg_toe_filtered_ += std::min(1.0, dt / (0.5 * tg_tau_)) * (last_toe_ - tg_toe_filtered_);
+    low_pass(tg_toe_filtered_, last_toe_, dt, 0.5 * tg_tau_);
     const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
     if (!std::isfinite(y1)) return;
     const double e = tg_toe_filtered_ - tg_target_;
@@ -317,8 +318,7 @@ void JumpMonitor::control_inlet(Simulation& sim) {
   const double t = sim.time(), dt = t - in_last_time_;
   in_last_time_ = t;
   if (!std::isfinite(last_toe_)) return;  // no toe in this sample: keep the setting
-  if (!std::isfinite(in_toe_filtered_)) in_toe_filtered_ = last_toe_;
-  in_toe_filtered_ += std::min(1.0, dt / (0.5 * in_tau_)) * (last_toe_ - in_toe_filtered_);
+  low_pass(in_toe_filtered_, last_toe_, dt, 0.5 * in_tau_);
   const double e = in_toe_filtered_ - in_target_;
   const double v = std::clamp(in_v0_ - e / in_tau_, 0.7 * in_v0_, 1.3 * in_v0_);
   sim.engine().set_inlet_velocity(v);
@@ -332,19 +332,14 @@ void JumpMonitor::control(Simulation& sim) {
   const double t = sim.time(), dt = t - last_time_;
   last_time_ = t;
   if (control_ && std::isfinite(last_toe_)) {  // no toe in this sample: keep the setting
-    if (!std::isfinite(toe_filtered_)) toe_filtered_ = last_toe_;
-    const double w = std::min(1.0, dt / (0.5 * tau_));
-    toe_filtered_ += w * (last_toe_ - toe_filtered_);
+    low_pass(toe_filtered_, last_toe_, dt, 0.5 * tau_);
     const double e = toe_filtered_ - target_;
     yt_ = std::clamp(yt0_ + gain_ * e, 0.5 * yt0_, 1.5 * yt0_);
   }
   // The outlet drains like a weir: u = (q / y_t) (h / y_t)^4, h the depth 2 y_t upstream of the outlet
   // (filtered over 0.25 s). Its outflow q (h/y_t)^5 equals the inflow only at h = y_t, and the basin
   // relaxes to it five times faster than with a fixed u = q / y_t (time scale L / (5 u)).
-  if (std::isfinite(h_out_)) {
-    if (!std::isfinite(h_filtered_)) h_filtered_ = h_out_;
-    h_filtered_ += std::min(1.0, dt / 0.25) * (h_out_ - h_filtered_);
-  }
+  if (std::isfinite(h_out_)) low_pass(h_filtered_, h_out_, dt, 0.25);
   const double r = std::isfinite(h_filtered_) ? std::clamp(h_filtered_ / yt_, 0.7, 1.3) : 1.0;
   sim.engine().set_outlet_velocity(q_inlet_ / yt_ * std::pow(r, 4.0));
 }
@@ -392,7 +387,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   }
 
   const auto depth = depth_avg_.mean(), depth_sd = depth_avg_.stddev(), us = us_avg_.mean();
-  const double q = q_inlet_ > 0.0 ? (q_in_.count() ? q_in_.mean() : q_inlet_) : q_.mean();
+  const double q = q_inlet_ > 0.0 ? (v_in_.count() ? v_in_.mean() * in_depth_ : q_inlet_) : q_.mean();
   // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean
   // toe (at least one y1), so that the oscillating roller does not enter it.
   toe_margin_ = toe_.count() > 1 ? 2.0 * toe_.stddev() : 0.0;

@@ -69,10 +69,10 @@ class JumpMonitor {
   double x_out_gauge_ = 0.0, h_out_ = std::nan(""), h_filtered_ = std::nan("");
   bool outlet_ = false, control_ = false;
   // flume.inlet.hold_toe_at: the inflow velocity V1 = V1_0 - e / tau_in holds the toe; q_inlet_ follows
-  // it, and the analysis uses its mean over the window (q_in_).
+  // it, and the analysis uses the window's mean inflow (v_in_ times the inlet depth).
   bool in_control_ = false;
   double in_target_ = 0.0, in_tau_ = 1.5, in_v0_ = 0.0, in_depth_ = 0.0, in_toe_filtered_ = std::nan(""), in_last_time_ = 0.0;
-  diagnostics::RunningStats q_in_, v_in_;
+  diagnostics::RunningStats v_in_;
   void control_inlet(Simulation& sim);
   double toe_margin_ = 0.0;
   // Moving bodies: series columns (gate opening, tailgate height) and the tailgate controller.
