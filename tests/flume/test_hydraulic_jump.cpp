@@ -54,20 +54,23 @@ const io::Json& obj(const io::Json& j, const char* key) {
 
 }  // namespace
 
-// Free jump at F1 = 3.5 between an inlet and an outlet, y1/dx = 5. The outlet's depth is adjusted to
-// hold the toe (flume.outlet.hold_toe_at), so y2 is the depth the jump itself needs.
+// Free jump at F1 = 3.5 between an inlet and an outlet, y1/dx = 5 (cases/free_jump_inlet.toml). The
+// outlet holds a fixed tailwater and the inlet's velocity is adjusted to hold the toe at x = 1.5 m
+// (flume.inlet.hold_toe_at), so the jump stands still and V1 settles where the jump's own momentum
+// balance holds; averages over 12-24 s, after the basin has drained to its steady state.
 // References and tolerances:
+//  - Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 with the F1 measured at the toe: within 5 % (the
+//    issue's target; measured -1.6 %, docs/validation-jump.md);
+//  - E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2)): within 5 points (the target; measured +0.9);
 //  - momentum conservation in flux form (validation-references 1.8 without its uniform-velocity and
 //    hydrostatic assumptions): S1 - S2 = F/rho with S = sum V (p/rho + u^2) per unit width at the y1
 //    and y2 sections and F the bed force between them, within 5 % of S1;
-//  - Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 with the measured F1: the target is 5 %; this
-//    resolution gives -5 to -10 % (docs/validation-jump.md: at the y2 section the wall jet under the
-//    roller has not mixed out, so part of the momentum flux is carried by a non-uniform velocity
-//    profile and the depth is lower than Belanger's), so the test guards 12 % and the miss is reported;
-//  - E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2)): target 5 points, measured +2.6 to +5.2, guarded at 8 points;
+//  - a jump that stands still: over the window the outflow equals the inflow within 3 % and the toe
+//    drifts less than 0.05 m/s (a drift c shifts Belanger's ratio by about c / sqrt(g y1), 5 %);
 //  - mass: held = initial + in - out - lost to round-off, and the discharge measured in the
-//    supercritical stream (x = 0.5 m) equals the inlet's q = V1 y1 within 1 %;
-//  - the supercritical stream keeps the inlet's Froude number within 10 % up to the toe.
+//    supercritical stream (x = 0.5 m) equals the inlet's mean q = V1 y1 over the window within 1 %;
+//  - F1 at the toe within 10 % of the case's 3.5 (the control moves V1, and the stream thickens
+//    towards the toe).
 TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
   const CaseSpec spec = test::load_case("free_jump_inlet.toml");
   RunResult r;
@@ -76,16 +79,18 @@ TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
   const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"});
   const double Y = diagnostics::belanger_ratio(F1);
   EXPECT_NEAR(F1, 3.5, 0.35);
+  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
+  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
   const io::Json& mb = obj(j, "momentum_balance");
   EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
-  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.12) << "y2/y1 = " << ratio << ", Belanger " << Y;
-  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.08);
   const io::Json& m = obj(j, "mass_balance");
+  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
+  EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
   const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
   const auto& x = t.col("x");
   const auto& q = t.col("discharge_mean");
-  const double q_in = spec.flume->inlet->depth * spec.flume->inlet->velocity;
+  const double q_in = spec.flume->inlet->depth * num(j, {"inlet_velocity_mean"});
   for (std::size_t i = 0; i < x.size(); ++i)
     if (std::abs(x[i] - 0.5) < 0.011) {
       EXPECT_NEAR(q[i] / q_in, 1.0, 0.01) << "x = " << x[i];
