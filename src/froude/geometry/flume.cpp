@@ -285,7 +285,11 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
   }
   if (f.initial_depth > 0.0) {
     const double x0 = f.inlet ? (f.jump_start ? *f.jump_start : 0.3 * f.length) : L.gate_x;
-    if (x_end_fill > x0) L.fluid.push_back(fluid_strip(f, x0, x_end_fill, f.initial_depth, 0.0, f.lattice));
+    // Below an inlet the basin water moves at q / initial_depth, so that the start is mass-consistent
+    // with the inflow (Federico et al. 2012's conjugate start); water at rest would meet the stream as a
+    // bore and drive the jump upstream in the first seconds. Behind a gate (no inlet) it starts at rest.
+    const double u0 = f.inlet ? L.q / f.initial_depth : 0.0;
+    if (x_end_fill > x0) L.fluid.push_back(fluid_strip(f, x0, x_end_fill, f.initial_depth, u0, f.lattice));
   }
   if (L.fluid.empty()) throw CaseError("flume", "the flume holds no water: give a reservoir, an inlet or initial_depth");
 
