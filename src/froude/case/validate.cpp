@@ -141,7 +141,8 @@ void check_flume(const CaseSpec& s) {
       throw CaseError("flume.tailgate.hold_toe_at", "give hold_depth or hold_toe_at, not both");
     if (t.hold_depth) check_range("flume.tailgate.hold_depth", *t.hold_depth, case_detail::Range{0.0, f.wall_height, true, false});
     if (t.depth_gauge_x) {
-      if (!t.hold_depth) throw CaseError("flume.tailgate.depth_gauge_x", "is used only with flume.tailgate.hold_depth");
+      if (!t.hold_depth && !t.hold_toe_at)
+        throw CaseError("flume.tailgate.depth_gauge_x", "is used only with flume.tailgate.hold_depth or hold_toe_at");
       check_range("flume.tailgate.depth_gauge_x", *t.depth_gauge_x, case_detail::closed(0.0, t.x));
     }
     if (t.hold_toe_at) check_range("flume.tailgate.hold_toe_at", *t.hold_toe_at, case_detail::closed(0.0, t.x));

@@ -104,6 +104,12 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
     } else if (tg.hold_toe_at) {
       tg_toe_ = true;
       tg_target_ = *tg.hold_toe_at;
+      // The depth the jump needs, to start from: Belanger's conjugate of the inlet's stream; without an
+      // inlet, the gauge's first reading.
+      if (L.inlet) tg_y_ff_ = L.in_depth * d::belanger_ratio(L.in_velocity / std::sqrt(g_ * L.in_depth));
+      tg_gauge_x_ = tg.depth_gauge_x              ? *tg.depth_gauge_x
+                    : std::isfinite(tg_y_ff_) ? std::max(tg_target_, tg.x - 2.0 * tg_y_ff_)
+                                              : 0.5 * (tg_target_ + tg.x);
     }
   }
 }
@@ -116,6 +122,7 @@ std::vector<std::string> JumpMonitor::columns() const {
   c.insert(c.end(), {"mass_in", "mass_out", "mass_lost", "outlet_depth"});
   c.insert(c.end(), moving_cols_.begin(), moving_cols_.end());
   if (in_control_) c.push_back("inlet_velocity");
+  if (tg_toe_) c.push_back("tailgate_target_depth");
   return c;
 }
 
@@ -189,9 +196,10 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
   for (std::size_t k = 0; k < moving_base_.size(); ++k) row.push_back(position(sim, k));
   if (in_control_) row.push_back(e.inlet_velocity());
+  if (tg_toe_) row.push_back(tg_y_star_);
   last_toe_ = a.x_toe;
   if (std::isfinite(a.y1)) last_y1_ = a.y1;
-  if (tg_depth_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
+  if (tg_depth_ || tg_toe_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
   if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, d::SurfaceSpec{dx_, bed_}, mask).depth;
 
   if (average) {
@@ -229,7 +237,8 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     // By wall id: moving gates re-sort the wall storage.
     for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[static_cast<std::size_t>(w.id[k])] += forces[k];
     if ((tg_depth_ || tg_toe_) && tg_k_ >= 0) tailgate_h_.add(position(sim, static_cast<std::size_t>(tg_k_)));
-    if (tg_depth_ && std::isfinite(tg_h_)) tailgate_depth_.add(tg_h_);
+    if ((tg_depth_ || tg_toe_) && std::isfinite(tg_h_)) tailgate_depth_.add(tg_h_);
+    if (tg_toe_ && std::isfinite(tg_y_star_)) tailgate_target_.add(tg_y_star_);
     // Bed shear: the streamwise viscous force (laminar with the no-slip extrapolation, or Monaghan-Kos
     // friction) on the bed's particles (upward normal), per bin width: tau_b = rho nu du/dn at the bed.
     // The pressure term's tangential part (lattice noise of the dynamic boundary) is left out.
@@ -273,35 +282,39 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 // y the depth at the gauge (low-pass filtered over 0.25 s). The basin answers a change of the gate
 // with the filling time T_f = L_b H / (1.5 q) (storage over the weir's dq/dy for a head H), so the
 // loop is T_f y'' + y' + (y - y_target)/tau = 0: damping 0.5 sqrt(tau/T_f), well damped for
-// tau >= 2 T_f. Holding the toe: proportional-integral, the gate height goes to
-// h0 + K (e + (1/T_i) int e dt), e = x_toe - x_target (filtered over tau/2), K = sqrt(2 y1/g)/tau as
-// for the outlet (a tailwater dy too high moves the jump upstream at about dy sqrt(g/(2 y1))),
-// T_i = 4 tau (the integral removes the offset a wrong initial height leaves, slowly enough not to
-// beat against the wave travel time from the gate to the jump); approached at rate 4/tau. Speeds are
-// capped at 0.1 sqrt(g y).
+// tau >= 2 T_f. Holding the toe: a cascade onto that depth loop. The depth target is the tailwater
+// the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau + c), e = x_toe - x_target
+// (filtered over tau/2), c the toe's speed (the filtered toe's rate, filtered over tau/2), y_ff
+// Belanger's conjugate depth of the inlet's stream. A tailwater dy too high moves the jump upstream
+// at c = -dy sqrt(g/(2 y1)) (the moving-jump relation of the outlet control), so the c term is the
+// tailwater deficit the drift shows, and the e term brings the toe back within tau; T_i = 4 tau
+// removes the offset of y_ff (the 2-6 % by which the jump's needed tailwater differs from Belanger's).
+// Not yet validated (docs/validation-jump.md): the basin's storage and the wave's travel from the gate
+// to the jump leave a swing of about 20 s. Gate speeds are capped at 0.1 sqrt(g y).
 void JumpMonitor::control_tailgate(Simulation& sim) {
   if (!tg_depth_ && !tg_toe_) return;
   const double t = sim.time(), dt = t - tg_last_time_;
   tg_last_time_ = t;
-  if (tg_k_ < 0) return;
-  const double h_now = position(sim, static_cast<std::size_t>(tg_k_));
-  double w = 0.0, cap = 0.0;
-  if (tg_depth_) {
-    if (!std::isfinite(tg_h_)) return;
-    low_pass(tg_h_filtered_, tg_h_, dt, 0.25);
-    w = -(tg_h_filtered_ - tg_target_) / tg_tau_;
-    cap = 0.1 * std::sqrt(g_ * tg_target_);
-  } else {
-    if (!std::isfinite(last_toe_)) return;
-    low_pass(tg_toe_filtered_, last_toe_, dt, 0.5 * tg_tau_);
-    const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
-    if (!std::isfinite(y1)) return;
-    const double e = tg_toe_filtered_ - tg_target_;
-    tg_integral_ += e * dt / (4.0 * tg_tau_);
-    const double target_h = sim.derived().flume->tailgate_height0 + std::sqrt(2.0 * y1 / g_) / tg_tau_ * (e + tg_integral_);
-    w = (target_h - h_now) * 4.0 / tg_tau_;
-    cap = 0.1 * std::sqrt(g_ * std::max(y1, dx_));
+  if (tg_k_ < 0 || !std::isfinite(tg_h_)) return;
+  low_pass(tg_h_filtered_, tg_h_, dt, 0.25);
+  double y_target = tg_target_;
+  if (tg_toe_) {
+    if (!std::isfinite(tg_y_ff_)) tg_y_ff_ = tg_h_filtered_;  // no inlet: start from the tailwater as it is
+    y_target = std::isfinite(tg_y_star_) ? tg_y_star_ : tg_y_ff_;
+    if (std::isfinite(last_toe_)) {  // no toe in this sample: keep the depth target
+      const double toe_before = tg_toe_filtered_;
+      low_pass(tg_toe_filtered_, last_toe_, dt, 0.5 * tg_tau_);
+      if (std::isfinite(toe_before) && dt > 0.0) low_pass(tg_toe_speed_, (tg_toe_filtered_ - toe_before) / dt, dt, 0.5 * tg_tau_);
+      const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
+      if (std::isfinite(y1)) {
+        const double tau_o = tg_tau_, e = tg_toe_filtered_ - tg_target_, c = std::isfinite(tg_toe_speed_) ? tg_toe_speed_ : 0.0;
+        tg_integral_ += e * dt / (4.0 * tau_o);
+        y_target = std::clamp(tg_y_ff_ + std::sqrt(2.0 * y1 / g_) * ((e + tg_integral_) / tau_o + c), 0.5 * tg_y_ff_, 1.5 * tg_y_ff_);
+      }
+    }
+    tg_y_star_ = y_target;
   }
+  const double w = -(tg_h_filtered_ - y_target) / tg_tau_, cap = 0.1 * std::sqrt(g_ * y_target);
   sim.set_body_velocity("tailgate", std::clamp(w, -cap, cap));
 }
 
@@ -501,7 +514,11 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     js["tailgate_gauge_x"] = tg_gauge_x_;
     js["tailgate_gauge_depth_mean"] = tailgate_depth_.mean();
     js["tailgate_gauge_depth_spread"] = json_num(tailgate_depth_.stddev());
-    js["tailgate_hold_depth"] = tg_target_;
+    if (tg_depth_) js["tailgate_hold_depth"] = tg_target_;
+  }
+  if (tg_toe_) {
+    js["tailgate_hold_toe_at"] = tg_target_;
+    if (tailgate_target_.count()) js["tailgate_target_depth_mean"] = tailgate_target_.mean();
   }
 
   report = fmt::format("hydraulic jump (averaged over {} samples, t = {:.3g}..{:.3g} s):\n", samples_, t_first_, t_last_);
@@ -536,9 +553,13 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
                           static_cast<int>(k) == tg_k_ && tailgate_h_.count()
                               ? fmt::format(" (mean over the window {:.4f} +- {:.4f})", tailgate_h_.mean(), tailgate_h_.stddev())
                               : std::string());
-  if (tailgate_depth_.count())
+  if (tailgate_depth_.count() && tg_depth_)
     report += fmt::format("  tailgate holds the depth at x = {:.3f} m: {:.4f} +- {:.4f} m (target {:.4f})\n", tg_gauge_x_,
                           tailgate_depth_.mean(), tailgate_depth_.stddev(), tg_target_);
+  if (tailgate_depth_.count() && tg_toe_ && tailgate_target_.count())
+    report += fmt::format("  tailgate holds the toe at x = {:.3f} m: depth at x = {:.3f} m {:.4f} +- {:.4f} m (target depth {:.4f}, "
+                          "Belanger's start {:.4f})\n", tg_target_, tg_gauge_x_, tailgate_depth_.mean(), tailgate_depth_.stddev(),
+                          tailgate_target_.mean(), tg_y_ff_);
   if (L.cylinders > 0)
     report += fmt::format("  porous array: {} cylinders in {} rows, porosity {:.3f} (target {:.3f}, particles {:.3f})\n",
                           L.cylinders, L.cylinder_rows, L.porosity_geometric, L.porosity_target, L.porosity_particles);

@@ -79,10 +79,11 @@ class JumpMonitor {
   std::vector<std::string> moving_cols_;
   std::vector<double> moving_base_;       // opening / height as built, per moving body
   int tg_k_ = -1;                         // the tailgate's index in sim.moving_bodies() (-1: not moving)
-  diagnostics::RunningStats tailgate_h_, tailgate_depth_;  // over the averaging window
+  diagnostics::RunningStats tailgate_h_, tailgate_depth_, tailgate_target_;  // over the averaging window
   bool tg_depth_ = false, tg_toe_ = false;
   double tg_target_ = 0.0, tg_tau_ = 2.0, tg_gauge_x_ = 0.0, tg_h_ = std::nan(""), tg_h_filtered_ = std::nan("");
   double tg_toe_filtered_ = std::nan(""), tg_last_time_ = 0.0, last_y1_ = std::nan(""), tg_integral_ = 0.0;
+  double tg_y_ff_ = std::nan(""), tg_y_star_ = std::nan(""), tg_toe_speed_ = std::nan("");  // toe mode: Belanger's start, the depth target now
   void control_tailgate(Simulation& sim);
   // Gate opening / tailgate height now: as built + the body's offset.
   double position(const Simulation& sim, std::size_t k) const { return moving_base_[k] + sim.moving_bodies()[k].offset; }
