@@ -464,3 +464,34 @@ TEST(Flume, TailgateSlidesInABedSlot) {
   EXPECT_NEAR(sim.moving_bodies()[0].offset, -0.08, 1e-12);
   EXPECT_NEAR(sim.moving_bodies()[0].velocity, 0.0, 1e-6);
 }
+
+// Below an inlet the basin water starts at q / initial_depth (mass-consistent with the inflow, as in
+// Federico et al. 2012's conjugate start) and the supercritical strip at V1; the tailgate's toe mode
+// accepts a depth gauge (its inner depth loop), which is refused without a control.
+TEST(Flume, BasinBelowAnInletStartsMassConsistent) {
+  const CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/tailgate_toe.toml", {});
+  ASSERT_TRUE(s.flume && s.flume->inlet && s.flume->tailgate && s.flume->tailgate->hold_toe_at);
+  const double q = s.flume->inlet->depth * s.flume->inlet->velocity, u_basin = q / s.flume->initial_depth;
+  Simulation sim(s);
+  const auto& f = sim.engine().fluid();
+  std::size_t n_sup = 0, n_sub = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f.x[i][0] > 0.05 && f.x[i][0] < 1.45) {
+      EXPECT_NEAR(f.v[i][0], s.flume->inlet->velocity, 1e-12) << "x = " << f.x[i][0];
+      ++n_sup;
+    } else if (f.x[i][0] > 1.55 && f.x[i][0] < 6.9) {
+      EXPECT_NEAR(f.v[i][0], u_basin, 1e-12) << "x = " << f.x[i][0];
+      ++n_sub;
+    }
+  }
+  EXPECT_GT(n_sup, 100u);
+  EXPECT_GT(n_sub, 1000u);
+  const std::string path = std::string(FROUDE_SOURCE_DIR) + "/cases/tailgate_toe.toml";
+  EXPECT_NO_THROW(parse_case_file(path, {"flume.tailgate.depth_gauge_x=6.0"}));
+  try {
+    parse_case_file(path, {"flume.tailgate.depth_gauge_x=7.5"});
+    ADD_FAILURE() << "a gauge past the tailgate was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("flume.tailgate.depth_gauge_x"), std::string::npos) << e.what();
+  }
+}
