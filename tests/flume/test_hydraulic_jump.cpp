@@ -147,7 +147,7 @@ TEST(HydraulicJump, ObstacleMomentumBalance) {
 }
 
 // Tailgate adjusted to hold a depth (cases/tailgate_control.toml): subcritical inflow q = 0.056 m^2/s,
-// target 0.2 m at x = 1.0 m, averages over 8-12 s. References:
+// target 0.2 m at x = 1.0 m, averages over 8-16 s. References:
 //  - the control objective: the held depth within 3 % of the target;
 //  - the gate's crest height against the sharp-crested weir equation q = Cd (2/3) sqrt(2 g) H^(3/2)
 //    with Rehbock's Cd = 0.611 + 0.08 H/P (P the crest height, H the head over it; e.g. Henderson 1966,

@@ -84,6 +84,24 @@ TEST(JumpDiagnostics, MovingJumpConservesMassAndMomentum) {
   EXPECT_LT(belanger_ratio_moving(V1, y1, 0.1, kG), belanger_ratio(3.5));
 }
 
+// The weir head the tailgate's setting uses: it must pass q through Rehbock's equation
+// q = (0.611 + 0.08 H/P) (2/3) sqrt(2 g) H^1.5 (Henderson 1966, section 6.6), evaluated here directly.
+// A hand value: q = 0.056 m^2/s over a 0.1 m crest (cases/tailgate_control.toml) needs H = 0.0916 m
+// (docs/validation-jump.md, the same equation solved by the flume test). No flow, no head.
+TEST(JumpDiagnostics, WeirHeadPassesTheDischargeByRehbock) {
+  for (double q : {0.01, 0.056, 0.347, 2.0})
+    for (double P : {0.05, 0.1, 0.3, 1.0}) {
+      const double H = weir_head_rehbock(q, P, kG);
+      if (H / P > 5.0) continue;  // outside Rehbock's cap
+      const double q_back = (0.611 + 0.08 * H / P) * (2.0 / 3.0) * std::sqrt(2.0 * kG) * std::pow(H, 1.5);
+      EXPECT_NEAR(q_back / q, 1.0, 1e-12) << "q = " << q << ", P = " << P;
+    }
+  EXPECT_NEAR(weir_head_rehbock(0.056, 0.0997, 9.81), 0.0916, 0.0005);
+  EXPECT_EQ(weir_head_rehbock(0.0, 0.1, kG), 0.0);
+  // A higher crest passes the same flow with a little more head (Cd falls with H/P).
+  EXPECT_GT(weir_head_rehbock(0.347, 0.3, kG), weir_head_rehbock(0.347, 0.1, kG));
+}
+
 TEST(JumpDiagnostics, LinearTrendIsTheLeastSquaresSlope) {
   LinearTrend lt;
   EXPECT_TRUE(std::isnan(lt.slope()));

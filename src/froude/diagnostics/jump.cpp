@@ -211,6 +211,20 @@ double belanger_ratio_moving(double V1, double y1, double c, double g) {
   return belanger_ratio((V1 - c) / std::sqrt(g * y1));
 }
 
+// Sharp-crested weir (Henderson 1966, section 6.6): H = (q / (Cd (2/3) sqrt(2 g)))^(2/3) with
+// Cd = 0.611 + 0.08 H/P. The map H -> f(H) decreases with H, |d ln f / d ln H| <= 0.27 for H/P <= 5,
+// so the fixed point converges (to 1e-15 relative within 40 steps).
+double weir_head_rehbock(double q, double P, double g) {
+  if (!(q > 0.0)) return 0.0;
+  const double k = (2.0 / 3.0) * std::sqrt(2.0 * g);
+  double H = std::pow(q / (0.611 * k), 2.0 / 3.0);
+  for (int it = 0; it < 40; ++it) {
+    const double r = P > 0.0 ? std::min(H / P, 5.0) : 5.0;
+    H = std::pow(q / ((0.611 + 0.08 * r) * k), 2.0 / 3.0);
+  }
+  return H;
+}
+
 // Belanger sequent-depth ratio (validation-references 1.2; Chow 1959 eq. 3-21): Y = (sqrt(1 + 8 F1^2) - 1)/2.
 double belanger_ratio(double F1) { return 0.5 * (std::sqrt(1.0 + 8.0 * F1 * F1) - 1.0); }
 // Relative head loss in F1 only (validation-references 1.2 [D], E1 = y1 (1 + F1^2/2)):

@@ -200,6 +200,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   last_toe_ = a.x_toe;
   if (std::isfinite(a.y1)) last_y1_ = a.y1;
   if (tg_depth_ || tg_toe_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
+  if ((tg_depth_ || tg_toe_) && q_inlet_ <= 0.0) tg_q_ = d::discharge(f.x, f.v, f.mass, f.rho, tg_gauge_x_, dx_);
   if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, d::SurfaceSpec{dx_, bed_}, mask).depth;
 
   if (average) {
@@ -278,25 +279,32 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   return row;
 }
 
-// Tailgate control. Holding a depth: integral action on the gate, dh_g/dt = -(y - y_target)/tau, with
-// y the depth at the gauge (low-pass filtered over 0.25 s). The basin answers a change of the gate
-// with the filling time T_f = L_b H / (1.5 q) (storage over the weir's dq/dy for a head H), so the
-// loop is T_f y'' + y' + (y - y_target)/tau = 0: damping 0.5 sqrt(tau/T_f), well damped for
-// tau >= 2 T_f. Holding the toe: a cascade onto that depth loop. The depth target is the tailwater
-// the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau + c), e = x_toe - x_target
-// (filtered over tau/2), c the toe's speed (the filtered toe's rate, filtered over tau/2), y_ff
-// Belanger's conjugate depth of the inlet's stream. A tailwater dy too high moves the jump upstream
-// at c = -dy sqrt(g/(2 y1)) (the moving-jump relation of the outlet control), so the c term is the
-// tailwater deficit the drift shows, and the e term brings the toe back within tau; T_i = 4 tau
-// removes the offset of y_ff (the 2-6 % by which the jump's needed tailwater differs from Belanger's).
-// Not yet validated (docs/validation-jump.md): the basin's storage and the wave's travel from the gate
-// to the jump leave a swing of about 20 s. Gate speeds are capped at 0.1 sqrt(g y).
+// Tailgate control. Holding a depth y_t at the gauge: the gate is set from the weir law, its crest
+// P = y_t - H(q, P) + trim, H the head Rehbock's sharp-crested weir needs to pass the discharge q
+// (d::weir_head_rehbock; q the inlet's, or measured at the gauge and filtered over tau), and the trim
+// integrates the depth error, d(trim)/dt = -(y - y_t)/tau_i, y the gauge's depth filtered over 0.25 s;
+// the gate follows its setting within 0.5 s, its speed capped at 0.1 sqrt(g y_t). The basin answers a
+// move of the gate with the filling time T_f = L_b H/(1.5 q) (storage over the weir's dq/dy), so the
+// depth follows a change of y_t within T_f, without overshoot (the weir law carries it), and the trim
+// removes the weir law's error (a few % of H: the gate's crest is 3 dx thick, short-crested) with
+// T_f e'' + e' + e/tau_i = 0, damping 0.5 sqrt(tau_i/T_f). Until session 5 the gate was moved by the
+// integral alone, which at T_f ~ tau rang with a period of 2 pi sqrt(T_f tau) (about 20 s for the
+// toe case, docs/validation-jump.md). Holding the toe: a cascade onto that depth loop (tau_i = 2 tau).
+// The depth target is the tailwater the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau
+// + c), e = x_toe - x_target (filtered over tau/2), c the toe's speed (the filtered toe's rate, filtered
+// over tau/2), y_ff Belanger's conjugate depth of the inlet's stream, T_i = 3 tau. A tailwater dy too
+// high moves the jump upstream at c = -dy sqrt(g/(2 y1)) (the moving-jump relation of the outlet
+// control), so the c term is the tailwater deficit the drift shows and the e term brings the toe back
+// within tau; the integral removes the offset of y_ff (the 2-6 % by which the needed tailwater differs
+// from Belanger's). With the depth loop a lag T_f, the toe loop is T_f z'' + 2 z' + z/tau = 0 for the
+// depth error z: damping sqrt(tau/T_f), so tau >= T_f.
 void JumpMonitor::control_tailgate(Simulation& sim) {
   if (!tg_depth_ && !tg_toe_) return;
   const double t = sim.time(), dt = t - tg_last_time_;
   tg_last_time_ = t;
   if (tg_k_ < 0 || !std::isfinite(tg_h_)) return;
   low_pass(tg_h_filtered_, tg_h_, dt, 0.25);
+  if (q_inlet_ <= 0.0 && std::isfinite(tg_q_)) low_pass(tg_q_filtered_, tg_q_, dt, tg_tau_);
   double y_target = tg_target_;
   if (tg_toe_) {
     if (!std::isfinite(tg_y_ff_)) tg_y_ff_ = tg_h_filtered_;  // no inlet: start from the tailwater as it is
@@ -308,13 +316,18 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
       const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
       if (std::isfinite(y1)) {
         const double tau_o = tg_tau_, e = tg_toe_filtered_ - tg_target_, c = std::isfinite(tg_toe_speed_) ? tg_toe_speed_ : 0.0;
-        tg_integral_ += e * dt / (4.0 * tau_o);
+        tg_integral_ += e * dt / (3.0 * tau_o);
         y_target = std::clamp(tg_y_ff_ + std::sqrt(2.0 * y1 / g_) * ((e + tg_integral_) / tau_o + c), 0.5 * tg_y_ff_, 1.5 * tg_y_ff_);
       }
     }
     tg_y_star_ = y_target;
   }
-  const double w = -(tg_h_filtered_ - y_target) / tg_tau_, cap = 0.1 * std::sqrt(g_ * y_target);
+  const double tau_i = tg_toe_ ? 2.0 * tg_tau_ : tg_tau_;
+  tg_trim_ -= (tg_h_filtered_ - y_target) * dt / tau_i;
+  const double q = q_inlet_ > 0.0 ? q_inlet_ : (std::isfinite(tg_q_filtered_) ? tg_q_filtered_ : 0.0);
+  const double P = position(sim, static_cast<std::size_t>(tg_k_));
+  const double P_set = y_target - d::weir_head_rehbock(q, P, g_) + tg_trim_;
+  const double w = (P_set - P) / 0.5, cap = 0.1 * std::sqrt(g_ * y_target);
   sim.set_body_velocity("tailgate", std::clamp(w, -cap, cap));
 }
 

@@ -84,6 +84,7 @@ class JumpMonitor {
   double tg_target_ = 0.0, tg_tau_ = 2.0, tg_gauge_x_ = 0.0, tg_h_ = std::nan(""), tg_h_filtered_ = std::nan("");
   double tg_toe_filtered_ = std::nan(""), tg_last_time_ = 0.0, last_y1_ = std::nan(""), tg_integral_ = 0.0;
   double tg_y_ff_ = std::nan(""), tg_y_star_ = std::nan(""), tg_toe_speed_ = std::nan("");  // toe mode: Belanger's start, the depth target now
+  double tg_trim_ = 0.0, tg_q_ = std::nan(""), tg_q_filtered_ = std::nan("");  // the weir law's correction; discharge at the gauge
   void control_tailgate(Simulation& sim);
   // Gate opening / tailgate height now: as built + the body's offset.
   double position(const Simulation& sim, std::size_t k) const { return moving_base_[k] + sim.moving_bodies()[k].offset; }
