@@ -84,22 +84,25 @@ TEST(JumpDiagnostics, MovingJumpConservesMassAndMomentum) {
   EXPECT_LT(belanger_ratio_moving(V1, y1, 0.1, kG), belanger_ratio(3.5));
 }
 
-// The weir head the tailgate's setting uses: it must pass q through Rehbock's equation
-// q = (0.611 + 0.08 H/P) (2/3) sqrt(2 g) H^1.5 (Henderson 1966, section 6.6), evaluated here directly.
-// A hand value: q = 0.056 m^2/s over a 0.1 m crest (cases/tailgate_control.toml) needs H = 0.0916 m
-// (docs/validation-jump.md, the same equation solved by the flume test). No flow, no head.
-TEST(JumpDiagnostics, WeirHeadPassesTheDischargeByRehbock) {
-  for (double q : {0.01, 0.056, 0.347, 2.0})
-    for (double P : {0.05, 0.1, 0.3, 1.0}) {
-      const double H = weir_head_rehbock(q, P, kG);
-      if (H / P > 5.0) continue;  // outside Rehbock's cap
-      const double q_back = (0.611 + 0.08 * H / P) * (2.0 / 3.0) * std::sqrt(2.0 * kG) * std::pow(H, 1.5);
-      EXPECT_NEAR(q_back / q, 1.0, 1e-12) << "q = " << q << ", P = " << P;
+// The crest the tailgate's setting uses: over it, q passes at the critical depth, i.e. at the least
+// specific energy. Checked independently: the specific energy left over the crest, E(y) - P, has to be
+// the minimum over depths of z + q^2/(2 g z^2) (searched on a fine grid, not the closed form), and the
+// minimising depth must be where the Froude number is 1. Hand value: q = 0.347 m^2/s, y = 0.43 m:
+// E = 0.4633 m, y_c = 0.2307 m, P = 0.1172 m. No flow: the crest at the water line.
+TEST(JumpDiagnostics, WeirCrestPassesTheDischargeAtCriticalDepth) {
+  for (double q : {0.056, 0.347, 2.0}) {
+    const double y = 3.0 * std::cbrt(q * q / kG);  // a subcritical approach
+    const double P = weir_crest_for_depth(y, q, kG);
+    double emin = 1e30, zmin = 0.0;
+    for (int k = 1; k < 200000; ++k) {
+      const double z = y * k / 200000.0, e = z + q * q / (2.0 * kG * z * z);
+      if (e < emin) emin = e, zmin = z;
     }
-  EXPECT_NEAR(weir_head_rehbock(0.056, 0.0997, 9.81), 0.0916, 0.0005);
-  EXPECT_EQ(weir_head_rehbock(0.0, 0.1, kG), 0.0);
-  // A higher crest passes the same flow with a little more head (Cd falls with H/P).
-  EXPECT_GT(weir_head_rehbock(0.347, 0.3, kG), weir_head_rehbock(0.347, 0.1, kG));
+    EXPECT_NEAR(specific_energy(y, q, kG) - P, emin, 1e-9 * y) << "q = " << q;
+    EXPECT_NEAR(q / (zmin * std::sqrt(kG * zmin)), 1.0, 1e-4) << "q = " << q;
+  }
+  EXPECT_NEAR(weir_crest_for_depth(0.43, 0.347, 9.81), 0.1172, 0.0002);
+  EXPECT_EQ(weir_crest_for_depth(0.3, 0.0, kG), 0.3);
 }
 
 TEST(JumpDiagnostics, LinearTrendIsTheLeastSquaresSlope) {

@@ -211,18 +211,11 @@ double belanger_ratio_moving(double V1, double y1, double c, double g) {
   return belanger_ratio((V1 - c) / std::sqrt(g * y1));
 }
 
-// Sharp-crested weir (Henderson 1966, section 6.6): H = (q / (Cd (2/3) sqrt(2 g)))^(2/3) with
-// Cd = 0.611 + 0.08 H/P. The map H -> f(H) decreases with H, |d ln f / d ln H| <= 0.27 for H/P <= 5,
-// so the fixed point converges (to 1e-15 relative within 40 steps).
-double weir_head_rehbock(double q, double P, double g) {
-  if (!(q > 0.0)) return 0.0;
-  const double k = (2.0 / 3.0) * std::sqrt(2.0 * g);
-  double H = std::pow(q / (0.611 * k), 2.0 / 3.0);
-  for (int it = 0; it < 40; ++it) {
-    const double r = P > 0.0 ? std::min(H / P, 5.0) : 5.0;
-    H = std::pow(q / ((0.611 + 0.08 * r) * k), 2.0 / 3.0);
-  }
-  return H;
+// Critical flow over the crest (Henderson 1966, sections 2.3, 6.5): E(y) = y + q^2/(2 g y^2) upstream
+// equals P + E_c, E_c = 1.5 y_c the least specific energy that passes q.
+double weir_crest_for_depth(double y, double q, double g) {
+  if (!(q > 0.0)) return y;
+  return specific_energy(y, q, g) - 1.5 * std::cbrt(q * q / g);
 }
 
 // Belanger sequent-depth ratio (validation-references 1.2; Chow 1959 eq. 3-21): Y = (sqrt(1 + 8 F1^2) - 1)/2.

@@ -138,10 +138,11 @@ double belanger_loss_ratio(double F1);                           // (Y - 1)^3 / 
 double specific_energy(double y, double q, double g);            // E = y + q^2/(2 g y^2)
 double head_loss(double y1, double y2);                          // (y2 - y1)^3 / (4 y1 y2)
 double momentum_function(double y, double q, double g);          // S = g y^2/2 + q^2/y  (m^3/s^2)
-// Head H over a sharp-crested weir of height P passing q per unit width: q = Cd (2/3) sqrt(2 g) H^(3/2),
-// Rehbock's Cd = 0.611 + 0.08 H/P (Henderson 1966, Open Channel Flow, section 6.6), solved by fixed point;
-// H/P is capped at 5 inside Cd (a crest lower than H/5 is a step, not a weir). q <= 0 gives 0.
-double weir_head_rehbock(double q, double P, double g);
+// Crest height P of a weir that passes q per unit width at critical depth y_c = (q^2/g)^(1/3) over its
+// crest when the depth upstream is y: energy conserved from the approach to the crest,
+// y + q^2/(2 g y^2) = P + 1.5 y_c (the critical-flow weir relation, Henderson 1966, Open Channel Flow,
+// sections 2.3 and 6.5). q <= 0 gives P = y (no flow over a crest at the water line).
+double weir_crest_for_depth(double y, double q, double g);
 double momentum_defect(double y1, double y2, double q, double g);  // M = S1 - S2 = g(y1^2-y2^2)/2 + q^2(1/y1-1/y2)
 
 struct Range {

@@ -107,8 +107,11 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
       // The depth the jump needs, to start from: Belanger's conjugate of the inlet's stream; without an
       // inlet, the gauge's first reading.
       if (L.inlet) tg_y_ff_ = L.in_depth * d::belanger_ratio(L.in_velocity / std::sqrt(g_ * L.in_depth));
+      // The gauge: in the uniform tailwater, past the jump's end (~6 y2, Hager 1992) and 4 y2 before
+      // the gate, out of the drawdown to the crest (a weir's head is gauged 4-5 H upstream, ISO 1438;
+      // at 2 y2, in session 5's trials, the gauge read 0.03 m below the jump's tailwater).
       tg_gauge_x_ = tg.depth_gauge_x              ? *tg.depth_gauge_x
-                    : std::isfinite(tg_y_ff_) ? std::max(tg_target_, tg.x - 2.0 * tg_y_ff_)
+                    : std::isfinite(tg_y_ff_) ? std::min(tg.x - tg_y_ff_, std::max(tg_target_ + 6.0 * tg_y_ff_, tg.x - 4.0 * tg_y_ff_))
                                               : 0.5 * (tg_target_ + tg.x);
     }
   }
@@ -280,16 +283,18 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 }
 
 // Tailgate control. Holding a depth y_t at the gauge: the gate is set from the weir law, its crest
-// P = y_t - H(q, P) + trim, H the head Rehbock's sharp-crested weir needs to pass the discharge q
-// (d::weir_head_rehbock; q the inlet's, or measured at the gauge and filtered over tau), and the trim
-// integrates the depth error, d(trim)/dt = -(y - y_t)/tau_i, y the gauge's depth filtered over 0.25 s;
-// the gate follows its setting within 0.5 s, its speed capped at 0.1 sqrt(g y_t). The basin answers a
-// move of the gate with the filling time T_f = L_b H/(1.5 q) (storage over the weir's dq/dy), so the
-// depth follows a change of y_t within T_f, without overshoot (the weir law carries it), and the trim
-// removes the weir law's error (a few % of H: the gate's crest is 3 dx thick, short-crested) with
-// T_f e'' + e' + e/tau_i = 0, damping 0.5 sqrt(tau_i/T_f). Until session 5 the gate was moved by the
-// integral alone, which at T_f ~ tau rang with a period of 2 pi sqrt(T_f tau) (about 20 s for the
-// toe case, docs/validation-jump.md). Holding the toe: a cascade onto that depth loop (tau_i = 2 tau).
+// P = P_c(y_t, q) + trim, P_c the crest over which q passes at critical depth when the depth upstream is
+// y_t (d::weir_crest_for_depth: y_t + q^2/(2 g y_t^2) = P + 1.5 y_c; q the inlet's, or measured at the
+// gauge and filtered over tau), and the trim integrates the depth error, d(trim)/dt = -(y - y_t)/tau,
+// y the gauge's depth filtered over 0.25 s; the gate follows its setting within 0.5 s, its speed capped
+// at 0.1 sqrt(g y_t). (The critical-flow relation fits froude's 3 dx plate within 0.002-0.004 m of P in
+// both tailgate cases; Rehbock's sharp-crested equation was 0.034 m off at H/P = 2.5, session 6.) The
+// basin answers a move of the gate with the filling time T_f = L_b H/(1.5 q) (storage over the weir's
+// dq/dy), so the depth follows a change of y_t within T_f without overshoot (the weir law carries it),
+// and the trim removes the weir law's error with T_f e'' + e' + e/tau = 0, damping 0.5 sqrt(tau/T_f).
+// Until session 5 the gate was moved by the integral alone, which at T_f ~ tau rang with a period of
+// 2 pi sqrt(T_f tau) (about 20 s for the
+// toe case, docs/validation-jump.md). Holding the toe: a cascade onto that depth loop.
 // The depth target is the tailwater the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau
 // + c), e = x_toe - x_target (filtered over tau/2), c the toe's speed (the filtered toe's rate, filtered
 // over tau/2), y_ff Belanger's conjugate depth of the inlet's stream, T_i = 3 tau. A tailwater dy too
@@ -322,11 +327,10 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
     }
     tg_y_star_ = y_target;
   }
-  const double tau_i = tg_toe_ ? 2.0 * tg_tau_ : tg_tau_;
-  tg_trim_ -= (tg_h_filtered_ - y_target) * dt / tau_i;
+  tg_trim_ -= (tg_h_filtered_ - y_target) * dt / tg_tau_;
   const double q = q_inlet_ > 0.0 ? q_inlet_ : (std::isfinite(tg_q_filtered_) ? tg_q_filtered_ : 0.0);
   const double P = position(sim, static_cast<std::size_t>(tg_k_));
-  const double P_set = y_target - d::weir_head_rehbock(q, P, g_) + tg_trim_;
+  const double P_set = d::weir_crest_for_depth(y_target, q, g_) + tg_trim_;
   const double w = (P_set - P) / 0.5, cap = 0.1 * std::sqrt(g_ * y_target);
   sim.set_body_velocity("tailgate", std::clamp(w, -cap, cap));
 }
