@@ -107,7 +107,7 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
       // The depth the jump needs, to start from: Belanger's conjugate of the inlet's stream; without an
       // inlet, the gauge's first reading.
       if (L.inlet) tg_y_ff_ = L.in_depth * d::belanger_ratio(L.in_velocity / std::sqrt(g_ * L.in_depth));
-      // The gauge: in the uniform tailwater, past the jump's end (~6 y2, Hager 1992) and 4 y2 before
+      // The gauge: in the uniform tailwater, past the jump's end (L_j ~ 6 y2, the USBR rule; validation-references 1.4) and 4 y2 before
       // the gate, out of the drawdown to the crest (a weir's head is gauged 4-5 H upstream, ISO 1438;
       // at 2 y2, in session 5's trials, the gauge read 0.03 m below the jump's tailwater).
       tg_gauge_x_ = tg.depth_gauge_x              ? *tg.depth_gauge_x
@@ -293,8 +293,8 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 // dq/dy), so the depth follows a change of y_t within T_f without overshoot (the weir law carries it),
 // and the trim removes the weir law's error with T_f e'' + e' + e/tau = 0, damping 0.5 sqrt(tau/T_f).
 // Until session 5 the gate was moved by the integral alone, which at T_f ~ tau rang with a period of
-// 2 pi sqrt(T_f tau) (about 20 s for the
-// toe case, docs/validation-jump.md). Holding the toe: a cascade onto that depth loop.
+// 2 pi sqrt(T_f tau) (about 20 s for the toe case, docs/validation-jump.md).
+// Holding the toe: a cascade onto that depth loop.
 // The depth target is the tailwater the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau
 // + c), e = x_toe - x_target (filtered over tau/2), c the toe's speed (the filtered toe's rate, filtered
 // over tau/2), y_ff Belanger's conjugate depth of the inlet's stream, T_i = 3 tau. A tailwater dy too
