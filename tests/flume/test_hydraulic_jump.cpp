@@ -175,11 +175,13 @@ TEST(HydraulicJump, TailgateHoldsDepth) {
 // toe upstream and the control brings it back by about 25 s). References and tolerances:
 //  - the control objective: the mean toe within 0.15 m (1.5 y1) of the target, drifting less than
 //    0.05 m/s (as the free jump: a drift c shifts Belanger's ratio by about c / sqrt(g y1));
-//  - Belanger y2/y1 within 5 % (the target), with y1 the averaged depth at a fixed station,
-//    x = 0.2-0.7 m, upstream of every instantaneous toe of the window (checked: more than 3 y1 past
-//    it), and F1 from it and the inlet's q. (The summary's automatic y1 section ends 2 sigma_toe
-//    before the mean toe, here at 1.26 m, where the toe's excursions already raise the mean depth:
-//    0.116 m there, +6.3 % against Belanger; docs/validation-jump.md.)
+//  - Belanger y2/y1 within 5 % (the target) and E_L/E1 within 5 points, from the summary's
+//    automatic sections: the y1 section ends where the averaged profile leaves its upstream plateau
+//    (3 % of the rise, here at 0.99 m), upstream of where the toe's excursions raise the mean depth
+//    (0.114 m at 1.0 m, 0.131 m at 1.2 m; with the section ending 2 sigma_toe before the mean toe,
+//    at 1.26 m, y1 was 0.116 m and y2/y1 +6.3 % off Belanger; docs/validation-jump.md);
+//  - that section measures the inlet's stream: y1 within 5 % of the inlet's 0.1 m (the stream
+//    thickens a little by the bed's drag before the toe);
 //  - steady state: outflow / inflow over the window within 3 % of 1; mass identity to round-off.
 TEST(HydraulicJump, TailgateHoldsToe) {
   const CaseSpec spec = test::load_case("tailgate_toe.toml");
@@ -188,27 +190,12 @@ TEST(HydraulicJump, TailgateHoldsToe) {
   const io::Json& j = obj(s, "jump");
   EXPECT_NEAR(num(j, {"x_toe"}), *spec.flume->tailgate->hold_toe_at, 0.15);
   EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
-  const auto series = io::read_csv(r.out_dir / "series.csv");
-  double toe_min = 1e300;
-  for (std::size_t i = 0; i < series.col("time").size(); ++i)
-    if (series.col("time")[i] >= spec.average_from && std::isfinite(series.col("jump_toe")[i]))
-      toe_min = std::min(toe_min, series.col("jump_toe")[i]);
-  const double y1_in = spec.flume->inlet->depth;
-  EXPECT_GT(toe_min, 0.7 + 3.0 * y1_in) << "the y1 station must lie upstream of the toe";
-  const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
-  double sum = 0.0;
-  int n = 0;
-  for (std::size_t i = 0; i < t.col("x").size(); ++i)
-    if (t.col("x")[i] >= 0.2 && t.col("x")[i] <= 0.7 && std::isfinite(t.col("depth_mean")[i])) {
-      sum += t.col("depth_mean")[i];
-      ++n;
-    }
-  ASSERT_GT(n, 0);
-  const double y1 = sum / n, q = num(j, {"q"}), F1 = q / (y1 * std::sqrt(9.81 * y1));
-  const double Y = diagnostics::belanger_ratio(F1), ratio = num(j, {"y2"}) / y1;
-  std::printf("tailgate toe: y1 at 0.2-0.7 m %.4f m, F1 %.3f, y2/y1 %.3f, Belanger %.3f (%+.1f %%); toe min %.3f m\n", y1, F1,
-              ratio, Y, 100.0 * (ratio / Y - 1.0), toe_min);
-  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05);
+  const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"}), Y = diagnostics::belanger_ratio(F1);
+  std::printf("tailgate toe: y1 %.4f m, F1 %.3f, y2/y1 %.3f, Belanger %.3f (%+.1f %%)\n", num(j, {"y1"}), F1, ratio, Y,
+              100.0 * (ratio / Y - 1.0));
+  EXPECT_NEAR(num(j, {"y1"}) / spec.flume->inlet->depth, 1.0, 0.05);
+  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
+  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
   const io::Json& m = obj(j, "mass_balance");
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));

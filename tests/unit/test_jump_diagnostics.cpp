@@ -3,6 +3,7 @@
 // table 1.5, E = y + q^2/(2 g y^2), momentum balance 1.8); Welford (1962) for the running statistics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -272,6 +273,40 @@ TEST(JumpDiagnostics, ExplicitSectionsOverrideAutomaticOnes) {
   EXPECT_EQ(e.y2_section.hi, 2.95);
   EXPECT_NEAR(e.F1, kQ / 0.08 / std::sqrt(kG * 0.08), 1e-12);
   EXPECT_NEAR(e.x_toe, a.x_toe, 3.0 * kDx);  // the toe is still the tanh rise
+}
+
+TEST(JumpDiagnostics, Y1SectionEndsWhereTheAveragedProfileLeavesItsPlateau) {
+  // Reference: the time-averaged profile of a wandering toe (session 6's tailgate run): a stream of exactly
+  // y1 = 0.1 up to x = 0.8, then a linear rise of 0.03 per 0.5 m (the toe's excursions) into the tanh step at
+  // xc = 1.5. The toe (10 % of the rise) is on the step; the old section [toe - 6 y1, toe - y1] reached into
+  // the ramp (its mean is > 5 % above 0.1). The plateau's end is where the ramp crosses the 3 %-of-the-rise
+  // level, x_p = 0.8 + (level - y1)/0.06; the section must end there and span 5 y1 = 0.5 m, so its mean is
+  // y1 + 0.06 (x_p - 0.8)^2 / (2 * 0.5) (the ramp's part), within a bin's worth. With plateau_rise = 0 the old
+  // section comes back.
+  auto depth = [](double x) {
+    const double ramp = x > 0.8 ? 0.06 * (x - 0.8) : 0.0;
+    return std::max(kY1 + ramp, step_depth(x));
+  };
+  std::vector<double> x, d;
+  for (int i = 0; i < 300; ++i) {
+    x.push_back((i + 0.5) * kDx);
+    d.push_back(depth(x.back()));
+  }
+  const JumpAnalysis a = analyse_jump(x, d, kQ);
+  ASSERT_TRUE(a.toe_found && a.depths_found) << a.message;
+  const double level = a.y1_ref + 0.03 * (a.y2_ref - a.y1_ref);
+  const double x_plateau_end = 0.8 + (level - kY1) / 0.06;
+  EXPECT_NEAR(a.y1_ref, kY1, 1e-12);  // median of the first fifth: the plateau
+  EXPECT_NEAR(a.y1_section.hi, x_plateau_end, kDx);
+  EXPECT_LT(a.y1_section.hi, a.x_toe - a.y1_ref);
+  EXPECT_NEAR(a.y1_section.hi - a.y1_section.lo, 5.0 * a.y1_ref, kDx);
+  EXPECT_NEAR(a.y1, kY1 + 0.06 * std::pow(x_plateau_end - 0.8, 2) / (2.0 * 0.5), 1e-4);
+  EXPECT_LT(a.y1, 0.5 * (kY1 + level));  // the ramp adds less than half the plateau level's excess
+  JumpOptions o;
+  o.plateau_rise = 0.0;
+  const JumpAnalysis b = analyse_jump(x, d, kQ, o);
+  EXPECT_NEAR(b.y1_section.hi, b.x_toe - b.y1_ref, 1e-12);
+  EXPECT_GT(b.y1, 1.05 * kY1);  // the ramp inside the old section
 }
 
 TEST(JumpDiagnostics, NoJumpInRange) {

@@ -272,8 +272,22 @@ JumpAnalysis analyse_jump(std::span<const double> x, std::span<const double> dep
   if (o.y1_section) {
     r.y1_section = *o.y1_section;
   } else if (r.toe_found) {
-    r.y1_section = {std::max(range.lo, r.x_toe - (o.y1_gap + o.y1_length) * r.y1_ref),
-                    r.x_toe - o.y1_gap * r.y1_ref};
+    double lo = range.lo, hi = r.x_toe - o.y1_gap * r.y1_ref;
+    if (o.plateau_rise > 0.0) {
+      // The upstream plateau, looked for within 2 (y1_gap + y1_length) y1_ref of the toe: from the first bin
+      // at or below its level to the first persistent rise above it.
+      const double level = r.y1_ref + o.plateau_rise * (r.y2_ref - r.y1_ref);
+      std::size_t i0 = std::max(ia, first_at_or_after(x, r.x_toe - 2.0 * (o.y1_gap + o.y1_length) * r.y1_ref));
+      while (i0 < ib && !(std::isfinite(depth[i0]) && depth[i0] <= level)) ++i0;
+      if (i0 < ib) {
+        const double xp = first_crossing(x, depth, i0, ib, o.persist, level, [level](double d) { return d > level; });
+        if (std::isfinite(xp) && xp < hi && xp - x[i0] >= r.y1_ref) {
+          lo = std::max(lo, x[i0]);
+          hi = xp;
+        }
+      }
+    }
+    r.y1_section = {std::max(lo, hi - o.y1_length * r.y1_ref), hi};
   }
   if (o.y1_section || r.toe_found) r.y1 = mean_in(x, depth, r.y1_section);
   if (o.y2_section) {

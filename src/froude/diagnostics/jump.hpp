@@ -154,8 +154,12 @@ struct Range {
 //    y2_ref = median d over y2_section if given, else over the last ref_fraction. No jump if y2_ref < min_ratio y1_ref.
 //  - toe: the first bin where d > y1_ref + toe_rise (y2_ref - y1_ref) and stays above for `persist` bins
 //    (fewer at the end of the range); x_toe is interpolated linearly between that bin and the one before it.
-//  - y1: mean d over y1_section if given, else over [x_toe - (y1_gap + y1_length) y1_ref, x_toe - y1_gap y1_ref]
-//    (clipped to the range).
+//  - y1: mean d over y1_section if given, else over [b - y1_length y1_ref, b] (clipped to the range and to the
+//    plateau's start), b = x_toe - y1_gap y1_ref or, if it lies upstream of that and at least one y1_ref past
+//    the plateau's start, the plateau's end: the first persistent rise above y1_ref + plateau_rise (y2_ref -
+//    y1_ref) after the first bin at or below that level (the plateau's start) within 2 (y1_gap + y1_length)
+//    y1_ref of the toe. On a time-averaged profile whose
+//    toe wanders, the averaged depth rises well ahead of the mean toe; plateau_rise = 0 turns the cut off.
 //  - y2: mean d over y2_section if given, else over [x_e, x_e + y2_length y2_ref] (clipped), where x_e is the
 //    provisional jump end computed with y2_ref in place of y2.
 //  - jump end: the first bin downstream of the toe where d >= y1 + end_rise (y2 - y1) and stays so for `persist`
@@ -177,6 +181,7 @@ struct JumpOptions {
   double end_rise = 0.95;
   int persist = 3;
   double y1_gap = 1.0, y1_length = 5.0;  // units of y1_ref
+  double plateau_rise = 0.03;            // fraction of the rise; 0: no plateau cut of the y1 section
   double y2_length = 3.0;                // units of y2_ref
   double roller_margin = 0.5;            // units of Lj
   std::optional<Range> y1_section, y2_section;

@@ -145,9 +145,12 @@ std::vector<std::vector<double>> JumpMonitor::surface_rows(const Simulation& sim
 }
 
 d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
-                                     double force) const {
+                                     double force, bool averaged) const {
   d::JumpOptions o;
   o.g = g_;
+  // The plateau cut of the y1 section reads a 3 %-of-the-rise step: below the dx step of an instantaneous
+  // profile's depth, so it is used on the time-averaged profile only.
+  if (!averaged) o.plateau_rise = 0.0;
   o.rho = rho0_;
   o.obstacle_force = force;
   if (toe_margin_ > 0.0 && y1_.count() > 0) o.y1_gap = std::max(o.y1_gap, toe_margin_ / y1_.mean());
@@ -179,9 +182,9 @@ double JumpMonitor::control_volume_force(const std::vector<Vec2>& forces, const 
 
 std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   const auto prof = profile(sim);
-  d::JumpAnalysis a = analyse(prof.depth, prof.u_s, q_inlet_ > 0.0 ? q_inlet_ : 1.0, 0.0);
+  d::JumpAnalysis a = analyse(prof.depth, prof.u_s, q_inlet_ > 0.0 ? q_inlet_ : 1.0, 0.0, false);
   const double q = measured_q(sim, a);
-  if (q_inlet_ <= 0.0 && std::isfinite(q) && q > 0.0) a = analyse(prof.depth, prof.u_s, q, 0.0);
+  if (q_inlet_ <= 0.0 && std::isfinite(q) && q > 0.0) a = analyse(prof.depth, prof.u_s, q, 0.0, false);
   std::vector<double> row = {a.x_toe, a.y1, a.y2, a.F1};
   const auto& f = sim.engine().fluid();
   const auto mask = free_fluid_mask(f);
@@ -419,9 +422,10 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   const auto depth = depth_avg_.mean(), depth_sd = depth_avg_.stddev(), us = us_avg_.mean();
   const double q = q_inlet_ > 0.0 ? (v_in_.count() ? v_in_.mean() * in_depth_ : q_inlet_) : q_.mean();
   // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean
-  // toe (at least one y1), so that the oscillating roller does not enter it.
+  // toe (at least one y1), so that the oscillating roller does not enter it, or earlier where the averaged
+  // profile leaves its upstream plateau (JumpOptions::plateau_rise).
   toe_margin_ = toe_.count() > 1 ? 2.0 * toe_.stddev() : 0.0;
-  d::JumpAnalysis a = analyse(depth, us, q, 0.0);
+  d::JumpAnalysis a = analyse(depth, us, q, 0.0, true);
   // Mean wall forces; the control-volume force enters the momentum balance.
   std::vector<Vec2> mean_force(force_sum_.size());
   for (std::size_t k = 0; k < force_sum_.size(); ++k) mean_force[k] = force_sum_[k] * (1.0 / static_cast<double>(samples_));
@@ -432,7 +436,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   }
   mean_force.swap(mean_force_k);
   const double F = control_volume_force(mean_force, sim.engine().walls(), a);
-  a = analyse(depth, us, q, F);
+  a = analyse(depth, us, q, F, true);
   // Flux form of the momentum balance between the middles of the y1 and y2 sections.
   const auto qmean = q_avg_.mean(), Smean = S_avg_.mean();
   double S1 = std::nan(""), S2 = std::nan("");

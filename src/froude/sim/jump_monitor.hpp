@@ -41,7 +41,7 @@ class JumpMonitor {
  private:
   diagnostics::SurfaceProfile profile(const Simulation& sim) const;
   diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
-                                    double force) const;
+                                    double force, bool averaged) const;
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
   double control_volume_force(const std::vector<Vec2>& forces, const WallSet<2>& w,
                               const diagnostics::JumpAnalysis& a) const;
