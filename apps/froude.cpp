@@ -1,5 +1,6 @@
 // froude: the command-line program. `froude run CASE.toml` runs a case; `froude check CASE.toml`
-// validates it and prints the resolved case without running.
+// validates it and prints the resolved case without running; `froude analyse RUN_DIR` analyses a
+// finished flume run's averages again, with other y1 / y2 sections if asked.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
@@ -12,6 +13,8 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
+#include "froude/io/json.hpp"
+#include "froude/sim/reanalyse.hpp"
 #include "froude/sim/run.hpp"
 #include "froude/sim/simulation.hpp"
 
@@ -51,7 +54,31 @@ int main(int argc, char** argv) {
   check->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
   check->add_option("--set,-s", overrides, "override a case key (as for run)")->allow_extra_args(false);
 
+  std::string run_dir, json_out;
+  auto* analyse = app.add_subcommand("analyse", "Analyse a finished flume run's averages again (jump_profile.csv, "
+                                                "wall_forces_mean.csv, series.csv), without running it: the jump's "
+                                                "characteristics and momentum balance, with other sections if asked.");
+  analyse->add_option("run_dir", run_dir, "output folder of a flume run")->required()->check(CLI::ExistingDirectory);
+  analyse->add_option("--set,-s", overrides, "jump.y1_section=[a,b] or jump.y2_section=[a,b] (m); repeatable")
+      ->allow_extra_args(false);
+  analyse->add_option("--json", json_out, "also write the analysis as JSON to this file");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (analyse->parsed()) {
+    try {
+      const froude::Reanalysis r = froude::reanalyse_run(run_dir, overrides);
+      std::printf("%s", r.report.c_str());
+      if (!json_out.empty()) froude::io::write_json_file(json_out, r.json);
+      return 0;
+    } catch (const froude::CaseError& e) {
+      std::fprintf(stderr, "error in --set: %s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
 
   try {
     const froude::CaseSpec spec = froude::parse_case_file(case_file, overrides);

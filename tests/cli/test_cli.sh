@@ -5,6 +5,7 @@
 #  - --set overrides reach the resolved case;
 #  - Ctrl-C (SIGINT) stops the run after writing the current state: exit code 130, summary.json
 #    says "interrupted", every file complete;
+#  - analyse refuses a folder that holds no run;
 #  - help texts exist.
 set -uo pipefail
 froude="$1"; cases="$2"; work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -48,9 +49,14 @@ check "unstable exit code 3 (got $rc)" '[ $rc -eq 3 ]'
 check "diagnosis names time, step and quantity" 'grep -q "unstable at t = " "$work/e5" && grep -q "step" "$work/e5" && grep -q "numerics.dt_min" "$work/e5"'
 check "unstable summary kept" 'grep -q "\"status\": \"unstable\"" "$work/unst/summary.json" && [ -s "$work/unst/series.csv" ]'
 
+# analyse: a folder that is not a run's output is refused, naming the missing file; nothing is written.
+mkdir -p "$work/empty"
+"$froude" analyse "$work/empty" > /dev/null 2> "$work/e6"; rc=$?
+check "analyse of a non-run folder exits 1 naming resolved.toml (got $rc)" '[ $rc -eq 1 ] && grep -q "resolved.toml" "$work/e6" && [ -z "$(ls -A "$work/empty")" ]'
+
 # Help.
 "$froude" --help > "$work/h1" 2>&1; "$froude" run --help > "$work/h2" 2>&1
-check "help mentions run and check" 'grep -q "run" "$work/h1" && grep -q "check" "$work/h1"'
+check "help mentions run, check and analyse" 'grep -q "run" "$work/h1" && grep -q "check" "$work/h1" && grep -q "analyse" "$work/h1"'
 check "run help mentions --set" 'grep -q -- "--set" "$work/h2"'
 
 echo "$pass passed, $fail failed"

@@ -15,6 +15,7 @@
 #include "froude/geometry/flume.hpp"
 #include "froude/geometry/porous.hpp"
 #include "froude/io/csv.hpp"
+#include "froude/sim/reanalyse.hpp"
 #include "froude/sim/run.hpp"
 #include "froude/sim/simulation.hpp"
 
@@ -272,7 +273,7 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   const RunResult r = run_case(s, o);
   ASSERT_EQ(r.status, RunStatus::completed) << r.message;
   for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "surface_profiles.csv",
-                        "series.csv", "summary.json"})
+                        "series.csv", "summary.json", "wall_forces_mean.csv"})
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
   // Surface profiles at every output time (0, 0.01, 0.02 s). At t = 0 the supercritical stream
   // upstream of flume.jump_start is the inlet's lattice of depth y1 = 0.1 m: the top particle sits at
@@ -302,6 +303,62 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   EXPECT_NEAR(m->find("identity_error")->as_number(), 0.0, 1e-9 * m->find("held")->as_number());
   EXPECT_GT(m->find("in")->as_number(), 0.0);
   EXPECT_NE(r.report.find("hydraulic jump"), std::string::npos);
+}
+
+TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
+  // `froude analyse`: the same analysis from the run's files. References: (1) with the run's own sections
+  // it reproduces the run's summary (the same function on the same averages, read back from CSV files of
+  // 10 significant digits: relative 1e-7); (2) with a given y1 section, y1 is the mean of the averaged
+  // depth over the bins whose centres lie in it (jump_profile.csv), and F1 = q / (y1 sqrt(g y1));
+  // (3) other keys are refused naming the key, a folder without a run's files is refused naming the file.
+  CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/free_jump_inlet.toml",
+                               {"time.end=0.03", "time.average_from=0.0", "time.series_interval=0.005", "time.output_interval=0.01"});
+  RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() / "froude_unit_analyse_run";
+  o.progress = false;
+  o.frames = false;
+  const RunResult r = run_case(s, o);
+  ASSERT_EQ(r.status, RunStatus::completed) << r.message;
+  const io::Json& j = *r.summary.find("jump");
+  ASSERT_TRUE(j.find("depths_found")->as_bool()) << "the start's step is a jump";
+  const Reanalysis a = reanalyse_run(o.out_dir, {});
+  for (const char* k : {"x_toe", "y1", "y2", "F1", "y2_over_y1", "EL_over_E1", "jump_length"})
+    EXPECT_NEAR(a.json.find(k)->as_number(), j.find(k)->as_number(), 1e-7 * std::abs(j.find(k)->as_number())) << k;
+  const io::Json& mb = *j.find("momentum_balance");
+  const io::Json& mb2 = *a.json.find("momentum_balance");
+  for (const char* k : {"M", "F_over_rho", "flux_S1", "flux_S2"})
+    EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-6 * std::abs(mb.find(k)->as_number()) + 1e-9) << k;
+
+  const Reanalysis b = reanalyse_run(o.out_dir, {"jump.y1_section=[0.3,0.8]"});
+  const io::CsvTable t = io::read_csv(o.out_dir / "jump_profile.csv");
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.rows(); ++i)
+    if (t.col("x")[i] >= 0.3 && t.col("x")[i] <= 0.8) {
+      sum += t.col("depth_mean")[i];
+      ++n;
+    }
+  ASSERT_GT(n, 10);
+  const double y1 = sum / n, q = j.find("q")->as_number();
+  EXPECT_NEAR(b.json.find("y1")->as_number(), y1, 1e-12);
+  EXPECT_NEAR(b.json.find("F1")->as_number(), q / (y1 * std::sqrt(9.81 * y1)), 1e-9);
+  EXPECT_NE(b.report.find("y1 over [0.300, 0.800] m"), std::string::npos) << b.report;
+
+  EXPECT_THROW(reanalyse_run(o.out_dir, {"numerics.dx=0.01"}), CaseError);
+  EXPECT_THROW(reanalyse_run(o.out_dir, {"jump.y1_section=[0.8]"}), CaseError);
+  try {
+    reanalyse_run(o.out_dir, {"time.end=1"});
+    ADD_FAILURE() << "no error for time.end";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.end"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(o.out_dir / "wall_forces_mean.csv");
+  try {
+    reanalyse_run(o.out_dir, {});
+    ADD_FAILURE() << "no error without wall_forces_mean.csv";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("wall_forces_mean.csv"), std::string::npos) << e.what();
+  }
 }
 
 namespace {

@@ -144,20 +144,114 @@ std::vector<std::vector<double>> JumpMonitor::surface_rows(const Simulation& sim
   return rows;
 }
 
-d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
-                                     double force, bool averaged) const {
+d::JumpOptions JumpMonitor::options() const {
   d::JumpOptions o;
   o.g = g_;
-  // The plateau cut of the y1 section reads a 3 %-of-the-rise step: below the dx step of an instantaneous
-  // profile's depth, so it is used on the time-averaged profile only.
-  if (!averaged) o.plateau_rise = 0.0;
   o.rho = rho0_;
-  o.obstacle_force = force;
-  if (toe_margin_ > 0.0 && y1_.count() > 0) o.y1_gap = std::max(o.y1_gap, toe_margin_ / y1_.mean());
   if (spec_.y1_section) o.y1_section = d::Range{(*spec_.y1_section)[0], (*spec_.y1_section)[1]};
   if (spec_.y2_section) o.y2_section = d::Range{(*spec_.y2_section)[0], (*spec_.y2_section)[1]};
-  const auto x = bins_.centres();
-  return d::analyse_jump(x, depth, q, o, u_s);
+  return o;
+}
+
+// The instantaneous analysis of one sample (no plateau cut: it reads a 3 %-of-the-rise step, below the dx
+// step of an instantaneous profile's depth).
+d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q) const {
+  d::JumpOptions o = options();
+  o.plateau_rise = 0.0;
+  return d::analyse_jump(bins_.centres(), depth, q, o, u_s);
+}
+
+AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions o) {
+  // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean toe
+  // (at least one y1), so that the oscillating roller does not enter it, or earlier where the averaged
+  // profile leaves its upstream plateau (JumpOptions::plateau_rise).
+  if (p.toe_spread > 0.0 && std::isfinite(p.y1_mean) && p.y1_mean > 0.0)
+    o.y1_gap = std::max(o.y1_gap, 2.0 * p.toe_spread / p.y1_mean);
+  const auto x = p.bins.centres();
+  AveragedJump r;
+  r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
+  if (!r.a.depths_found) return r;
+  // The control-volume force: every wall particle between the section middles (obstacle, array, bed).
+  const double xa = 0.5 * (r.a.y1_section.lo + r.a.y1_section.hi), xb = 0.5 * (r.a.y2_section.lo + r.a.y2_section.hi);
+  double F = 0.0;
+  for (std::size_t k = 0; k < p.wall_x.size() && k < p.wall_fx.size(); ++k)
+    if (p.wall_x[k] >= xa && p.wall_x[k] <= xb) F += p.wall_fx[k];
+  o.obstacle_force = F;
+  r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
+  // Flux form of the momentum balance between the section middles.
+  if (r.a.depths_found && p.S.size() == p.bins.n) {
+    if (auto b = p.bins.index(xa)) r.S1 = p.S[*b];
+    if (auto b = p.bins.index(xb)) r.S2 = p.S[*b];
+  }
+  return r;
+}
+
+void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_toe, double g, io::Json& js,
+                  std::string& report) {
+  const d::JumpAnalysis& a = r.a;
+  js["toe_found"] = a.toe_found;
+  js["depths_found"] = a.depths_found;
+  if (!a.message.empty()) js["message"] = a.message;
+  js["x_toe"] = json_num(a.x_toe);
+  js["x_toe_spread"] = json_num(toe_spread);
+  js["y1"] = json_num(a.y1);
+  js["y1_section"] = pair(a.y1_section.lo, a.y1_section.hi);
+  js["y2"] = json_num(a.y2);
+  js["y2_section"] = pair(a.y2_section.lo, a.y2_section.hi);
+  js["q"] = json_num(q);
+  js["V1"] = json_num(a.V1);
+  js["F1"] = json_num(a.F1);
+  js["y2_over_y1"] = json_num(a.y2 / a.y1);
+  js["y2_over_y1_belanger"] = json_num(a.Y_B);
+  js["belanger_deviation"] = json_num(a.belanger_deviation);
+  // The toe's drift c over the window (least squares); a jump moving at c is steady in its own frame,
+  // where Belanger applies with (V1 - c)/sqrt(g y1).
+  const double Y_moving = a.depths_found && std::isfinite(c_toe) ? d::belanger_ratio_moving(a.V1, a.y1, c_toe, g) : std::nan("");
+  js["toe_velocity"] = json_num(c_toe);
+  js["y2_over_y1_belanger_moving"] = json_num(Y_moving);
+  js["belanger_moving_deviation"] = json_num(a.y2 / a.y1 / Y_moving - 1.0);
+  js["E1"] = json_num(a.E1);
+  js["E2"] = json_num(a.E2);
+  js["EL_over_E1"] = json_num(a.EL_over_E1);
+  js["EL_over_E1_belanger"] = json_num(a.EL_over_E1_belanger);
+  js["jump_length"] = json_num(a.Lj);
+  js["jump_length_over_y2"] = json_num(a.Lj / a.y2);
+  js["roller_length"] = json_num(a.Lr);
+  const double S1 = r.S1, S2 = r.S2;
+  io::Json mb = io::Json::object();
+  mb["M"] = json_num(a.M);
+  mb["F_over_rho"] = json_num(a.F_over_rho);
+  mb["residual"] = json_num(a.momentum_residual);
+  mb["closure"] = json_num(a.momentum_closure);
+  mb["residual_over_S1"] = json_num(a.momentum_residual_rel);
+  mb["flux_S1"] = json_num(S1);
+  mb["flux_S2"] = json_num(S2);
+  mb["flux_residual"] = json_num(S1 - S2 - a.F_over_rho);
+  mb["flux_residual_over_S1"] = json_num((S1 - S2 - a.F_over_rho) / S1);
+  js["momentum_balance"] = mb;
+
+  if (!a.depths_found) {
+    report += fmt::format("  no jump found: {}\n", a.message);
+    return;
+  }
+  report += fmt::format("  toe at x = {:.3f} m (+- {:.3f}); y1 = {:.4f} m, y2 = {:.4f} m, q = {:.4f} m^2/s\n", a.x_toe,
+                        toe_spread, a.y1, a.y2, q);
+  report += fmt::format("  sections: y1 over [{:.3f}, {:.3f}] m, y2 over [{:.3f}, {:.3f}] m\n", a.y1_section.lo,
+                        a.y1_section.hi, a.y2_section.lo, a.y2_section.hi);
+  report += fmt::format("  F1 = {:.3f}   y2/y1 = {:.3f}  (Belanger {:.3f}, {:+.1f} %)\n", a.F1, a.y2 / a.y1, a.Y_B,
+                        100.0 * a.belanger_deviation);
+  if (std::isfinite(Y_moving))
+    report += fmt::format("  toe drift {:+.4f} m/s over the window: Belanger in the toe's frame {:.3f} ({:+.1f} %)\n", c_toe,
+                          Y_moving, 100.0 * (a.y2 / a.y1 / Y_moving - 1.0));
+  report += fmt::format("  E_L/E1 = {:.3f}  (Belanger {:.3f});  jump length {:.3f} m = {:.2f} y2\n", a.EL_over_E1,
+                        a.EL_over_E1_belanger, a.Lj, a.Lj / a.y2);
+  report += fmt::format("  momentum balance: M = {:.4g} m^3/s^2, F/rho = {:.4g}, residual {:.3g} ({:+.1f} % of S1",
+                        a.M, a.F_over_rho, a.momentum_residual, 100.0 * a.momentum_residual_rel);
+  report += std::abs(a.F_over_rho) > 0.05 * std::abs(a.M) || std::abs(a.F_over_rho) > 1e-12
+                ? fmt::format(", closure {:+.1f} %)\n", 100.0 * a.momentum_closure)
+                : ")\n";
+  report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
+                        "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
 }
 
 // Discharge: the inlet's, or measured through the middle of the y1 section (reservoir flumes).
@@ -168,23 +262,11 @@ double JumpMonitor::measured_q(const Simulation& sim, const d::JumpAnalysis& a) 
   return d::discharge(f.x, f.v, f.mass, f.rho, 0.5 * (a.y1_section.lo + a.y1_section.hi), dx_);
 }
 
-// Streamwise force of the fluid on every wall particle inside the control volume between the middles
-// of the y1 and y2 sections (obstacle, porous array, bed friction): the F of the momentum balance.
-double JumpMonitor::control_volume_force(const std::vector<Vec2>& forces, const WallSet<2>& w,
-                                         const d::JumpAnalysis& a) const {
-  if (!a.depths_found || forces.size() != w.size()) return 0.0;
-  const double xa = 0.5 * (a.y1_section.lo + a.y1_section.hi), xb = 0.5 * (a.y2_section.lo + a.y2_section.hi);
-  double F = 0.0;
-  for (std::size_t k = 0; k < w.size(); ++k)
-    if (w.x[k][0] >= xa && w.x[k][0] <= xb) F += forces[k][0];
-  return F;
-}
-
 std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   const auto prof = profile(sim);
-  d::JumpAnalysis a = analyse(prof.depth, prof.u_s, q_inlet_ > 0.0 ? q_inlet_ : 1.0, 0.0, false);
+  d::JumpAnalysis a = analyse(prof.depth, prof.u_s, q_inlet_ > 0.0 ? q_inlet_ : 1.0);
   const double q = measured_q(sim, a);
-  if (q_inlet_ <= 0.0 && std::isfinite(q) && q > 0.0) a = analyse(prof.depth, prof.u_s, q, 0.0, false);
+  if (q_inlet_ <= 0.0 && std::isfinite(q) && q > 0.0) a = analyse(prof.depth, prof.u_s, q);
   std::vector<double> row = {a.x_toe, a.y1, a.y2, a.F1};
   const auto& f = sim.engine().fluid();
   const auto mask = free_fluid_mask(f);
@@ -421,28 +503,28 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
 
   const auto depth = depth_avg_.mean(), depth_sd = depth_avg_.stddev(), us = us_avg_.mean();
   const double q = q_inlet_ > 0.0 ? (v_in_.count() ? v_in_.mean() * in_depth_ : q_inlet_) : q_.mean();
-  // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean
-  // toe (at least one y1), so that the oscillating roller does not enter it, or earlier where the averaged
-  // profile leaves its upstream plateau (JumpOptions::plateau_rise).
-  toe_margin_ = toe_.count() > 1 ? 2.0 * toe_.stddev() : 0.0;
-  d::JumpAnalysis a = analyse(depth, us, q, 0.0, true);
-  // Mean wall forces; the control-volume force enters the momentum balance.
-  std::vector<Vec2> mean_force(force_sum_.size());
-  for (std::size_t k = 0; k < force_sum_.size(); ++k) mean_force[k] = force_sum_[k] * (1.0 / static_cast<double>(samples_));
-  std::vector<Vec2> mean_force_k(sim.engine().walls().size());  // in the current storage order
-  for (std::size_t k = 0; k < mean_force_k.size(); ++k) {
-    const auto id = static_cast<std::size_t>(sim.engine().walls().id[k]);
-    if (id < mean_force.size()) mean_force_k[k] = mean_force[id];
+  // Mean wall forces, by wall id (moving gates re-sort the wall storage), in the current storage order.
+  const auto& w = sim.engine().walls();
+  AveragedProfile ap;
+  ap.bins = bins_;
+  ap.depth = depth;
+  ap.u_s = us;
+  ap.S = S_avg_.mean();
+  ap.toe_spread = toe_.count() > 1 ? toe_.stddev() : 0.0;
+  ap.y1_mean = y1_.count() ? y1_.mean() : std::nan("");
+  std::vector<Vec2> mean_force(w.size());
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    const auto id = static_cast<std::size_t>(w.id[k]);
+    if (id < force_sum_.size()) mean_force[k] = force_sum_[id] * (1.0 / static_cast<double>(samples_));
+    ap.wall_x.push_back(w.x[k][0]);
+    ap.wall_fx.push_back(mean_force[k][0]);
   }
-  mean_force.swap(mean_force_k);
-  const double F = control_volume_force(mean_force, sim.engine().walls(), a);
-  a = analyse(depth, us, q, F, true);
-  // Flux form of the momentum balance between the middles of the y1 and y2 sections.
-  const auto qmean = q_avg_.mean(), Smean = S_avg_.mean();
-  double S1 = std::nan(""), S2 = std::nan("");
-  if (a.depths_found) {
-    if (auto b = bins_.index(0.5 * (a.y1_section.lo + a.y1_section.hi))) S1 = Smean[*b];
-    if (auto b = bins_.index(0.5 * (a.y2_section.lo + a.y2_section.hi))) S2 = Smean[*b];
+  const AveragedJump aj = analyse_averaged(ap, q, options());
+  const auto qmean = q_avg_.mean(), Smean = ap.S;
+  {
+    // The mean wall forces, for `froude analyse` (the momentum balance with other sections).
+    io::CsvSeries c(dir / "wall_forces_mean.csv", {"x", "z", "fx_mean", "fz_mean"});
+    for (std::size_t k = 0; k < w.size(); ++k) c.row({w.x[k][0], w.x[k][1], mean_force[k][0], mean_force[k][1]});
   }
 
   {
@@ -470,58 +552,20 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   }
 
   auto spread = [](const d::RunningStats& st) { return st.count() ? json_num(st.stddev()) : std::nan(""); };
-  js["toe_found"] = a.toe_found;
-  js["depths_found"] = a.depths_found;
-  if (!a.message.empty()) js["message"] = a.message;
-  js["x_toe"] = json_num(a.x_toe);
-  js["x_toe_spread"] = spread(toe_);
-  js["y1"] = json_num(a.y1);
+  std::string lines;
+  jump_summary(aj, q, ap.toe_spread, toe_trend_.slope(), g_, js, lines);
   js["y1_spread"] = spread(y1_);
-  js["y1_section"] = pair(a.y1_section.lo, a.y1_section.hi);
-  js["y2"] = json_num(a.y2);
   js["y2_spread"] = spread(y2_);
-  js["y2_section"] = pair(a.y2_section.lo, a.y2_section.hi);
-  js["q"] = json_num(q);
   js["q_source"] = q_inlet_ > 0.0 ? (in_control_ ? "inlet (mean over the window; V1 adjusted to hold the toe)" : "inlet")
                                   : "measured at the y1 section";
   if (in_control_) {
     js["inlet_velocity_mean"] = json_num(v_in_.mean());
     js["inlet_velocity_spread"] = spread(v_in_);
   }
-  js["V1"] = json_num(a.V1);
-  js["F1"] = json_num(a.F1);
   js["F1_spread"] = spread(F1_);
-  js["y2_over_y1"] = json_num(a.y2 / a.y1);
   js["y2_over_y1_spread"] = spread(ratio_);
-  js["y2_over_y1_belanger"] = json_num(a.Y_B);
-  js["belanger_deviation"] = json_num(a.belanger_deviation);
-  // The toe's drift c over the window (least squares); a jump moving at c is steady in its own frame,
-  // where Belanger applies with (V1 - c)/sqrt(g y1).
-  const double c_toe = toe_trend_.slope();
-  const double Y_moving = a.depths_found && std::isfinite(c_toe) ? d::belanger_ratio_moving(a.V1, a.y1, c_toe, g_) : std::nan("");
-  js["toe_velocity"] = json_num(c_toe);
-  js["y2_over_y1_belanger_moving"] = json_num(Y_moving);
-  js["belanger_moving_deviation"] = json_num(a.y2 / a.y1 / Y_moving - 1.0);
-  js["E1"] = json_num(a.E1);
-  js["E2"] = json_num(a.E2);
-  js["EL_over_E1"] = json_num(a.EL_over_E1);
   js["EL_over_E1_spread"] = spread(loss_);
-  js["EL_over_E1_belanger"] = json_num(a.EL_over_E1_belanger);
-  js["jump_length"] = json_num(a.Lj);
   js["jump_length_spread"] = spread(Lj_);
-  js["jump_length_over_y2"] = json_num(a.Lj / a.y2);
-  js["roller_length"] = json_num(a.Lr);
-  io::Json mb = io::Json::object();
-  mb["M"] = json_num(a.M);
-  mb["F_over_rho"] = json_num(a.F_over_rho);
-  mb["residual"] = json_num(a.momentum_residual);
-  mb["closure"] = json_num(a.momentum_closure);
-  mb["residual_over_S1"] = json_num(a.momentum_residual_rel);
-  mb["flux_S1"] = json_num(S1);
-  mb["flux_S2"] = json_num(S2);
-  mb["flux_residual"] = json_num(S1 - S2 - a.F_over_rho);
-  mb["flux_residual_over_S1"] = json_num((S1 - S2 - a.F_over_rho) / S1);
-  js["momentum_balance"] = mb;
   io::Json bf = io::Json::object();
   for (std::size_t b = 0; b < bodies_.size(); ++b) bf[bodies_[b]] = json_num(body_force_[b].mean());
   js["body_force_x_mean"] = bf;
@@ -543,26 +587,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   }
 
   report = fmt::format("hydraulic jump (averaged over {} samples, t = {:.3g}..{:.3g} s):\n", samples_, t_first_, t_last_);
-  if (!a.depths_found) {
-    report += fmt::format("  no jump found: {}\n", a.message);
-  } else {
-    report += fmt::format("  toe at x = {:.3f} m (+- {:.3f}); y1 = {:.4f} m, y2 = {:.4f} m, q = {:.4f} m^2/s\n", a.x_toe,
-                          toe_.count() ? toe_.stddev() : 0.0, a.y1, a.y2, q);
-    report += fmt::format("  F1 = {:.3f}   y2/y1 = {:.3f}  (Belanger {:.3f}, {:+.1f} %)\n", a.F1, a.y2 / a.y1, a.Y_B,
-                          100.0 * a.belanger_deviation);
-    if (std::isfinite(Y_moving))
-      report += fmt::format("  toe drift {:+.4f} m/s over the window: Belanger in the toe's frame {:.3f} ({:+.1f} %)\n", c_toe,
-                            Y_moving, 100.0 * (a.y2 / a.y1 / Y_moving - 1.0));
-    report += fmt::format("  E_L/E1 = {:.3f}  (Belanger {:.3f});  jump length {:.3f} m = {:.2f} y2\n", a.EL_over_E1,
-                          a.EL_over_E1_belanger, a.Lj, a.Lj / a.y2);
-    report += fmt::format("  momentum balance: M = {:.4g} m^3/s^2, F/rho = {:.4g}, residual {:.3g} ({:+.1f} % of S1",
-                          a.M, a.F_over_rho, a.momentum_residual, 100.0 * a.momentum_residual_rel);
-    report += std::abs(a.F_over_rho) > 0.05 * std::abs(a.M) || std::abs(a.F_over_rho) > 1e-12
-                  ? fmt::format(", closure {:+.1f} %)\n", 100.0 * a.momentum_closure)
-                  : ")\n";
-    report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
-                          "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
-  }
+  report += lines;
   if (in_control_ && v_in_.count())
     report += fmt::format("  inflow adjusted to hold the toe at x = {:.3f} m: V1 = {:.4f} +- {:.4f} m/s (case {:.4f})\n", in_target_,
                           v_in_.mean(), v_in_.stddev(), in_v0_);

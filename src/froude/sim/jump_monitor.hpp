@@ -18,6 +18,28 @@
 
 namespace froude {
 
+// The analysis of a time-averaged profile, shared by JumpMonitor::finish and `froude analyse` (which reads
+// the same averages back from a run's files): the sections, y1, y2, F1, losses, lengths, and the momentum
+// balance in depth form (F: the mean streamwise wall force between the section middles) and in flux form
+// (S1, S2: the mean momentum flux in the bins at the section middles).
+struct AveragedProfile {
+  diagnostics::Bins bins;
+  std::vector<double> depth, u_s, S;      // per bin: time means of depth, surface velocity, momentum flux
+  std::vector<double> wall_x, wall_fx;    // each wall particle's x and mean streamwise force from the fluid, N/m
+  double toe_spread = 0.0;                // standard deviation of the instantaneous toe over the window
+  double y1_mean = std::nan("");          // mean instantaneous y1 over the window
+};
+struct AveragedJump {
+  diagnostics::JumpAnalysis a;
+  double S1 = std::nan(""), S2 = std::nan("");
+};
+// o carries g, rho and the case's sections; the y1 section's margin (2 toe_spread) is set here.
+AveragedJump analyse_averaged(const AveragedProfile& p, double q, diagnostics::JumpOptions o);
+// Summary keys and printed lines of the jump's characteristics (toe to the flux-form balance); c_toe is
+// the toe's drift over the window.
+void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_toe, double g, io::Json& js,
+                  std::string& report);
+
 class JumpMonitor {
  public:
   explicit JumpMonitor(const Simulation& sim);
@@ -40,11 +62,9 @@ class JumpMonitor {
 
  private:
   diagnostics::SurfaceProfile profile(const Simulation& sim) const;
-  diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q,
-                                    double force, bool averaged) const;
+  diagnostics::JumpOptions options() const;  // g, rho, the case's sections
+  diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q) const;
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
-  double control_volume_force(const std::vector<Vec2>& forces, const WallSet<2>& w,
-                              const diagnostics::JumpAnalysis& a) const;
 
   JumpDiagnosticsSpec spec_;
   double dx_ = 0.0, g_ = 9.81, rho0_ = 1000.0;
@@ -74,7 +94,6 @@ class JumpMonitor {
   double in_target_ = 0.0, in_tau_ = 1.5, in_v0_ = 0.0, in_depth_ = 0.0, in_toe_filtered_ = std::nan(""), in_last_time_ = 0.0;
   diagnostics::RunningStats v_in_;
   void control_inlet(Simulation& sim);
-  double toe_margin_ = 0.0;
   // Moving bodies: series columns (gate opening, tailgate height) and the tailgate controller.
   std::vector<std::string> moving_cols_;
   std::vector<double> moving_base_;       // opening / height as built, per moving body
