@@ -321,6 +321,13 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
   ASSERT_EQ(r.status, RunStatus::completed) << r.message;
   const io::Json& j = *r.summary.find("jump");
   ASSERT_TRUE(j.find("depths_found")->as_bool()) << "the start's step is a jump";
+  // Every characteristic comes with its spread over the window (the list): a standard deviation.
+  for (const char* k : {"x_toe_spread", "y1_spread", "y2_spread", "V1_spread", "F1_spread", "y2_over_y1_spread", "E1_spread",
+                        "E2_spread", "EL_over_E1_spread", "jump_length_spread"}) {
+    ASSERT_NE(j.find(k), nullptr) << k;
+    EXPECT_GE(j.find(k)->as_number(), 0.0) << k;
+  }
+  ASSERT_NE(j.find("roller_length_spread"), nullptr);
   const Reanalysis a = reanalyse_run(o.out_dir, {});
   for (const char* k : {"x_toe", "y1", "y2", "F1", "y2_over_y1", "EL_over_E1", "jump_length"})
     EXPECT_NEAR(a.json.find(k)->as_number(), j.find(k)->as_number(), 1e-7 * std::abs(j.find(k)->as_number())) << k;

@@ -360,6 +360,10 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     add(ratio_, a.y2 / a.y1);
     add(loss_, a.EL_over_E1);
     add(Lj_, a.Lj);
+    add(Lr_, a.Lr);
+    add(V1_, a.V1);
+    add(E1_, a.E1);
+    add(E2_, a.E2);
     add(q_, q);
     if (in_control_) v_in_.add(e.inlet_velocity());
     for (std::size_t b = 0; b < bodies_.size(); ++b) body_force_[b].add(body_fx[b]);
@@ -566,6 +570,10 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   js["y2_over_y1_spread"] = spread(ratio_);
   js["EL_over_E1_spread"] = spread(loss_);
   js["jump_length_spread"] = spread(Lj_);
+  js["roller_length_spread"] = spread(Lr_);
+  js["V1_spread"] = spread(V1_);
+  js["E1_spread"] = spread(E1_);
+  js["E2_spread"] = spread(E2_);
   io::Json bf = io::Json::object();
   for (std::size_t b = 0; b < bodies_.size(); ++b) bf[bodies_[b]] = json_num(body_force_[b].mean());
   js["body_force_x_mean"] = bf;

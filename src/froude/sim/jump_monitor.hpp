@@ -78,7 +78,7 @@ class JumpMonitor {
   diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_;
   std::vector<Vec2> force_sum_;          // per wall particle
   std::vector<diagnostics::ProfileAverager> vel_u_, vel_w_;
-  diagnostics::RunningStats toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, q_;
+  diagnostics::RunningStats toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, Lr_, V1_, E1_, E2_, q_;
   diagnostics::LinearTrend toe_trend_;   // the toe's drift over the window (a steady jump: 0)
   std::vector<diagnostics::RunningStats> body_force_;
   double mass_held_first_ = 0.0, mass_in_first_ = 0.0, mass_out_first_ = 0.0, t_first_ = 0.0;
