@@ -3,7 +3,11 @@
 //    volume weights, so sum_i V_i (drho_i/dt)_diffusion = 0 to round-off (it moves density, never
 //    creates it), and it lowers the density of a particle denser than its neighbours;
 //  - Fourtakas et al. (2019): for the hydrostatic density field rho = rho0 (1 + g.x / c0^2) (the
-//    linearised Tait hydrostatic state) the corrected term vanishes, while the Molteni form does not.
+//    linearised Tait hydrostatic state) the corrected term vanishes, while the Molteni form does not;
+//  - in dynamic walls' continuity (physics.wall_density_diffusion): a wall below the hydrostatic fluid whose
+//    density continues the same hydrostatic field is an equilibrium of the term (round-off); a wall 2 %
+//    denser is pulled down towards it (without the option the fluid at rest gives the wall no rate at all);
+//    the fluid's own rates do not change (the term is one-sided).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,6 +97,66 @@ TEST(DensityDiffusion, FourtakasVanishesForHydrostaticDensity) {
   }
   EXPECT_GT(max_molt, 1e-3);                  // Molteni diffuses the hydrostatic gradient (kg/m^3/s)
   EXPECT_LT(max_four, 1e-9 * max_molt);       // Fourtakas leaves it alone (round-off only)
+}
+
+TEST(DensityDiffusion, WallTermRelaxesTheWallTowardsTheHydrostaticFluid) {
+  const Vec2 g{{0.0, -9.81}};
+  auto hydro = [&](const Vec2& x) { return kRho0 * (1.0 + dot(g, x) / (kC0 * kC0)); };
+  const auto f = lattice(hydro);
+  // Three wall layers below the lattice, at z = -(k + 1/2) dx, across its width.
+  auto walls = [&](double excess) {
+    WallSet<2> w;
+    for (int k = 0; k < 3; ++k)
+      for (int ix = 0; ix < 20; ++ix) {
+        const Vec2 x{{(ix + 0.5) * kDx, -(k + 0.5) * kDx}};
+        w.x.push_back(x);
+        w.v.push_back(Vec2{});
+        w.rho.push_back(hydro(x) * (1.0 + excess));
+        w.mass.push_back(kRho0 * kDx * kDx);
+        w.normal.push_back(Vec2{{0.0, 1.0}});
+        w.db_minus.push_back((k + 0.5) * kDx);
+        w.db_plus.push_back(0.0);
+        w.two_sided.push_back(0);
+        w.id.push_back(k * 20 + ix);
+        w.body.push_back(0);
+      }
+    const std::size_t n = w.x.size();
+    w.p.assign(n, 0.0);
+    w.c.assign(n, kC0);
+    w.drho.assign(n, 0.0);
+    w.rho_n = w.rho;
+    w.drho_n.assign(n, 0.0);
+    w.drho_prev.assign(n, 0.0);
+    return w;
+  };
+  struct Rates {
+    std::vector<double> wall, fluid;
+  };
+  auto rates = [&](bool wall_term, double excess) {
+    SphParams<2> p = params(true, true, g);
+    p.wall_diffusion = wall_term;
+    SphSystem<2, WendlandC2<2>> sys(p, f, walls(excess));
+    sys.sweep();
+    Rates r;
+    r.wall.resize(sys.walls().size());
+    for (std::size_t k = 0; k < sys.walls().size(); ++k) r.wall[static_cast<std::size_t>(sys.walls().id[k])] = sys.walls().drho[k];
+    r.fluid.resize(sys.fluid().size());
+    for (std::size_t i = 0; i < sys.fluid().size(); ++i) r.fluid[static_cast<std::size_t>(sys.fluid().id[i])] = sys.fluid().drho[i];
+    return r;
+  };
+  const Rates eq = rates(true, 0.0), dense = rates(true, 0.02), plain = rates(false, 0.02);
+  double max_eq = 0.0, max_plain = 0.0;
+  for (std::size_t k = 0; k < eq.wall.size(); ++k) {
+    max_eq = std::max(max_eq, std::abs(eq.wall[k]));
+    max_plain = std::max(max_plain, std::abs(plain.wall[k]));
+  }
+  // The top layer (ids 0-19, next to the fluid): the rate a 2 % excess gets is far above round-off.
+  double min_pull = 1e300;
+  for (std::size_t k = 2; k < 18; ++k) min_pull = std::min(min_pull, -dense.wall[k]);
+  EXPECT_GT(min_pull, 1.0);                 // kg/m^3/s, pulled down (the excess is 20 kg/m^3)
+  EXPECT_LT(max_eq, 1e-9 * min_pull);       // the hydrostatic wall is an equilibrium
+  EXPECT_LT(max_plain, 1e-9 * min_pull);    // fluid at rest: no continuity rate without the term
+  for (std::size_t i = 0; i < f.size(); ++i) EXPECT_EQ(dense.fluid[i], plain.fluid[i]) << i;  // one-sided
 }
 
 }  // namespace

@@ -141,6 +141,7 @@ struct CaseSpec {
   std::optional<double> h_swl;       // m, reference depth for c0; default: highest fluid surface - lowest fluid bottom
   double artificial_viscosity = 0.01;  // Monaghan alpha (eq. 6), [0, 1]
   bool wall_artificial_viscosity = true;  // dynamic walls: AV in fluid-wall pairs (false: no numerical bed friction)
+  bool wall_density_diffusion = false;    // dynamic walls: the density-diffusion term in the walls' continuity too
   double xsph_epsilon = 0.0;         // XSPH (eq. 9), [0, 1]; 0 = off; the seed uses 0.5
   DensityDiffusion density_diffusion = DensityDiffusion::fourtakas;  // delta-SPH term in the continuity equation
   double delta_sph = 0.1;            // its coefficient delta, [0, 1]

@@ -112,6 +112,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("h_swl", s.h_swl);
   w.num("artificial_viscosity", s.artificial_viscosity);
   w.boolean("wall_artificial_viscosity", s.wall_artificial_viscosity);
+  w.boolean("wall_density_diffusion", s.wall_density_diffusion);
   w.num("xsph_epsilon", s.xsph_epsilon);
   w.str("density_diffusion", to_string(s.density_diffusion));
   w.num("delta_sph", s.delta_sph);

@@ -168,6 +168,7 @@ void read_physics(const Reader& top, CaseSpec& s) {
   r.read("artificial_viscosity", s.artificial_viscosity);
   r.read("xsph_epsilon", s.xsph_epsilon);
   r.read("wall_artificial_viscosity", s.wall_artificial_viscosity);
+  r.read("wall_density_diffusion", s.wall_density_diffusion);
   r.read_enum("density_diffusion", s.density_diffusion);
   r.read("delta_sph", s.delta_sph);
   r.read("laminar_viscosity", s.laminar_viscosity);

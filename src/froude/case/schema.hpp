@@ -44,7 +44,7 @@ inline constexpr KeyDef kPhysicsKeys[] = {{"gravity"},      {"rho0"},
                                    {"gamma"},        {"coef_sound"},
                                    {"h_swl"},        {"artificial_viscosity"},
                                    {"xsph_epsilon"}, {"density_diffusion"},
-                                   {"wall_artificial_viscosity"},
+                                   {"wall_artificial_viscosity"}, {"wall_density_diffusion"},
                                    {"delta_sph"},    {"laminar_viscosity"},
                                    {"turbulence"},   {"monaghan_kos", kMonaghanKos}};
 inline constexpr KeyDef kMonaghanKosKeys[] = {{"wall_viscosity"}, {"bed_level"}};

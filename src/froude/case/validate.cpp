@@ -238,6 +238,12 @@ void check_numerics_rest(const CaseSpec& s) {
   if (to_string(s.walls) == "<invalid>") throw CaseError("numerics.walls", "invalid enum value");
   if (to_string(s.density_diffusion) == "<invalid>")
     throw CaseError("physics.density_diffusion", "invalid enum value");
+  if (s.wall_density_diffusion && s.walls != WallKind::dynamic)
+    throw CaseError("physics.wall_density_diffusion", "applies to dynamic walls only (numerics.walls = \"dynamic\"); "
+                                                     "Monaghan-Kos walls carry no density");
+  if (s.wall_density_diffusion && (s.density_diffusion == DensityDiffusion::none || !(s.delta_sph > 0.0)))
+    throw CaseError("physics.wall_density_diffusion", "needs a density-diffusion term: physics.density_diffusion "
+                                                     "\"molteni_colagrossi\" or \"fourtakas\" with physics.delta_sph > 0");
   if (to_string(s.beeman_position) == "<invalid>")
     throw CaseError("numerics.beeman.position", "invalid enum value");
   if (to_string(s.beeman_start) == "<invalid>")

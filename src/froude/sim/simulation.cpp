@@ -114,6 +114,7 @@ Simulation::Simulation(const CaseSpec& in) {
   p.eos = eos;
   p.alpha = spec.artificial_viscosity;
   p.wall_av = spec.wall_artificial_viscosity;
+  p.wall_diffusion = spec.wall_density_diffusion;
   p.xsph_eps = spec.xsph_epsilon;
   p.nu = spec.laminar_viscosity;
   p.sps = spec.turbulence == Turbulence::sps;

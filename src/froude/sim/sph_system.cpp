@@ -211,12 +211,20 @@ void SphSystem<Dim, Kernel>::sweep() {
     max_c = std::max(max_c, ci);
   }
 
-  // Dynamic wall particles: continuity from their fluid neighbours.
+  // Dynamic wall particles: continuity from their fluid neighbours (Crespo et al. 2007), optionally with
+  // the density-diffusion term towards those neighbours (delta-SPH, Molteni & Colagrossi 2009, with
+  // Fourtakas et al. 2019's hydrostatic part; physics.wall_density_diffusion). Without it the wall's
+  // density integrates the fluid's fluctuations, and the floor rho >= rho0 (after_density_update)
+  // rectifies them: under a turbulent roller the bed's pressure drifts to several times hydrostatic
+  // (docs/validation-jump.md, the obstacle case). The term is one-sided: the fluid's continuity is unchanged.
   if (dyn) {
     const std::size_t nw = walls_.size();
+    const bool wall_diffuse = diffuse && p_.wall_diffusion;
+    const double* __restrict wrho_k = walls_.rho.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nw; ++k) {
       const V xk = wx[k], vk = wv[k];
+      const double rhok = wrho_k[k];
       double dr = 0.0;
       typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
       const int nr = cells_.neighbour_ranges(xk, ranges);
@@ -229,6 +237,7 @@ void SphSystem<Dim, Kernel>::sweep() {
           if (r2 >= support2) continue;
           const double F = K.grad_factor(std::sqrt(r2));
           dr += continuity_term(pj.m, dot(vk - pj.v, rkj), F);
+          if (wall_diffuse) dr += diff(rhok, pj.rho, pj.m, g, rkj, F, r2, 1.0 / (r2 + eta2));
         }
       }
       walls_.drho[k] = dr;

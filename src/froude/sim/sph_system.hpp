@@ -42,6 +42,7 @@ struct SphParams {
   TaitEos eos;
   double alpha = 0.0;       // artificial viscosity (seed eq. 6)
   bool wall_av = true;      // artificial viscosity in fluid-wall pairs too (dynamic walls); off = free-slip bed
+  bool wall_diffusion = false;  // dynamic walls: the density-diffusion term from the fluid neighbours in their continuity
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
   double nu = 0.0;          // laminar kinematic viscosity (Lo & Shao), m^2/s; 0 = off
