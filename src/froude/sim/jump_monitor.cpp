@@ -25,14 +25,8 @@ void low_pass(double& y, double x, double dt, double T) {
   y += std::min(1.0, dt / T) * (x - y);
 }
 
-double json_num(double v) { return std::isfinite(v) ? v : std::nan(""); }
-
-io::Json pair(double a, double b) {
-  io::Json j = io::Json::array();
-  j.push_back(json_num(a));
-  j.push_back(json_num(b));
-  return j;
-}
+using jump_json::json_num;
+using jump_json::pair;
 
 bool is_channel(const Simulation& sim, std::int32_t body) {
   const auto& names = sim.derived().bodies;
@@ -159,99 +153,6 @@ d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std
   d::JumpOptions o = options();
   o.plateau_rise = 0.0;
   return d::analyse_jump(bins_.centres(), depth, q, o, u_s);
-}
-
-AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions o) {
-  // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean toe
-  // (at least one y1), so that the oscillating roller does not enter it, or earlier where the averaged
-  // profile leaves its upstream plateau (JumpOptions::plateau_rise).
-  if (p.toe_spread > 0.0 && std::isfinite(p.y1_mean) && p.y1_mean > 0.0)
-    o.y1_gap = std::max(o.y1_gap, 2.0 * p.toe_spread / p.y1_mean);
-  const auto x = p.bins.centres();
-  AveragedJump r;
-  r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
-  if (!r.a.depths_found) return r;
-  // The control-volume force: every wall particle between the section middles (obstacle, array, bed).
-  const double xa = 0.5 * (r.a.y1_section.lo + r.a.y1_section.hi), xb = 0.5 * (r.a.y2_section.lo + r.a.y2_section.hi);
-  double F = 0.0;
-  for (std::size_t k = 0; k < p.wall_x.size() && k < p.wall_fx.size(); ++k)
-    if (p.wall_x[k] >= xa && p.wall_x[k] <= xb) F += p.wall_fx[k];
-  o.obstacle_force = F;
-  r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
-  // Flux form of the momentum balance between the section middles.
-  if (r.a.depths_found && p.S.size() == p.bins.n) {
-    if (auto b = p.bins.index(xa)) r.S1 = p.S[*b];
-    if (auto b = p.bins.index(xb)) r.S2 = p.S[*b];
-  }
-  return r;
-}
-
-void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_toe, double g, io::Json& js,
-                  std::string& report) {
-  const d::JumpAnalysis& a = r.a;
-  js["toe_found"] = a.toe_found;
-  js["depths_found"] = a.depths_found;
-  if (!a.message.empty()) js["message"] = a.message;
-  js["x_toe"] = json_num(a.x_toe);
-  js["x_toe_spread"] = json_num(toe_spread);
-  js["y1"] = json_num(a.y1);
-  js["y1_section"] = pair(a.y1_section.lo, a.y1_section.hi);
-  js["y2"] = json_num(a.y2);
-  js["y2_section"] = pair(a.y2_section.lo, a.y2_section.hi);
-  js["q"] = json_num(q);
-  js["V1"] = json_num(a.V1);
-  js["F1"] = json_num(a.F1);
-  js["y2_over_y1"] = json_num(a.y2 / a.y1);
-  js["y2_over_y1_belanger"] = json_num(a.Y_B);
-  js["belanger_deviation"] = json_num(a.belanger_deviation);
-  // The toe's drift c over the window (least squares); a jump moving at c is steady in its own frame,
-  // where Belanger applies with (V1 - c)/sqrt(g y1).
-  const double Y_moving = a.depths_found && std::isfinite(c_toe) ? d::belanger_ratio_moving(a.V1, a.y1, c_toe, g) : std::nan("");
-  js["toe_velocity"] = json_num(c_toe);
-  js["y2_over_y1_belanger_moving"] = json_num(Y_moving);
-  js["belanger_moving_deviation"] = json_num(a.y2 / a.y1 / Y_moving - 1.0);
-  js["E1"] = json_num(a.E1);
-  js["E2"] = json_num(a.E2);
-  js["EL_over_E1"] = json_num(a.EL_over_E1);
-  js["EL_over_E1_belanger"] = json_num(a.EL_over_E1_belanger);
-  js["jump_length"] = json_num(a.Lj);
-  js["jump_length_over_y2"] = json_num(a.Lj / a.y2);
-  js["roller_length"] = json_num(a.Lr);
-  const double S1 = r.S1, S2 = r.S2;
-  io::Json mb = io::Json::object();
-  mb["M"] = json_num(a.M);
-  mb["F_over_rho"] = json_num(a.F_over_rho);
-  mb["residual"] = json_num(a.momentum_residual);
-  mb["closure"] = json_num(a.momentum_closure);
-  mb["residual_over_S1"] = json_num(a.momentum_residual_rel);
-  mb["flux_S1"] = json_num(S1);
-  mb["flux_S2"] = json_num(S2);
-  mb["flux_residual"] = json_num(S1 - S2 - a.F_over_rho);
-  mb["flux_residual_over_S1"] = json_num((S1 - S2 - a.F_over_rho) / S1);
-  js["momentum_balance"] = mb;
-
-  if (!a.depths_found) {
-    report += fmt::format("  no jump found: {}\n", a.message);
-    return;
-  }
-  report += fmt::format("  toe at x = {:.3f} m (+- {:.3f}); y1 = {:.4f} m, y2 = {:.4f} m, q = {:.4f} m^2/s\n", a.x_toe,
-                        toe_spread, a.y1, a.y2, q);
-  report += fmt::format("  sections: y1 over [{:.3f}, {:.3f}] m, y2 over [{:.3f}, {:.3f}] m\n", a.y1_section.lo,
-                        a.y1_section.hi, a.y2_section.lo, a.y2_section.hi);
-  report += fmt::format("  F1 = {:.3f}   y2/y1 = {:.3f}  (Belanger {:.3f}, {:+.1f} %)\n", a.F1, a.y2 / a.y1, a.Y_B,
-                        100.0 * a.belanger_deviation);
-  if (std::isfinite(Y_moving))
-    report += fmt::format("  toe drift {:+.4f} m/s over the window: Belanger in the toe's frame {:.3f} ({:+.1f} %)\n", c_toe,
-                          Y_moving, 100.0 * (a.y2 / a.y1 / Y_moving - 1.0));
-  report += fmt::format("  E_L/E1 = {:.3f}  (Belanger {:.3f});  jump length {:.3f} m = {:.2f} y2\n", a.EL_over_E1,
-                        a.EL_over_E1_belanger, a.Lj, a.Lj / a.y2);
-  report += fmt::format("  momentum balance: M = {:.4g} m^3/s^2, F/rho = {:.4g}, residual {:.3g} ({:+.1f} % of S1",
-                        a.M, a.F_over_rho, a.momentum_residual, 100.0 * a.momentum_residual_rel);
-  report += std::abs(a.F_over_rho) > 0.05 * std::abs(a.M) || std::abs(a.F_over_rho) > 1e-12
-                ? fmt::format(", closure {:+.1f} %)\n", 100.0 * a.momentum_closure)
-                : ")\n";
-  report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
-                        "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
 }
 
 // Discharge: the inlet's, or measured through the middle of the y1 section (reservoir flumes).

@@ -8,7 +8,7 @@
 #include "froude/core/error.hpp"
 #include "froude/diagnostics/jump.hpp"
 #include "froude/io/csv.hpp"
-#include "froude/sim/jump_monitor.hpp"
+#include "froude/sim/averaged_jump.hpp"
 #include "froude/sim/simulation.hpp"
 
 namespace froude {

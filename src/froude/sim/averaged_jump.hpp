@@ -1,0 +1,45 @@
+// The analysis of a time-averaged jump profile, shared by JumpMonitor::finish (at the end of a flume run)
+// and `froude analyse` (reanalyse.hpp, which reads the same averages back from a run's files): the
+// sections, y1, y2, F1, losses, lengths, and the momentum balance in depth form (F: the mean streamwise
+// wall force between the section middles) and in flux form (S1, S2: the mean momentum flux in the bins at
+// the section middles); then the summary's keys and the printed lines.
+#pragma once
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "froude/diagnostics/jump.hpp"
+#include "froude/io/json.hpp"
+
+namespace froude {
+
+struct AveragedProfile {
+  diagnostics::Bins bins;
+  std::vector<double> depth, u_s, S;      // per bin: time means of depth, surface velocity, momentum flux
+  std::vector<double> wall_x, wall_fx;    // each wall particle's x and mean streamwise force from the fluid, N/m
+  double toe_spread = 0.0;                // standard deviation of the instantaneous toe over the window
+  double y1_mean = std::nan("");          // mean instantaneous y1 over the window
+};
+struct AveragedJump {
+  diagnostics::JumpAnalysis a;
+  double S1 = std::nan(""), S2 = std::nan("");
+};
+// o carries g, rho and the case's sections; the y1 section's margin (2 toe_spread) is set here.
+AveragedJump analyse_averaged(const AveragedProfile& p, double q, diagnostics::JumpOptions o);
+// Summary keys and printed lines of the jump's characteristics (toe to the flux-form balance); c_toe is
+// the toe's drift over the window.
+void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_toe, double g, io::Json& js,
+                  std::string& report);
+
+namespace jump_json {
+// Non-finite numbers as NaN (written as null); a two-number array.
+inline double json_num(double v) { return std::isfinite(v) ? v : std::nan(""); }
+inline io::Json pair(double a, double b) {
+  io::Json j = io::Json::array();
+  j.push_back(json_num(a));
+  j.push_back(json_num(b));
+  return j;
+}
+}  // namespace jump_json
+
+}  // namespace froude
