@@ -10,6 +10,21 @@ namespace d = diagnostics;
 using jump_json::json_num;
 using jump_json::pair;
 
+d::Bins jump_bins(const CaseSpec& spec, double basin_x0, double basin_x1) {
+  const JumpDiagnosticsSpec js = spec.jump ? *spec.jump : JumpDiagnosticsSpec{};
+  const double x0 = js.x_range ? (*js.x_range)[0] : basin_x0, x1 = js.x_range ? (*js.x_range)[1] : basin_x1;
+  return d::Bins::cover(x0, x1, js.bin > 0.0 ? js.bin : 2.0 * spec.dx);
+}
+
+d::JumpOptions jump_options(const CaseSpec& spec, double g) {
+  d::JumpOptions o;
+  o.g = g;
+  o.rho = spec.rho0;
+  if (spec.jump && spec.jump->y1_section) o.y1_section = d::Range{(*spec.jump->y1_section)[0], (*spec.jump->y1_section)[1]};
+  if (spec.jump && spec.jump->y2_section) o.y2_section = d::Range{(*spec.jump->y2_section)[0], (*spec.jump->y2_section)[1]};
+  return o;
+}
+
 AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions o) {
   // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean toe
   // (at least one y1), so that the oscillating roller does not enter it, or earlier where the averaged

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/case/case.hpp"
 #include "froude/diagnostics/jump.hpp"
 #include "froude/io/json.hpp"
 
@@ -24,6 +25,10 @@ struct AveragedJump {
   diagnostics::JumpAnalysis a;
   double S1 = std::nan(""), S2 = std::nan("");
 };
+// The profile's bins of a flume case: jump.x_range (default: the basin, x0..x1 of the expanded flume), width
+// jump.bin (default 2 dx). The analysis options from the case: g, rho0, the given y1 / y2 sections.
+diagnostics::Bins jump_bins(const CaseSpec& spec, double basin_x0, double basin_x1);
+diagnostics::JumpOptions jump_options(const CaseSpec& spec, double g);
 // o carries g, rho and the case's sections; the y1 section's margin (2 toe_spread) is set here.
 AveragedJump analyse_averaged(const AveragedProfile& p, double q, diagnostics::JumpOptions o);
 // Summary keys and printed lines of the jump's characteristics (toe to the flux-form balance); c_toe is

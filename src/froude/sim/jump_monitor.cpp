@@ -44,10 +44,8 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
   rho0_ = s.rho0;
   const auto& L = *dv.flume;
   q_inlet_ = L.q;
-  const double x0 = spec_.x_range ? (*spec_.x_range)[0] : L.basin_x0;
-  const double x1 = spec_.x_range ? (*spec_.x_range)[1] : L.basin_x1;
-  const double bin = spec_.bin > 0.0 ? spec_.bin : 2.0 * dx_;
-  bins_ = d::Bins::cover(x0, x1, bin);
+  bins_ = jump_bins(s, L.basin_x0, L.basin_x1);
+  options_ = jump_options(s, g_);
   shear_bins_ = bins_;
   bed_ = d::Bed{0.0, -s.flume->bed_slope};
   for (std::size_t b = 0; b < dv.bodies.size(); ++b)
@@ -138,19 +136,10 @@ std::vector<std::vector<double>> JumpMonitor::surface_rows(const Simulation& sim
   return rows;
 }
 
-d::JumpOptions JumpMonitor::options() const {
-  d::JumpOptions o;
-  o.g = g_;
-  o.rho = rho0_;
-  if (spec_.y1_section) o.y1_section = d::Range{(*spec_.y1_section)[0], (*spec_.y1_section)[1]};
-  if (spec_.y2_section) o.y2_section = d::Range{(*spec_.y2_section)[0], (*spec_.y2_section)[1]};
-  return o;
-}
-
 // The instantaneous analysis of one sample (no plateau cut: it reads a 3 %-of-the-rise step, below the dx
 // step of an instantaneous profile's depth).
 d::JumpAnalysis JumpMonitor::analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q) const {
-  d::JumpOptions o = options();
+  d::JumpOptions o = options_;
   o.plateau_rise = 0.0;
   return d::analyse_jump(bins_.centres(), depth, q, o, u_s);
 }
@@ -424,7 +413,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     ap.wall_x.push_back(w.x[k][0]);
     ap.wall_fx.push_back(mean_force[k][0]);
   }
-  const AveragedJump aj = analyse_averaged(ap, q, options());
+  const AveragedJump aj = analyse_averaged(ap, q, options_);
   const auto qmean = q_avg_.mean(), Smean = ap.S;
   {
     // The mean wall forces, for `froude analyse` (the momentum balance with other sections).

@@ -41,7 +41,6 @@ class JumpMonitor {
 
  private:
   diagnostics::SurfaceProfile profile(const Simulation& sim) const;
-  diagnostics::JumpOptions options() const;  // g, rho, the case's sections
   diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q) const;
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
 
@@ -49,6 +48,7 @@ class JumpMonitor {
   double dx_ = 0.0, g_ = 9.81, rho0_ = 1000.0;
   double q_inlet_ = 0.0;
   diagnostics::Bins bins_;
+  diagnostics::JumpOptions options_;      // g, rho, the case's sections (jump_options)
   diagnostics::Bed bed_;
   std::vector<std::string> bodies_;       // named bodies other than the channel, for force columns
   std::vector<int> body_index_;

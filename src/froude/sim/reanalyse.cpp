@@ -42,10 +42,8 @@ Reanalysis reanalyse_run(const std::filesystem::path& dir, const std::vector<std
   // The run's bins, as JumpMonitor builds them; the profile file must have one row per bin.
   const Simulation sim(spec);
   const auto& L = *sim.derived().flume;
-  const JumpDiagnosticsSpec js = spec.jump ? *spec.jump : JumpDiagnosticsSpec{};
-  const double x0 = js.x_range ? (*js.x_range)[0] : L.basin_x0, x1 = js.x_range ? (*js.x_range)[1] : L.basin_x1;
   AveragedProfile p;
-  p.bins = d::Bins::cover(x0, x1, js.bin > 0.0 ? js.bin : 2.0 * spec.dx);
+  p.bins = jump_bins(spec, L.basin_x0, L.basin_x1);
   const auto prof = read_run_csv(dir, "jump_profile.csv", "the time-averaged profile, written at the end of a flume run");
   if (prof.rows() != p.bins.n || std::abs(prof.col("x")[0] - p.bins.centre(0)) > 1e-6 * p.bins.width)
     throw Error(fmt::format("'{}': jump_profile.csv has {} rows from x = {}, the case's bins are {} from x = {}",
@@ -80,11 +78,7 @@ Reanalysis reanalyse_run(const std::filesystem::path& dir, const std::vector<std
   p.toe_spread = toe.count() > 1 ? toe.stddev() : 0.0;
   p.y1_mean = y1.count() ? y1.mean() : std::nan("");
 
-  d::JumpOptions o;
-  o.g = sim.derived().g;
-  o.rho = spec.rho0;
-  if (js.y1_section) o.y1_section = d::Range{(*js.y1_section)[0], (*js.y1_section)[1]};
-  if (js.y2_section) o.y2_section = d::Range{(*js.y2_section)[0], (*js.y2_section)[1]};
+  const d::JumpOptions o = jump_options(spec, sim.derived().g);
   // q: the inlet's (the window's mean inflow if a control moved it), or the averaged discharge in the bin at
   // the y1 section's middle (the run itself averages the instantaneous discharge there, at its own section).
   double q = L.q;
