@@ -333,8 +333,21 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     EXPECT_NEAR(a.json.find(k)->as_number(), j.find(k)->as_number(), 1e-7 * std::abs(j.find(k)->as_number())) << k;
   const io::Json& mb = *j.find("momentum_balance");
   const io::Json& mb2 = *a.json.find("momentum_balance");
-  for (const char* k : {"M", "F_over_rho", "flux_S1", "flux_S2"})
+  for (const char* k : {"M", "F_over_rho", "flux_S1", "flux_S2", "depth_M1", "depth_M2"})
     EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-6 * std::abs(mb.find(k)->as_number()) + 1e-9) << k;
+  // The depth form's momentum functions at the sections (validation-references 1.8): M(y) = g y^2/2 + q^2/y,
+  // and the balance's M is their difference; each is set beside the measured flux there.
+  {
+    const double g = 9.81, qq = j.find("q")->as_number(), ya = j.find("y1")->as_number(), yb = j.find("y2")->as_number();
+    EXPECT_NEAR(mb.find("depth_M1")->as_number(), 0.5 * g * ya * ya + qq * qq / ya, 1e-9 * qq * qq / ya);
+    EXPECT_NEAR(mb.find("depth_M2")->as_number(), 0.5 * g * yb * yb + qq * qq / yb, 1e-9 * qq * qq / yb);
+  }
+  const double M1 = mb.find("depth_M1")->as_number(), M2 = mb.find("depth_M2")->as_number();
+  EXPECT_NEAR(M1 - M2, mb.find("M")->as_number(), 1e-9 * M1);
+  EXPECT_NEAR(mb.find("section2_depth_vs_flux")->as_number(), M2 / mb.find("flux_S2")->as_number() - 1.0, 1e-12);
+  // Steady means the window's outflow within 3 % of its inflow.
+  const io::Json& mass = *j.find("mass_balance");
+  EXPECT_EQ(mass.find("steady")->as_bool(), std::abs(mass.find("window_out_over_in")->as_number() - 1.0) <= 0.03);
 
   const Reanalysis b = reanalyse_run(o.out_dir, {"jump.y1_section=[0.3,0.8]"});
   const io::CsvTable t = io::read_csv(o.out_dir / "jump_profile.csv");

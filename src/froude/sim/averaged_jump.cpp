@@ -10,6 +10,10 @@ namespace d = diagnostics;
 using jump_json::json_num;
 using jump_json::pair;
 
+// A section whose depth-form momentum function M(y) differs from the measured flux S by more than this
+// is not uniform and hydrostatic, so the depth form of the momentum balance does not apply there.
+constexpr double kUniformSection = 0.02;
+
 d::Bins jump_bins(const CaseSpec& spec, double basin_x0, double basin_x1) {
   const JumpDiagnosticsSpec js = spec.jump ? *spec.jump : JumpDiagnosticsSpec{};
   const double x0 = js.x_range ? (*js.x_range)[0] : basin_x0, x1 = js.x_range ? (*js.x_range)[1] : basin_x1;
@@ -92,6 +96,15 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   mb["flux_S2"] = json_num(S2);
   mb["flux_residual"] = json_num(S1 - S2 - a.F_over_rho);
   mb["flux_residual_over_S1"] = json_num((S1 - S2 - a.F_over_rho) / S1);
+  // The depth form's momentum functions at the sections, M(y) = g y^2/2 + q^2/y (validation-references 1.8),
+  // M = M(y1) - M(y2): beside the measured fluxes they show which section breaks the depth form's
+  // assumption of uniform velocity and hydrostatic pressure (there M(y) != S).
+  const double M1 = a.depths_found ? d::momentum_function(a.y1, q, g) : std::nan("");
+  const double M2 = a.depths_found ? d::momentum_function(a.y2, q, g) : std::nan("");
+  mb["depth_M1"] = json_num(M1);
+  mb["depth_M2"] = json_num(M2);
+  mb["section1_depth_vs_flux"] = json_num(M1 / S1 - 1.0);
+  mb["section2_depth_vs_flux"] = json_num(M2 / S2 - 1.0);
   js["momentum_balance"] = mb;
 
   if (!a.depths_found) {
@@ -116,6 +129,11 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
                 : ")\n";
   report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
                         "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
+  report += fmt::format("  depth form at the sections: M(y1) = {:.4g} ({:+.1f} % of S1), M(y2) = {:.4g} ({:+.1f} % of S2)"
+                        "{}\n", M1, 100.0 * (M1 / S1 - 1.0), M2, 100.0 * (M2 / S2 - 1.0),
+                        std::abs(M1 / S1 - 1.0) > kUniformSection || std::abs(M2 / S2 - 1.0) > kUniformSection
+                            ? "; a section is not uniform and hydrostatic: trust the flux form"
+                            : "");
 }
 
 }  // namespace froude

@@ -13,6 +13,10 @@ namespace d = diagnostics;
 
 namespace {
 
+// The window's outflow/inflow within this of 1 counts as a steady basin (the tolerance the flume tests
+// hold their steady runs to).
+constexpr double kSteadyOutIn = 0.03;
+
 std::vector<char> free_fluid_mask(const FluidSet<2>& f) {
   std::vector<char> m(f.size());
   for (std::size_t i = 0; i < f.size(); ++i) m[i] = f.zone[i] == kZoneFluid ? 1 : 0;
@@ -387,6 +391,9 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     m["window_out"] = dout;
     m["window_held_change"] = dheld;
     m["window_out_over_in"] = dout / din;
+    // Steady over the window: the outflow within kSteadyOutIn of the inflow (the basin neither drains nor
+    // fills); the jump's balances (momentum, Belanger) hold for a steady basin.
+    m["steady"] = std::abs(dout / din - 1.0) <= kSteadyOutIn;
   }
   js["mass_balance"] = m;
   if (samples_ == 0) {
@@ -492,6 +499,10 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   if (din > 0.0)
     report += fmt::format("  mass: in {:.5g}, out {:.5g}, held {:.5g} kg/m; over the window out/in = {:.4f}\n",
                           e.mass_in(), e.mass_out(), sim.total_mass(), dout / din);
+  if (din > 0.0 && std::abs(dout / din - 1.0) > kSteadyOutIn)
+    report += fmt::format("  not steady: over the window the basin {} {:.1f} % of the inflow; the jump's balances assume a "
+                          "steady basin (average later, or run longer)\n",
+                          dout > din ? "lost" : "gained", 100.0 * std::abs(dout / din - 1.0));
   for (std::size_t k = 0; k < moving_cols_.size(); ++k)
     report += fmt::format("  {} at the end: {:.4f} m{}\n", moving_cols_[k], position(sim, k),
                           static_cast<int>(k) == tg_k_ && tailgate_h_.count()
