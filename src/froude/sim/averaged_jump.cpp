@@ -103,8 +103,9 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   const double M2 = a.depths_found ? d::momentum_function(a.y2, q, g) : std::nan("");
   mb["depth_M1"] = json_num(M1);
   mb["depth_M2"] = json_num(M2);
-  mb["section1_depth_vs_flux"] = json_num(M1 / S1 - 1.0);
-  mb["section2_depth_vs_flux"] = json_num(M2 / S2 - 1.0);
+  const double dev1 = M1 / S1 - 1.0, dev2 = M2 / S2 - 1.0;
+  mb["section1_depth_vs_flux"] = json_num(dev1);
+  mb["section2_depth_vs_flux"] = json_num(dev2);
   js["momentum_balance"] = mb;
 
   if (!a.depths_found) {
@@ -130,8 +131,8 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
                         "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
   report += fmt::format("  depth form at the sections: M(y1) = {:.4g} ({:+.1f} % of S1), M(y2) = {:.4g} ({:+.1f} % of S2)"
-                        "{}\n", M1, 100.0 * (M1 / S1 - 1.0), M2, 100.0 * (M2 / S2 - 1.0),
-                        std::abs(M1 / S1 - 1.0) > kUniformSection || std::abs(M2 / S2 - 1.0) > kUniformSection
+                        "{}\n", M1, 100.0 * dev1, M2, 100.0 * dev2,
+                        std::abs(dev1) > kUniformSection || std::abs(dev2) > kUniformSection
                             ? "; a section is not uniform and hydrostatic: trust the flux form"
                             : "");
 }
