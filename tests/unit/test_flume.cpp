@@ -344,6 +344,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
   }
   const double M1 = mb.find("depth_M1")->as_number(), M2 = mb.find("depth_M2")->as_number();
   EXPECT_NEAR(M1 - M2, mb.find("M")->as_number(), 1e-9 * M1);
+  EXPECT_NEAR(mb.find("section1_depth_vs_flux")->as_number(), M1 / mb.find("flux_S1")->as_number() - 1.0, 1e-12);
   EXPECT_NEAR(mb.find("section2_depth_vs_flux")->as_number(), M2 / mb.find("flux_S2")->as_number() - 1.0, 1e-12);
   // Steady means the window's outflow within 3 % of its inflow.
   const io::Json& mass = *j.find("mass_balance");

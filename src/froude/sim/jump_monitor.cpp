@@ -45,7 +45,6 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
   spec_ = s.jump ? *s.jump : JumpDiagnosticsSpec{};
   dx_ = s.dx;
   g_ = dv.g;
-  rho0_ = s.rho0;
   const auto& L = *dv.flume;
   q_inlet_ = L.q;
   bins_ = jump_bins(s, L.basin_x0, L.basin_x1);
@@ -386,14 +385,15 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   m["identity_error"] = identity;
   const double din = mass_in_last_ - mass_in_first_, dout = mass_out_last_ - mass_out_first_;
   const double dheld = mass_held_last_ - mass_held_first_;
+  // Steady over the window: the outflow within kSteadyOutIn of the inflow (the basin neither drains nor
+  // fills); the jump's balances (momentum, Belanger) hold for a steady basin.
+  const double imbalance = din > 0.0 ? dout / din - 1.0 : 0.0;
   if (din > 0.0) {
     m["window_in"] = din;
     m["window_out"] = dout;
     m["window_held_change"] = dheld;
     m["window_out_over_in"] = dout / din;
-    // Steady over the window: the outflow within kSteadyOutIn of the inflow (the basin neither drains nor
-    // fills); the jump's balances (momentum, Belanger) hold for a steady basin.
-    m["steady"] = std::abs(dout / din - 1.0) <= kSteadyOutIn;
+    m["steady"] = std::abs(imbalance) <= kSteadyOutIn;
   }
   js["mass_balance"] = m;
   if (samples_ == 0) {
@@ -499,10 +499,10 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   if (din > 0.0)
     report += fmt::format("  mass: in {:.5g}, out {:.5g}, held {:.5g} kg/m; over the window out/in = {:.4f}\n",
                           e.mass_in(), e.mass_out(), sim.total_mass(), dout / din);
-  if (din > 0.0 && std::abs(dout / din - 1.0) > kSteadyOutIn)
+  if (std::abs(imbalance) > kSteadyOutIn)
     report += fmt::format("  not steady: over the window the basin {} {:.1f} % of the inflow; the jump's balances assume a "
                           "steady basin (average later, or run longer)\n",
-                          dout > din ? "lost" : "gained", 100.0 * std::abs(dout / din - 1.0));
+                          imbalance > 0.0 ? "lost" : "gained", 100.0 * std::abs(imbalance));
   for (std::size_t k = 0; k < moving_cols_.size(); ++k)
     report += fmt::format("  {} at the end: {:.4f} m{}\n", moving_cols_[k], position(sim, k),
                           static_cast<int>(k) == tg_k_ && tailgate_h_.count()

@@ -45,7 +45,7 @@ class JumpMonitor {
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
 
   JumpDiagnosticsSpec spec_;
-  double dx_ = 0.0, g_ = 9.81, rho0_ = 1000.0;
+  double dx_ = 0.0, g_ = 9.81;
   double q_inlet_ = 0.0;
   diagnostics::Bins bins_;
   diagnostics::JumpOptions options_;      // g, rho, the case's sections (jump_options)
