@@ -200,3 +200,38 @@ TEST(Momentum, UniformLatticeInteriorFeelsNoPressureForce) {
   check_uniform_lattice_interior<WendlandC2<2>>();
   check_uniform_lattice_interior<CubicSpline<2>>();
 }
+
+// Method of planes (SphSystem::plane_stress_x): Newton's third law makes the fluid-fluid force on a slab
+// X_a < x <= X_b exactly the flux difference through its two faces, sum_slab m_i (dv_i/dt)_x =
+// T(X_a) - T(X_b), T the pair force of the upstream fluid on the downstream fluid across a plane. Checked
+// on a disordered, moving lattice with every fluid-fluid momentum term on (pressure, artificial and
+// laminar viscosity, SPS), against the sweep's own accelerations (no walls, no gravity: dv/dt is the
+// fluid-fluid part). A plane upstream of all the fluid carries nothing. Reference: exact identity,
+// tolerance 1e-10 of the slab's sum of |m a_x| (round-off).
+TEST(Momentum, MethodOfPlanesFluxDifferenceIsTheSlabForce) {
+  SphParams<2> prm = make_params(0.1, 0.0);
+  prm.nu = 1e-3;
+  prm.sps = true;
+  prm.sps_model = SpsModel(kDx);
+  SphSystem<2, WendlandC2<2>> sys(prm, make_lattice(20, 16, 0.15, 0.5, 0.01, kRho0, 11u), WallSet<2>{});
+  sys.sweep();  // the SPS stress the next sweep reads
+  const double x0 = -0.02, w = 0.023;
+  const std::size_t np = 10;  // planes from -0.02 (upstream of the fluid) to 0.187 (inside the 0.2 m lattice)
+  const auto T = sys.plane_stress_x(x0, w, np);
+  sys.sweep();  // the same state and stress: the accelerations the planes' pair forces add up to
+  const auto& f = sys.fluid();
+  EXPECT_EQ(T[0], 0.0);
+  double T_max = 0.0;
+  for (double t : T) T_max = std::max(T_max, std::abs(t));
+  ASSERT_GT(T_max, 0.0);
+  for (std::size_t p = 0; p + 1 < np; ++p) {
+    const double xa = x0 + static_cast<double>(p) * w, xb = xa + w;
+    double F = 0.0, F_abs = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.x[i][0] > xa && f.x[i][0] <= xb) {
+        F += f.mass[i] * f.acc[i][0];
+        F_abs += f.mass[i] * std::abs(f.acc[i][0]);
+      }
+    EXPECT_NEAR(F, T[p] - T[p + 1], 1e-10 * std::max(F_abs, T_max)) << "slab " << xa << ".." << xb;
+  }
+}

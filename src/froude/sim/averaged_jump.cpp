@@ -51,6 +51,10 @@ AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions
     if (auto b = p.bins.index(xa)) r.S1 = p.S[*b];
     if (auto b = p.bins.index(xb)) r.S2 = p.S[*b];
   }
+  if (r.a.depths_found && p.S_planes.size() == p.bins.n) {
+    if (auto b = p.bins.index(xa)) r.P1 = p.S_planes[*b];
+    if (auto b = p.bins.index(xb)) r.P2 = p.S_planes[*b];
+  }
   return r;
 }
 
@@ -106,6 +110,20 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   const double dev1 = M1 / S1 - 1.0, dev2 = M2 / S2 - 1.0;
   mb["section1_depth_vs_flux"] = json_num(dev1);
   mb["section2_depth_vs_flux"] = json_num(dev2);
+  // The method-of-planes flux (SphSystem::plane_stress_x plus the advected momentum): the momentum the
+  // discrete fluid carries through each section, so P1 - P2 - F/rho is the discrete momentum conservation
+  // of the control volume (steady window); beside it S1 and M(y) show what the particle-pressure
+  // estimator and the depth formula miss.
+  const double P1 = r.P1, P2 = r.P2;
+  const bool planes = std::isfinite(P1) && std::isfinite(P2);
+  if (planes) {
+    mb["planes_S1"] = P1;
+    mb["planes_S2"] = P2;
+    mb["planes_residual"] = json_num(P1 - P2 - a.F_over_rho);
+    mb["planes_residual_over_F"] = json_num((P1 - P2 - a.F_over_rho) / a.F_over_rho);
+    mb["section1_depth_vs_planes"] = json_num(M1 / P1 - 1.0);
+    mb["section2_depth_vs_planes"] = json_num(M2 / P2 - 1.0);
+  }
   js["momentum_balance"] = mb;
 
   if (!a.depths_found) {
@@ -135,6 +153,11 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
                         std::abs(dev1) > kUniformSection || std::abs(dev2) > kUniformSection
                             ? "; a section is not uniform and hydrostatic: trust the flux form"
                             : "");
+  if (planes)
+    report += fmt::format("  momentum flux through the planes (pair forces + advection): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, "
+                          "S1 - S2 - F/rho = {:.3g} ({:+.1f} % of F/rho); M(y1) {:+.1f} %, M(y2) {:+.1f} % of them\n",
+                          P1, P2, P1 - P2 - a.F_over_rho, 100.0 * (P1 - P2 - a.F_over_rho) / a.F_over_rho,
+                          100.0 * (M1 / P1 - 1.0), 100.0 * (M2 / P2 - 1.0));
 }
 
 }  // namespace froude

@@ -2,7 +2,8 @@
 // and `froude analyse` (reanalyse.hpp, which reads the same averages back from a run's files): the
 // sections, y1, y2, F1, losses, lengths, and the momentum balance in depth form (F: the mean streamwise
 // wall force between the section middles) and in flux form (S1, S2: the mean momentum flux in the bins at
-// the section middles); then the summary's keys and the printed lines.
+// the section middles; P1, P2: the method-of-planes flux through the planes at those bins' centres); then
+// the summary's keys and the printed lines.
 #pragma once
 #include <cmath>
 #include <string>
@@ -17,6 +18,7 @@ namespace froude {
 struct AveragedProfile {
   diagnostics::Bins bins;
   std::vector<double> depth, u_s, S;      // per bin: time means of depth, surface velocity, momentum flux
+  std::vector<double> S_planes;           // per bin: time mean of the method-of-planes flux at its centre (empty: not measured)
   std::vector<double> wall_x, wall_fx;    // each wall particle's x and mean streamwise force from the fluid, N/m
   double toe_spread = 0.0;                // standard deviation of the instantaneous toe over the window
   double y1_mean = std::nan("");          // mean instantaneous y1 over the window
@@ -24,6 +26,7 @@ struct AveragedProfile {
 struct AveragedJump {
   diagnostics::JumpAnalysis a;
   double S1 = std::nan(""), S2 = std::nan("");
+  double P1 = std::nan(""), P2 = std::nan("");  // method-of-planes fluxes at the section middles
 };
 // The profile's bins of a flume case: jump.x_range (default: the basin, x0..x1 of the expanded flume), width
 // jump.bin (default 2 dx). The analysis options from the case: g, rho0, the given y1 / y2 sections.

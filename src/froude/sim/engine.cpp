@@ -66,6 +66,10 @@ class Engine final : public EngineBase<Dim> {
     cells_step_ = -1;
     return sys_.wall_forces();
   }
+  std::vector<double> plane_stress_x(double x0, double spacing, std::size_t n_planes) override {
+    cells_step_ = -1;
+    return sys_.plane_stress_x(x0, spacing, n_planes);
+  }
   double mass_in() const override { return mass_in_; }
   double mass_out() const override { return mass_out_; }
   double mass_lost() const override { return mass_lost_; }

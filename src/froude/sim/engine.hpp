@@ -33,6 +33,8 @@ class EngineBase {
   virtual std::vector<Vec<Dim>> wall_viscous_forces() = 0;
   // Total force of the fluid on each wall particle (SphSystem::wall_forces).
   virtual std::vector<Vec<Dim>> wall_forces() = 0;
+  // Streamwise pair force across vertical planes (SphSystem::plane_stress_x).
+  virtual std::vector<double> plane_stress_x(double x0, double spacing, std::size_t n_planes) = 0;
   // Mass accounting (kg/m in 2D): created at the inlet, left through the outlet, removed elsewhere
   // (outside the domain). held = initial + in - out - lost, exactly.
   virtual double mass_in() const = 0;

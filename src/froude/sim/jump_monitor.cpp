@@ -216,6 +216,17 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     }
     q_avg_.add(qb);
     S_avg_.add(Sb);
+    // Method of planes at the bin centres: the pair forces across each plane (SphSystem::plane_stress_x)
+    // plus the advected momentum, sum m_i u_i (dx_i/dt) / w over the bin (every fluid particle, buffers
+    // included: they exert the forces the sweep books), per rho0.
+    {
+      const auto stress = sim.engine().plane_stress_x(bins_.centre(0), bins_.width, bins_.n);
+      std::vector<double> Pb(stress);
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (const auto b = bins_.index(f.x[i][0])) Pb[*b] += f.mass[i] * f.v[i][0] * f.vmove[i][0] / bins_.width;
+      for (double& v : Pb) v /= options_.rho;
+      P_avg_.add(Pb);
+    }
     // By wall id: moving gates re-sort the wall storage.
     for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[static_cast<std::size_t>(w.id[k])] += forces[k];
     if ((tg_depth_ || tg_toe_) && tg_k_ >= 0) tailgate_h_.add(position(sim, static_cast<std::size_t>(tg_k_)));
@@ -411,6 +422,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   ap.depth = depth;
   ap.u_s = us;
   ap.S = S_avg_.mean();
+  ap.S_planes = P_avg_.mean();
   ap.toe_spread = toe_.count() > 1 ? toe_.stddev() : 0.0;
   ap.y1_mean = y1_.count() ? y1_.mean() : std::nan("");
   std::vector<Vec2> mean_force(w.size());
@@ -430,11 +442,11 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
 
   {
     io::CsvSeries c(dir / "jump_profile.csv", {"x", "depth_mean", "depth_std", "eta_mean", "surface_u_mean",
-                                               "discharge_mean", "momentum_flux_mean", "samples"});
+                                               "discharge_mean", "momentum_flux_mean", "momentum_flux_planes_mean", "samples"});
     const auto cnt = depth_avg_.count();
     for (std::size_t i = 0; i < bins_.n; ++i)
       c.row({bins_.centre(i), depth[i], depth_sd[i], bed_.z(bins_.centre(i)) + depth[i], us[i], qmean[i], Smean[i],
-             static_cast<double>(cnt[i])});
+             ap.S_planes[i], static_cast<double>(cnt[i])});
   }
   {
     io::CsvSeries c(dir / "bed_shear.csv", {"x", "tau_b_mean", "tau_b_std"});

@@ -54,7 +54,7 @@ class JumpMonitor {
   std::vector<int> body_index_;
   // Averages.
   std::size_t samples_ = 0;
-  diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_;
+  diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_, P_avg_;
   std::vector<Vec2> force_sum_;          // per wall particle
   std::vector<diagnostics::ProfileAverager> vel_u_, vel_w_;
   diagnostics::RunningStats toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, Lr_, V1_, E1_, E2_, q_;

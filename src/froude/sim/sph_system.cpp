@@ -11,6 +11,36 @@
 
 namespace froude {
 
+namespace {
+// The momentum equation's fluid-fluid pair terms: the part of dv_i/dt due to neighbour j, for the sweep
+// and for the method-of-planes flux (one definition, so the flux books exactly the forces the fluid
+// feels). Pressure (seed eq. 5), artificial viscosity (seed eq. 6, approaching pairs), laminar viscosity
+// (Lo & Shao 2002, seed eq. 16) and the SPS stress divergence (seed eq. 16, Gotoh et al. 2001; tau_rho
+// holds tau/rho^2 per particle, the stress of the previous sweep).
+struct FluidPairMomentum {
+  ArtificialViscosity av;
+  double h = 0.0, four_nu = 0.0;
+  bool laminar = false, sps = false;
+  template <class P, class V>
+  [[gnu::always_inline]] inline V operator()(const P& pi, const P& pj, const V& rij, const V& vij, double F, double vr,
+                                             double inv_r2e) const {
+    double s = pressure_term(pj.m, pi.p_rho2, pj.p_rho2);
+    if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, pi.c, pj.c, pi.rho, pj.rho);
+    V a = (s * F) * rij;
+    if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, pi.rho, pj.rho, F) * vij;
+    if constexpr (sizeof(V) == 2 * sizeof(double))
+      if (sps) {
+        const V gw = F * rij;
+        const auto& ti = pi.tau_rho;
+        const auto& tj = pj.tau_rho;
+        a[0] += pj.m * ((ti[0] + tj[0]) * gw[0] + (ti[2] + tj[2]) * gw[1]);
+        a[1] += pj.m * ((ti[2] + tj[2]) * gw[0] + (ti[1] + tj[1]) * gw[1]);
+      }
+    return a;
+  }
+};
+}  // namespace
+
 template <int Dim, class Kernel>
 SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fluid, WallSet<Dim> walls)
     : p_(params), kernel_(params.h), fluid_(std::move(fluid)), walls_(std::move(walls)) {
@@ -61,12 +91,9 @@ void SphSystem<Dim, Kernel>::after_density_update() {
 }
 
 template <int Dim, class Kernel>
-void SphSystem<Dim, Kernel>::sweep() {
-  const double t0 = omp_get_wtime();
+void SphSystem<Dim, Kernel>::pack() {
   update_eos();
   cells_.build(fluid_.x);
-  const double t1 = omp_get_wtime();
-
   const auto& order = cells_.order();
   const std::size_t n = fluid_.size();
   // Neighbour data packed in cell order: one contiguous record per particle, read sequentially by
@@ -80,6 +107,16 @@ void SphSystem<Dim, Kernel>::sweep() {
     packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i],
                         {t[0] * ir, t[1] * ir, t[2] * ir}};
   }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sweep() {
+  const double t0 = omp_get_wtime();
+  pack();
+  const double t1 = omp_get_wtime();
+
+  const auto& order = cells_.order();
+  const std::size_t n = fluid_.size();
   const Packed* __restrict nb = packed_.data();
   const double* __restrict m = fluid_.mass.data();
   const V* __restrict wx = walls_.x.data();
@@ -97,6 +134,7 @@ void SphSystem<Dim, Kernel>::sweep() {
   const MonaghanKosWall<Dim> mk = p_.mk;
   const V g = p_.gravity;
   const double h = p_.h;
+  const FluidPairMomentum mom{av, h, four_nu, laminar, sps};
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
 #pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
@@ -124,19 +162,12 @@ void SphSystem<Dim, Kernel>::sweep() {
         const V vij = vi - pj.v;
         const double vr = dot(vij, rij);
         const double inv_r2e = 1.0 / (r2 + eta2);
-        double s = pressure_term(pj.m, pi, pj.p_rho2);
-        if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, ci, pj.c, rhoi, pj.rho);
-        a += (s * F) * rij;
-        if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, rhoi, pj.rho, F) * vij;
+        a += mom(pi_, pj, rij, vij, F, vr, inv_r2e);
         dr += continuity_term(pj.m, vr, F);
         if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
         if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
-        if constexpr (Dim == 2) if (sps) {  // SPS stress divergence (lagged stress), velocity gradient for the next
+        if constexpr (Dim == 2) if (sps) {  // velocity gradient for the next sweep's SPS stress
           const V gw = F * rij;
-          const auto& ti = pi_.tau_rho;
-          const auto& tj = pj.tau_rho;
-          a[0] += pj.m * ((ti[0] + tj[0]) * gw[0] + (ti[2] + tj[2]) * gw[1]);
-          a[1] += pj.m * ((ti[2] + tj[2]) * gw[0] + (ti[1] + tj[1]) * gw[1]);
           const double vol = pj.m / pj.rho;
           const V du = pj.v - vi;
           grad[0] += vol * du[0] * gw[0];
@@ -426,6 +457,53 @@ std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_forces() {
     force[k] = f;
   }
   return force;
+}
+
+template <int Dim, class Kernel>
+std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spacing, std::size_t n_planes) {
+  pack();
+  const std::size_t n = fluid_.size();
+  const Packed* __restrict nb = packed_.data();
+  const double support2 = support2_, eta2 = eta2_, support = std::sqrt(support2_);
+  const Kernel K = kernel_;
+  const FluidPairMomentum mom{av_, p_.h, 4.0 * p_.nu, p_.nu > 0.0, p_.sps};
+  const auto last = static_cast<double>(n_planes) - 1.0;
+  std::vector<double> total(n_planes, 0.0);
+  if (n_planes == 0 || !(spacing > 0.0)) return total;
+#pragma omp parallel
+  {
+    std::vector<double> local(n_planes, 0.0);
+    typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const Packed& pi_ = nb[k];
+      const V xi = pi_.x;
+      // Planes X_p = x0 + p spacing with x_j < X_p <= x_i for some neighbour j (x_j > x_i - support).
+      const double hi_f = std::floor((xi[0] - x0) / spacing);
+      if (hi_f < 0.0 || std::floor((xi[0] - support - x0) / spacing) + 1.0 > last) continue;
+      const int nr = cells_.neighbour_ranges(xi, ranges);
+      for (int q = 0; q < nr; ++q) {
+        const V xs_i = xi - ranges[q].shift;
+        for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+          const Packed& pj = nb[kk];
+          const V rij = xs_i - pj.x;
+          const double r2 = norm2(rij);
+          if (r2 >= support2 || kk == k || rij[0] <= 0.0) continue;  // j upstream of i: each pair once
+          const double lo_f = std::max(0.0, std::floor((xi[0] - rij[0] - x0) / spacing) + 1.0);
+          const double top = std::min(hi_f, last);
+          if (lo_f > top) continue;
+          const double r = std::sqrt(r2);
+          const V vij = pi_.v - pj.v;
+          // The force of j (upstream) on i (downstream): m_i (dv_i/dt)_j.
+          const double f = pi_.m * mom(pi_, pj, rij, vij, K.grad_factor(r), dot(vij, rij), 1.0 / (r2 + eta2))[0];
+          for (auto p = static_cast<std::size_t>(lo_f); p <= static_cast<std::size_t>(top); ++p) local[p] += f;
+        }
+      }
+    }
+#pragma omp critical
+    for (std::size_t p = 0; p < n_planes; ++p) total[p] += local[p];
+  }
+  return total;
 }
 
 template <int Dim, class Kernel>

@@ -122,6 +122,13 @@ class SphSystem {
   // Total force of the fluid on each wall particle (N/m in 2D): the reaction of every fluid-wall pair
   // term (dynamic walls: pressure, artificial and laminar viscosity; Monaghan-Kos: repulsion and friction).
   std::vector<V> wall_forces();
+  // Method of planes (Irving & Kirkwood 1950; Todd, Evans & Daivis 1995): the streamwise force that the
+  // fluid upstream of each vertical plane X_p = x0 + p spacing (p < n_planes) exerts on the fluid
+  // downstream of it, through the pairs that straddle the plane, N/m in 2D: sum over pairs x_j < X_p <= x_i
+  // of m_i (dv_i/dt)_j, every fluid-fluid momentum term of the sweep (pressure, artificial and laminar
+  // viscosity, SPS). With the advected momentum it is the exact momentum flux of the discrete fluid: two
+  // planes' fluxes differ by the wall forces between them (and the change of the momentum held there).
+  std::vector<double> plane_stress_x(double x0, double spacing, std::size_t n_planes);
   // Pressure interpolated at a point (Shepard-normalised kernel sum over fluid); 0 with no fluid near.
   double pressure_at(const V& x) const;
 
@@ -135,6 +142,8 @@ class SphSystem {
   void update_eos();
 
  private:
+  // The EoS, the fluid cell list and the packed neighbour records at the current state (sweep's first step).
+  void pack();
   SphParams<Dim> p_;
   Kernel kernel_;
   ArtificialViscosity av_;
