@@ -333,7 +333,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     EXPECT_NEAR(a.json.find(k)->as_number(), j.find(k)->as_number(), 1e-7 * std::abs(j.find(k)->as_number())) << k;
   const io::Json& mb = *j.find("momentum_balance");
   const io::Json& mb2 = *a.json.find("momentum_balance");
-  for (const char* k : {"M", "F_over_rho", "flux_S1", "flux_S2", "depth_M1", "depth_M2"})
+  for (const char* k : {"M", "F_over_rho", "flux_S1", "flux_S2", "depth_M1", "depth_M2", "planes_S1", "planes_S2"})
     EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-6 * std::abs(mb.find(k)->as_number()) + 1e-9) << k;
   // The depth form's momentum functions at the sections (validation-references 1.8): M(y) = g y^2/2 + q^2/y,
   // and the balance's M is their difference; each is set beside the measured flux there.
@@ -346,6 +346,21 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
   EXPECT_NEAR(M1 - M2, mb.find("M")->as_number(), 1e-9 * M1);
   EXPECT_NEAR(mb.find("section1_depth_vs_flux")->as_number(), M1 / mb.find("flux_S1")->as_number() - 1.0, 1e-12);
   EXPECT_NEAR(mb.find("section2_depth_vs_flux")->as_number(), M2 / mb.find("flux_S2")->as_number() - 1.0, 1e-12);
+  // The method-of-planes balance: P1 - P2 - F/rho, and the depth form set beside those fluxes.
+  {
+    const double P1 = mb.find("planes_S1")->as_number(), P2 = mb.find("planes_S2")->as_number();
+    const double F = mb.find("F_over_rho")->as_number();
+    EXPECT_NEAR(mb.find("planes_residual")->as_number(), P1 - P2 - F, 1e-9 * P1);
+    EXPECT_NEAR(mb.find("section1_depth_vs_planes")->as_number(), M1 / P1 - 1.0, 1e-12);
+    EXPECT_NEAR(mb.find("section2_depth_vs_planes")->as_number(), M2 / P2 - 1.0, 1e-12);
+    EXPECT_NE(r.report.find("momentum flux through the planes"), std::string::npos) << r.report;
+    // Batch standard errors: the run has them (7 samples over 10 batches: 7 batches), `analyse` has no batches.
+    for (const char* k : {"flux_residual_stderr", "planes_residual_stderr"}) {
+      const double e = mb.find(k)->is_null() ? std::nan("") : mb.find(k)->as_number();
+      EXPECT_TRUE(std::isfinite(e) && e >= 0.0) << k << " = " << e;
+      EXPECT_TRUE(mb2.find(k)->is_null() || std::isnan(mb2.find(k)->as_number())) << k;
+    }
+  }
   // Steady means the window's outflow within 3 % of its inflow.
   const io::Json& mass = *j.find("mass_balance");
   EXPECT_EQ(mass.find("steady")->as_bool(), std::abs(mass.find("window_out_over_in")->as_number() - 1.0) <= 0.03);

@@ -201,37 +201,65 @@ TEST(Momentum, UniformLatticeInteriorFeelsNoPressureForce) {
   check_uniform_lattice_interior<CubicSpline<2>>();
 }
 
-// Method of planes (SphSystem::plane_stress_x): Newton's third law makes the fluid-fluid force on a slab
-// X_a < x <= X_b exactly the flux difference through its two faces, sum_slab m_i (dv_i/dt)_x =
-// T(X_a) - T(X_b), T the pair force of the upstream fluid on the downstream fluid across a plane. Checked
-// on a disordered, moving lattice with every fluid-fluid momentum term on (pressure, artificial and
-// laminar viscosity, SPS), against the sweep's own accelerations (no walls, no gravity: dv/dt is the
-// fluid-fluid part). A plane upstream of all the fluid carries nothing. Reference: exact identity,
-// tolerance 1e-10 of the slab's sum of |m a_x| (round-off).
+// Method of planes (SphSystem::plane_stress_x): Newton's third law makes the force on a slab X_a < x <= X_b
+// of fluid and wall particles exactly the flux difference through its two faces,
+//   sum_slab-fluid m_i (dv_i/dt)_x + sum_slab-walls F_k,x = T(X_a) - T(X_b),
+// T the pair force of the upstream particles on the downstream ones across a plane (fluid-fluid and
+// fluid-wall pairs), F_k the fluid's force on wall particle k (wall_forces). Checked on a disordered,
+// moving lattice over a three-layer dynamic bed whose density is off hydrostatic, with every momentum
+// term on (pressure, artificial and laminar viscosity with the no-slip wall, SPS), against the sweep's own
+// accelerations (no gravity: dv/dt is the pair forces' part). A plane upstream of all particles carries
+// nothing. Reference: exact identity, tolerance 1e-10 of the largest flux (round-off).
 TEST(Momentum, MethodOfPlanesFluxDifferenceIsTheSlabForce) {
   SphParams<2> prm = make_params(0.1, 0.0);
   prm.nu = 1e-3;
   prm.sps = true;
   prm.sps_model = SpsModel(kDx);
-  SphSystem<2, WendlandC2<2>> sys(prm, make_lattice(20, 16, 0.15, 0.5, 0.01, kRho0, 11u), WallSet<2>{});
+  std::mt19937_64 rng(5u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  WallSet<2> w;
+  for (int k = 0; k < 3; ++k)
+    for (int ix = -2; ix < 22; ++ix) {
+      w.x.push_back(Vec2{{(ix + 0.5) * kDx, -(k + 0.5) * kDx}});
+      w.v.push_back(Vec2{});
+      w.rho.push_back(kRho0 * (1.0 + 0.01 * (1.0 + u(rng))));
+      w.mass.push_back(kRho0 * kDx * kDx);
+      w.normal.push_back(Vec2{{0.0, 1.0}});
+      w.db_minus.push_back((k + 0.5) * kDx);
+      w.db_plus.push_back(0.0);
+      w.two_sided.push_back(0);
+      w.id.push_back(static_cast<std::int64_t>(w.id.size()));
+      w.body.push_back(0);
+    }
+  const std::size_t nw = w.x.size();
+  w.p.assign(nw, 0.0);
+  w.c.assign(nw, kC0);
+  w.drho.assign(nw, 0.0);
+  w.rho_n = w.rho;
+  w.drho_n.assign(nw, 0.0);
+  w.drho_prev.assign(nw, 0.0);
+  SphSystem<2, WendlandC2<2>> sys(prm, make_lattice(20, 16, 0.15, 0.5, 0.01, kRho0, 11u), w);
   sys.sweep();  // the SPS stress the next sweep reads
-  const double x0 = -0.02, w = 0.023;
-  const std::size_t np = 10;  // planes from -0.02 (upstream of the fluid) to 0.187 (inside the 0.2 m lattice)
-  const auto T = sys.plane_stress_x(x0, w, np);
+  const double x0 = -0.045, wd = 0.023;
+  const std::size_t np = 11;  // planes from -0.045 (upstream of fluid and bed) to 0.185 (inside the 0.2 m lattice)
+  const auto T = sys.plane_stress_x(x0, wd, np);
+  const auto Fw = sys.wall_forces();
   sys.sweep();  // the same state and stress: the accelerations the planes' pair forces add up to
   const auto& f = sys.fluid();
+  const auto& ws = sys.walls();
   EXPECT_EQ(T[0], 0.0);
-  double T_max = 0.0;
+  double T_max = 0.0, Fw_abs = 0.0;
   for (double t : T) T_max = std::max(T_max, std::abs(t));
+  for (const auto& v : Fw) Fw_abs += std::abs(v[0]);
   ASSERT_GT(T_max, 0.0);
+  ASSERT_GT(Fw_abs, 0.0);
   for (std::size_t p = 0; p + 1 < np; ++p) {
-    const double xa = x0 + static_cast<double>(p) * w, xb = xa + w;
-    double F = 0.0, F_abs = 0.0;
+    const double xa = x0 + static_cast<double>(p) * wd, xb = xa + wd;
+    double F = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i)
-      if (f.x[i][0] > xa && f.x[i][0] <= xb) {
-        F += f.mass[i] * f.acc[i][0];
-        F_abs += f.mass[i] * std::abs(f.acc[i][0]);
-      }
-    EXPECT_NEAR(F, T[p] - T[p + 1], 1e-10 * std::max(F_abs, T_max)) << "slab " << xa << ".." << xb;
+      if (f.x[i][0] > xa && f.x[i][0] <= xb) F += f.mass[i] * f.acc[i][0];
+    for (std::size_t k = 0; k < ws.size(); ++k)
+      if (ws.x[k][0] > xa && ws.x[k][0] <= xb) F += Fw[k][0];
+    EXPECT_NEAR(F, T[p] - T[p + 1], 1e-10 * T_max) << "slab " << xa << ".." << xb;
   }
 }

@@ -13,7 +13,7 @@ namespace froude {
 namespace {
 
 // Runs the still tank and checks the band-averaged bulk pressure against rho0 g (H - z) within `tol`.
-void still_tank(const std::vector<std::string>& overrides, double tol) {
+void still_tank(const std::vector<std::string>& overrides, double tol, double flux_tol) {
   const CaseSpec spec = test::load_case("still_tank_2d.toml", overrides);
   Simulation sim(spec);
   const double H = spec.fluid[0].max[1], W = spec.fluid[0].max[0];
@@ -23,11 +23,32 @@ void still_tank(const std::vector<std::string>& overrides, double tol) {
   const double z_lo = 3 * h, z_hi = H - 3 * h, dz = (z_hi - z_lo) / nb;
   std::vector<double> psum(nb, 0.0), refsum(nb, 0.0), sq(nb, 0.0);
   std::vector<long> count(nb, 0);
+  // Momentum flux through vertical planes in the middle of the tank: the method of planes (the pair forces
+  // of the fluid on one side on the other, SphSystem::plane_stress_x) and the particle-pressure estimator
+  // sum V p / (2 dx) over the two particle columns either side of the plane, both per unit width,
+  // time-averaged; the reference, hydrostatics of the particles' own mass: at rest the force across a
+  // plane is int p dz = g int rho z dz (p(z) = g times the mass above z), g sum m_i z_i / W over the
+  // tank (z from the bed's surface; compressibility and the mass the start gave the particles included).
+  const int np = 5;
+  const double x_plane0 = 0.3 * W, plane_step = 0.1 * W;
+  double T_sum = 0.0, S_sum = 0.0, ref_sum = 0.0;
+  long flux_samples = 0;
   double next_sample = 1.5;
   test::run_until(sim, spec.t_end, [&](Simulation& s) {
     if (s.time() < next_sample) return;
     next_sample += 0.05;
+    for (double t : s.engine().plane_stress_x(x_plane0, plane_step, np)) T_sum += t;
     const auto& f = s.engine().fluid();
+    double moment = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      moment += f.mass[i] * f.x[i][1];
+      for (int k = 0; k < np; ++k) {
+        const double d = f.x[i][0] - (x_plane0 + k * plane_step);
+        if (d >= -spec.dx && d < spec.dx) S_sum += f.mass[i] / f.rho[i] * f.p[i] / (2.0 * spec.dx);
+      }
+    }
+    ref_sum += np * g * moment / W;
+    flux_samples += np;
     for (std::size_t i = 0; i < f.size(); ++i) {
       const double x = f.x[i][0], z = f.x[i][1];
       if (z < z_lo || z >= z_hi || x < 3 * h || x > W - 3 * h) continue;
@@ -47,6 +68,13 @@ void still_tank(const std::vector<std::string>& overrides, double tol) {
                 z_lo + b * dz, z_lo + (b + 1) * dz, ratio, rms);
     EXPECT_NEAR(ratio, 1.0, tol) << "band " << b;
   }
+  // The fluid at rest carries no momentum: the flux is the force across the plane.
+  const double T_ref = ref_sum / static_cast<double>(flux_samples);
+  const double T_mean = T_sum / static_cast<double>(flux_samples), S_mean = S_sum / static_cast<double>(flux_samples);
+  std::printf("momentum flux through mid-tank planes: method of planes %.5g N/m = %.4f g sum m z / W (%.4f rho0 g H^2/2), "
+              "particle pressure sum V p %.4f g sum m z / W\n", T_mean, T_mean / T_ref, T_mean / (0.5 * rho0 * g * H * H),
+              S_mean / T_ref);
+  EXPECT_NEAR(T_mean / T_ref, 1.0, flux_tol);
   // Kinetic energy after settling, relative to the potential energy scale M g H: spurious velocities
   // of about 1e-3 sqrt(gH) (validation-references 3.5) give ~1e-6; we require < 1e-5.
   const double ek = sim.kinetic_energy() / (m0 * g * H);
@@ -60,12 +88,12 @@ void still_tank(const std::vector<std::string>& overrides, double tol) {
 }
 
 // The shipped case (h = 2 dx): the bound, 2 % of rho g (H - z) in the bulk.
-TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) { still_tank({}, 0.02); }
+TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) { still_tank({}, 0.02, 0.02); }
 
 // The seed's h = 1.3 dx: the Wendland kernel's first moment on the lattice is ~2 % from the identity,
 // and the equilibrium bulk pressure carries that bias (measured +2.0 % in the lowest band, not
 // reduced by halving dx). Bound 3 %.
-TEST(StillTank, HydrostaticPressureSeedSmoothingLength) { still_tank({"numerics.h_over_dx=1.3"}, 0.03); }
+TEST(StillTank, HydrostaticPressureSeedSmoothingLength) { still_tank({"numerics.h_over_dx=1.3"}, 0.03, 0.02); }
 
 }  // namespace
 }  // namespace froude

@@ -29,6 +29,19 @@ d::JumpOptions jump_options(const CaseSpec& spec, double g) {
   return o;
 }
 
+FluxResiduals flux_residuals(const AveragedProfile& p, double xa, double xb, double rho) {
+  FluxResiduals r;
+  double F = 0.0;
+  for (std::size_t k = 0; k < p.wall_x.size() && k < p.wall_fx.size(); ++k)
+    if (p.wall_x[k] >= xa && p.wall_x[k] <= xb) F += p.wall_fx[k];
+  r.F_over_rho = F / rho;
+  const auto a = p.bins.index(xa), b = p.bins.index(xb);
+  if (!a || !b) return r;
+  if (p.S.size() == p.bins.n) r.S = p.S[*a] - p.S[*b] - r.F_over_rho;
+  if (p.S_planes.size() == p.bins.n) r.planes = p.S_planes[*a] - p.S_planes[*b] - r.F_over_rho;
+  return r;
+}
+
 AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions o) {
   // The automatic y1 section ends two standard deviations of the toe's motion upstream of the mean toe
   // (at least one y1), so that the oscillating roller does not enter it, or earlier where the averaged
@@ -41,10 +54,9 @@ AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions
   if (!r.a.depths_found) return r;
   // The control-volume force: every wall particle between the section middles (obstacle, array, bed).
   const double xa = 0.5 * (r.a.y1_section.lo + r.a.y1_section.hi), xb = 0.5 * (r.a.y2_section.lo + r.a.y2_section.hi);
-  double F = 0.0;
-  for (std::size_t k = 0; k < p.wall_x.size() && k < p.wall_fx.size(); ++k)
-    if (p.wall_x[k] >= xa && p.wall_x[k] <= xb) F += p.wall_fx[k];
-  o.obstacle_force = F;
+  r.xa = xa;
+  r.xb = xb;
+  o.obstacle_force = flux_residuals(p, xa, xb, o.rho).F_over_rho * o.rho;
   r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
   // Flux form of the momentum balance between the section middles.
   if (r.a.depths_found && p.S.size() == p.bins.n) {
@@ -100,6 +112,7 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   mb["flux_S2"] = json_num(S2);
   mb["flux_residual"] = json_num(S1 - S2 - a.F_over_rho);
   mb["flux_residual_over_S1"] = json_num((S1 - S2 - a.F_over_rho) / S1);
+  mb["flux_residual_stderr"] = json_num(r.flux_residual_stderr);
   // The depth form's momentum functions at the sections, M(y) = g y^2/2 + q^2/y (validation-references 1.8),
   // M = M(y1) - M(y2): beside the measured fluxes they show which section breaks the depth form's
   // assumption of uniform velocity and hydrostatic pressure (there M(y) != S).
@@ -121,6 +134,7 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
     mb["planes_S2"] = P2;
     mb["planes_residual"] = json_num(P1 - P2 - a.F_over_rho);
     mb["planes_residual_over_F"] = json_num((P1 - P2 - a.F_over_rho) / a.F_over_rho);
+    mb["planes_residual_stderr"] = json_num(r.planes_residual_stderr);
     mb["section1_depth_vs_planes"] = json_num(M1 / P1 - 1.0);
     mb["section2_depth_vs_planes"] = json_num(M2 / P2 - 1.0);
   }
@@ -146,8 +160,11 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   report += std::abs(a.F_over_rho) > 0.05 * std::abs(a.M) || std::abs(a.F_over_rho) > 1e-12
                 ? fmt::format(", closure {:+.1f} %)\n", 100.0 * a.momentum_closure)
                 : ")\n";
-  report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g} "
-                        "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, 100.0 * (S1 - S2 - a.F_over_rho) / S1);
+  // "+- e": the standard error from the window's batches, where measured.
+  auto pm = [](double e) { return std::isfinite(e) ? fmt::format(" +- {:.2g}", e) : std::string(); };
+  report += fmt::format("  momentum flux sum V(p/rho + u^2): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, S1 - S2 - F/rho = {:.3g}{} "
+                        "({:+.1f} % of S1)\n", S1, S2, S1 - S2 - a.F_over_rho, pm(r.flux_residual_stderr),
+                        100.0 * (S1 - S2 - a.F_over_rho) / S1);
   report += fmt::format("  depth form at the sections: M(y1) = {:.4g} ({:+.1f} % of S1), M(y2) = {:.4g} ({:+.1f} % of S2)"
                         "{}\n", M1, 100.0 * dev1, M2, 100.0 * dev2,
                         std::abs(dev1) > kUniformSection || std::abs(dev2) > kUniformSection
@@ -155,8 +172,8 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
                             : "");
   if (planes)
     report += fmt::format("  momentum flux through the planes (pair forces + advection): S1 = {:.4g}, S2 = {:.4g} m^3/s^2, "
-                          "S1 - S2 - F/rho = {:.3g} ({:+.1f} % of F/rho); M(y1) {:+.1f} %, M(y2) {:+.1f} % of them\n",
-                          P1, P2, P1 - P2 - a.F_over_rho, 100.0 * (P1 - P2 - a.F_over_rho) / a.F_over_rho,
+                          "S1 - S2 - F/rho = {:.3g}{} ({:+.1f} % of F/rho); M(y1) {:+.1f} %, M(y2) {:+.1f} % of them\n",
+                          P1, P2, P1 - P2 - a.F_over_rho, pm(r.planes_residual_stderr), 100.0 * (P1 - P2 - a.F_over_rho) / a.F_over_rho,
                           100.0 * (M1 / P1 - 1.0), 100.0 * (M2 / P2 - 1.0));
 }
 

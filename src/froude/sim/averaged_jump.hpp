@@ -27,7 +27,17 @@ struct AveragedJump {
   diagnostics::JumpAnalysis a;
   double S1 = std::nan(""), S2 = std::nan("");
   double P1 = std::nan(""), P2 = std::nan("");  // method-of-planes fluxes at the section middles
+  double xa = std::nan(""), xb = std::nan("");  // the section middles: the control volume's faces
+  // Standard errors of the flux-form residuals (S and planes) from batch means over the window (JumpMonitor);
+  // NaN where not measured (`froude analyse` has no batches).
+  double flux_residual_stderr = std::nan(""), planes_residual_stderr = std::nan("");
 };
+// The flux-form residuals S(xa) - S(xb) - F/rho of a profile, with the particle-pressure flux S and the
+// method-of-planes flux S_planes, F the mean streamwise force on the wall particles with xa <= x <= xb.
+struct FluxResiduals {
+  double S = std::nan(""), planes = std::nan(""), F_over_rho = std::nan("");
+};
+FluxResiduals flux_residuals(const AveragedProfile& p, double xa, double xb, double rho);
 // The profile's bins of a flume case: jump.x_range (default: the basin, x0..x1 of the expanded flume), width
 // jump.bin (default 2 dx). The analysis options from the case: g, rho0, the given y1 / y2 sections.
 diagnostics::Bins jump_bins(const CaseSpec& spec, double basin_x0, double basin_x1);

@@ -82,6 +82,9 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
     in_v0_ = L.in_velocity;
     in_depth_ = L.in_depth;
   }
+  window_from_ = s.average_from;
+  window_to_ = s.t_end;
+  batches_.resize(kBatches);
   vel_u_.resize(spec_.velocity_stations.size());
   vel_w_.resize(spec_.velocity_stations.size());
   for (const auto& b : sim.moving_bodies()) {
@@ -226,6 +229,14 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
         if (const auto b = bins_.index(f.x[i][0])) Pb[*b] += f.mass[i] * f.v[i][0] * f.vmove[i][0] / bins_.width;
       for (double& v : Pb) v /= options_.rho;
       P_avg_.add(Pb);
+      const double span = window_to_ - window_from_;
+      const double u = span > 0.0 ? (sim.time() - window_from_) / span : 0.0;
+      Batch& bt = batches_[std::min(kBatches - 1, static_cast<std::size_t>(std::max(0.0, u) * kBatches))];
+      bt.S.add(Sb);
+      bt.P.add(Pb);
+      if (bt.force_sum.size() != force_sum_.size()) bt.force_sum.assign(force_sum_.size(), Vec2{});
+      for (std::size_t k = 0; k < forces.size(); ++k) bt.force_sum[static_cast<std::size_t>(w.id[k])] += forces[k];
+      ++bt.samples;
     }
     // By wall id: moving gates re-sort the wall storage.
     for (std::size_t k = 0; k < forces.size(); ++k) force_sum_[static_cast<std::size_t>(w.id[k])] += forces[k];
@@ -432,7 +443,29 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     ap.wall_x.push_back(w.x[k][0]);
     ap.wall_fx.push_back(mean_force[k][0]);
   }
-  const AveragedJump aj = analyse_averaged(ap, q, options_);
+  AveragedJump aj = analyse_averaged(ap, q, options_);
+  {
+    // Batch means: each batch's residuals at the window's sections; the standard error of the window's
+    // residual is their standard deviation over sqrt(batches) (batches longer than the flow's correlation
+    // time are independent; Flyvbjerg & Petersen 1989, J. Chem. Phys. 91:461). RunningStats' deviation is the
+    // population one: sqrt(n/(n-1)) sd / sqrt(n) = sd / sqrt(n - 1).
+    d::RunningStats rs, rp;
+    for (const Batch& bt : batches_) {
+      if (bt.samples == 0 || !std::isfinite(aj.xa)) continue;
+      AveragedProfile pb = ap;
+      pb.S = bt.S.mean();
+      pb.S_planes = bt.P.mean();
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const auto id = static_cast<std::size_t>(w.id[k]);
+        pb.wall_fx[k] = id < bt.force_sum.size() ? bt.force_sum[id][0] / static_cast<double>(bt.samples) : 0.0;
+      }
+      const FluxResiduals fr = flux_residuals(pb, aj.xa, aj.xb, options_.rho);
+      if (std::isfinite(fr.S)) rs.add(fr.S);
+      if (std::isfinite(fr.planes)) rp.add(fr.planes);
+    }
+    if (rs.count() >= 3) aj.flux_residual_stderr = rs.stddev() / std::sqrt(static_cast<double>(rs.count() - 1));
+    if (rp.count() >= 3) aj.planes_residual_stderr = rp.stddev() / std::sqrt(static_cast<double>(rp.count() - 1));
+  }
   const auto qmean = q_avg_.mean(), Smean = ap.S;
   {
     // The mean wall forces, for `froude analyse` (the momentum balance with other sections).

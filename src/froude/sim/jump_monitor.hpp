@@ -56,6 +56,16 @@ class JumpMonitor {
   std::size_t samples_ = 0;
   diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_, P_avg_;
   std::vector<Vec2> force_sum_;          // per wall particle
+  // Batch means (the sampling uncertainty of the flux-form residuals): the window [average_from, end] cut
+  // into kBatches equal spans, each with its own averages of S, the planes' flux and the wall forces.
+  struct Batch {
+    diagnostics::ProfileAverager S, P;
+    std::vector<Vec2> force_sum;  // by wall id
+    std::size_t samples = 0;
+  };
+  static constexpr std::size_t kBatches = 10;
+  std::vector<Batch> batches_;
+  double window_from_ = 0.0, window_to_ = 0.0;
   std::vector<diagnostics::ProfileAverager> vel_u_, vel_w_;
   diagnostics::RunningStats toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, Lr_, V1_, E1_, E2_, q_;
   diagnostics::LinearTrend toe_trend_;   // the toe's drift over the window (a steady jump: 0)

@@ -126,8 +126,10 @@ class SphSystem {
   // fluid upstream of each vertical plane X_p = x0 + p spacing (p < n_planes) exerts on the fluid
   // downstream of it, through the pairs that straddle the plane, N/m in 2D: sum over pairs x_j < X_p <= x_i
   // of m_i (dv_i/dt)_j, every fluid-fluid momentum term of the sweep (pressure, artificial and laminar
-  // viscosity, SPS). With the advected momentum it is the exact momentum flux of the discrete fluid: two
-  // planes' fluxes differ by the wall forces between them (and the change of the momentum held there).
+  // viscosity, SPS), and likewise over the fluid-wall pairs that straddle it (the plane runs on through
+  // the walls: near the bed part of the pressure is carried by those pairs). With the advected momentum it
+  // is the exact momentum flux of the discrete system: two planes' fluxes differ by the force of the fluid
+  // on the wall particles between them (wall_forces) and the change of the momentum held there.
   std::vector<double> plane_stress_x(double x0, double spacing, std::size_t n_planes);
   // Pressure interpolated at a point (Shepard-normalised kernel sum over fluid); 0 with no fluid near.
   double pressure_at(const V& x) const;
@@ -144,6 +146,10 @@ class SphSystem {
  private:
   // The EoS, the fluid cell list and the packed neighbour records at the current state (sweep's first step).
   void pack();
+  // dv_i/dt of fluid particle i (at xi, periodic image included) due to wall particle k: the fluid-wall
+  // terms of sweep() (dynamic walls: pressure, artificial and laminar viscosity; Monaghan-Kos: repulsion
+  // and friction), for wall_forces() and plane_stress_x(). Needs update_eos() at the current state.
+  V wall_pair_acc(std::uint32_t i, const V& xi, std::size_t k) const;
   SphParams<Dim> p_;
   Kernel kernel_;
   ArtificialViscosity av_;
