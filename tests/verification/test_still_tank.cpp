@@ -31,13 +31,20 @@ void still_tank(const std::vector<std::string>& overrides, double tol, double fl
   // tank (z from the bed's surface; compressibility and the mass the start gave the particles included).
   const int np = 5;
   const double x_plane0 = 0.3 * W, plane_step = 0.1 * W;
-  double T_sum = 0.0, S_sum = 0.0, ref_sum = 0.0;
+  // Statics of the water and walls downstream of a plane: the flux through it equals the force of the
+  // fluid on the wall particles past it (end wall and bed), exactly, once the water is at rest.
+  double T_sum = 0.0, S_sum = 0.0, ref_sum = 0.0, walls_sum = 0.0;
   long flux_samples = 0;
   double next_sample = 1.5;
   test::run_until(sim, spec.t_end, [&](Simulation& s) {
     if (s.time() < next_sample) return;
     next_sample += 0.05;
     for (double t : s.engine().plane_stress_x(x_plane0, plane_step, np)) T_sum += t;
+    const auto fw = s.engine().wall_forces();
+    const auto& wl = s.engine().walls();
+    for (std::size_t k = 0; k < wl.size(); ++k)
+      for (int p = 0; p < np; ++p)
+        if (wl.x[k][0] > x_plane0 + p * plane_step) walls_sum += fw[k][0];
     const auto& f = s.engine().fluid();
     double moment = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -71,9 +78,14 @@ void still_tank(const std::vector<std::string>& overrides, double tol, double fl
   // The fluid at rest carries no momentum: the flux is the force across the plane.
   const double T_ref = ref_sum / static_cast<double>(flux_samples);
   const double T_mean = T_sum / static_cast<double>(flux_samples), S_mean = S_sum / static_cast<double>(flux_samples);
-  std::printf("momentum flux through mid-tank planes: method of planes %.5g N/m = %.4f g sum m z / W (%.4f rho0 g H^2/2), "
-              "particle pressure sum V p %.4f g sum m z / W\n", T_mean, T_mean / T_ref, T_mean / (0.5 * rho0 * g * H * H),
-              S_mean / T_ref);
+  const double walls_mean = walls_sum / static_cast<double>(flux_samples);
+  std::printf("momentum flux through mid-tank planes: method of planes %.5g N/m = %.4f g sum m z / W (%.4f rho0 g H^2/2; "
+              "the fluid's force on the walls past the planes %.5g N/m), particle pressure sum V p %.4f g sum m z / W\n",
+              T_mean, T_mean / T_ref, T_mean / (0.5 * rho0 * g * H * H), walls_mean, S_mean / T_ref);
+  // Statics: 1e-3 (the residual motion's momentum changes; measured below 1e-4).
+  EXPECT_NEAR(T_mean / walls_mean, 1.0, 1e-3);
+  // Continuum hydrostatics: the discrete flux is carried partly by the fluid-bed pairs, and the dynamic
+  // wall's pair forces make it 1.3 % (h = 1.3 dx) to 2.1 % (h = 2 dx) more than g sum m z / W.
   EXPECT_NEAR(T_mean / T_ref, 1.0, flux_tol);
   // Kinetic energy after settling, relative to the potential energy scale M g H: spurious velocities
   // of about 1e-3 sqrt(gH) (validation-references 3.5) give ~1e-6; we require < 1e-5.
@@ -88,12 +100,12 @@ void still_tank(const std::vector<std::string>& overrides, double tol, double fl
 }
 
 // The shipped case (h = 2 dx): the bound, 2 % of rho g (H - z) in the bulk.
-TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) { still_tank({}, 0.02, 0.02); }
+TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) { still_tank({}, 0.02, 0.03); }
 
 // The seed's h = 1.3 dx: the Wendland kernel's first moment on the lattice is ~2 % from the identity,
 // and the equilibrium bulk pressure carries that bias (measured +2.0 % in the lowest band, not
 // reduced by halving dx). Bound 3 %.
-TEST(StillTank, HydrostaticPressureSeedSmoothingLength) { still_tank({"numerics.h_over_dx=1.3"}, 0.03, 0.02); }
+TEST(StillTank, HydrostaticPressureSeedSmoothingLength) { still_tank({"numerics.h_over_dx=1.3"}, 0.03, 0.03); }
 
 }  // namespace
 }  // namespace froude
