@@ -65,6 +65,9 @@ const io::Json& obj(const io::Json& j, const char* key) {
 //  - momentum conservation in flux form (validation-references 1.8 without its uniform-velocity and
 //    hydrostatic assumptions): S1 - S2 = F/rho with S = sum V (p/rho + u^2) per unit width at the y1
 //    and y2 sections and F the bed force between them, within 5 % of S1;
+//  - momentum conservation of the discrete system: the method-of-planes flux (pair forces across the
+//    section planes, through the bed's particles too, plus the advected momentum) P1 - P2 = F/rho within
+//    1 % of S1 (exact for a steady window; the batch standard error is about 0.8 % of S1; measured -0.2 %);
 //  - a jump that stands still: over the window the outflow equals the inflow within 3 % and the toe
 //    drifts less than 0.05 m/s (a drift c shifts Belanger's ratio by about c / sqrt(g y1), 5 %);
 //  - mass: held = initial + in - out - lost to round-off, and the discharge measured in the
@@ -83,6 +86,8 @@ TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
   EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
   const io::Json& mb = obj(j, "momentum_balance");
   EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
+  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
+      << "+- " << num(mb, {"planes_residual_stderr"});
   const io::Json& m = obj(j, "mass_balance");
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
   EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
@@ -133,9 +138,10 @@ TEST(HydraulicJump, SluiceGateContraction) {
 // Forced jump on a solid block (the seed's obstacle case, coarse): the momentum balance between the
 // y1 and y2 sections closes within 10 % of F/rho (the target), F the streamwise force of the
 // fluid on the block and the bed in between (validation-references 1.8). Asserted in flux form,
-// S1 - S2 = F/rho with S = sum V (p/rho + u^2) measured at the sections; the depth form
-// g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), which assumes uniform velocity and hydrostatic pressure at
-// both sections, is printed (it misses: docs/validation-jump.md).
+// S1 - S2 = F/rho with S = sum V (p/rho + u^2) measured at the sections, and with the method-of-planes
+// flux (the momentum the discrete system carries through the section planes; measured +2.7 % +- 5 % of
+// F/rho); the depth form g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), which assumes uniform velocity and
+// hydrostatic pressure at both sections, is printed (it misses here: docs/validation-jump.md).
 TEST(HydraulicJump, ObstacleMomentumBalance) {
   const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
   const io::Json s = run(spec, "obstacle");
@@ -144,6 +150,8 @@ TEST(HydraulicJump, ObstacleMomentumBalance) {
   EXPECT_GT(F, 0.0) << "the block is pushed downstream";
   EXPECT_NEAR(num(mb, {"flux_residual"}) / F, 0.0, 0.10)
       << "S1 = " << num(mb, {"flux_S1"}) << ", S2 = " << num(mb, {"flux_S2"}) << ", F/rho = " << F;
+  EXPECT_NEAR(num(mb, {"planes_residual"}) / F, 0.0, 0.10)
+      << "P1 = " << num(mb, {"planes_S1"}) << ", P2 = " << num(mb, {"planes_S2"}) << " +- " << num(mb, {"planes_residual_stderr"});
 }
 
 // Tailgate adjusted to hold a depth (cases/tailgate_control.toml): subcritical inflow q = 0.056 m^2/s,

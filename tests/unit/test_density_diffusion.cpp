@@ -13,6 +13,7 @@
 #include <cmath>
 #include <random>
 
+#include "flat_bed.hpp"
 #include "froude/kernels/wendland_c2.hpp"
 #include "froude/sim/sph_system.hpp"
 
@@ -105,29 +106,7 @@ TEST(DensityDiffusion, WallTermRelaxesTheWallTowardsTheHydrostaticFluid) {
   const auto f = lattice(hydro);
   // Three wall layers below the lattice, at z = -(k + 1/2) dx, across its width.
   auto walls = [&](double excess) {
-    WallSet<2> w;
-    for (int k = 0; k < 3; ++k)
-      for (int ix = 0; ix < 20; ++ix) {
-        const Vec2 x{{(ix + 0.5) * kDx, -(k + 0.5) * kDx}};
-        w.x.push_back(x);
-        w.v.push_back(Vec2{});
-        w.rho.push_back(hydro(x) * (1.0 + excess));
-        w.mass.push_back(kRho0 * kDx * kDx);
-        w.normal.push_back(Vec2{{0.0, 1.0}});
-        w.db_minus.push_back((k + 0.5) * kDx);
-        w.db_plus.push_back(0.0);
-        w.two_sided.push_back(0);
-        w.id.push_back(k * 20 + ix);
-        w.body.push_back(0);
-      }
-    const std::size_t n = w.x.size();
-    w.p.assign(n, 0.0);
-    w.c.assign(n, kC0);
-    w.drho.assign(n, 0.0);
-    w.rho_n = w.rho;
-    w.drho_n.assign(n, 0.0);
-    w.drho_prev.assign(n, 0.0);
-    return w;
+    return test::flat_bed(0, 20, 3, kDx, kRho0, kC0, [&](const Vec2& x) { return hydro(x) * (1.0 + excess); });
   };
   struct Rates {
     std::vector<double> wall, fluid;

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "flat_bed.hpp"
 #include "froude/kernels/cubic_spline.hpp"
 #include "froude/kernels/wendland_c2.hpp"
 #include "froude/particles/particle_set.hpp"
@@ -217,27 +218,7 @@ TEST(Momentum, MethodOfPlanesFluxDifferenceIsTheSlabForce) {
   prm.sps_model = SpsModel(kDx);
   std::mt19937_64 rng(5u);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  WallSet<2> w;
-  for (int k = 0; k < 3; ++k)
-    for (int ix = -2; ix < 22; ++ix) {
-      w.x.push_back(Vec2{{(ix + 0.5) * kDx, -(k + 0.5) * kDx}});
-      w.v.push_back(Vec2{});
-      w.rho.push_back(kRho0 * (1.0 + 0.01 * (1.0 + u(rng))));
-      w.mass.push_back(kRho0 * kDx * kDx);
-      w.normal.push_back(Vec2{{0.0, 1.0}});
-      w.db_minus.push_back((k + 0.5) * kDx);
-      w.db_plus.push_back(0.0);
-      w.two_sided.push_back(0);
-      w.id.push_back(static_cast<std::int64_t>(w.id.size()));
-      w.body.push_back(0);
-    }
-  const std::size_t nw = w.x.size();
-  w.p.assign(nw, 0.0);
-  w.c.assign(nw, kC0);
-  w.drho.assign(nw, 0.0);
-  w.rho_n = w.rho;
-  w.drho_n.assign(nw, 0.0);
-  w.drho_prev.assign(nw, 0.0);
+  const WallSet<2> w = test::flat_bed(-2, 22, 3, kDx, kRho0, kC0, [&](const Vec2&) { return kRho0 * (1.0 + 0.01 * (1.0 + u(rng))); });
   SphSystem<2, WendlandC2<2>> sys(prm, make_lattice(20, 16, 0.15, 0.5, 0.01, kRho0, 11u), w);
   sys.sweep();  // the SPS stress the next sweep reads
   const double x0 = -0.045, wd = 0.023;
