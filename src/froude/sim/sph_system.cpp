@@ -477,6 +477,7 @@ std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spa
     for (std::size_t k = 0; k < n; ++k) {
       const Packed& pi_ = nb[k];
       const V xi = pi_.x;
+      if (!std::isfinite(xi[0])) continue;  // a diverged particle (check_state reports it) crosses no plane
       // Planes X_p = x0 + p spacing with x_j < X_p <= x_i for some neighbour j (x_j > x_i - support).
       const double hi_f = std::floor((xi[0] - x0) / spacing);
       if (hi_f < 0.0 || std::floor((xi[0] - support - x0) / spacing) + 1.0 > last) continue;
@@ -487,7 +488,7 @@ std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spa
           const Packed& pj = nb[kk];
           const V rij = xs_i - pj.x;
           const double r2 = norm2(rij);
-          if (r2 >= support2 || kk == k || rij[0] <= 0.0) continue;  // j upstream of i: each pair once
+          if (!(r2 < support2) || kk == k || !(rij[0] > 0.0)) continue;  // j upstream of i: each pair once (NaN: none)
           const double lo_f = std::max(0.0, std::floor((xi[0] - rij[0] - x0) / spacing) + 1.0);
           const double top = std::min(hi_f, last);
           if (lo_f > top) continue;
@@ -509,6 +510,7 @@ std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spa
       if (std::floor((xk + support - x0) / spacing) < 0.0 || std::floor((xk - support - x0) / spacing) + 1.0 > last) continue;
       cells_.for_each_candidate(walls_.x[k], [&](std::uint32_t i, const V& shift) {
         const V xi = fluid_.x[i] + shift;
+        if (!std::isfinite(xi[0])) return;
         const double lo = std::min(xi[0], xk), hi = std::max(xi[0], xk);  // planes lo < X_p <= hi
         const double lo_f = std::max(0.0, std::floor((lo - x0) / spacing) + 1.0);
         const double top = std::min(std::floor((hi - x0) / spacing), last);
