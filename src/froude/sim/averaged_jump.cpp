@@ -29,12 +29,20 @@ d::JumpOptions jump_options(const CaseSpec& spec, double g) {
   return o;
 }
 
-FluxResiduals flux_residuals(const AveragedProfile& p, double xa, double xb, double rho) {
-  FluxResiduals r;
+namespace {
+// The control volume's force: the mean streamwise force on every wall particle with xa <= x <= xb
+// (obstacle, array, bed), N/m.
+double wall_force_between(const AveragedProfile& p, double xa, double xb) {
   double F = 0.0;
   for (std::size_t k = 0; k < p.wall_x.size() && k < p.wall_fx.size(); ++k)
     if (p.wall_x[k] >= xa && p.wall_x[k] <= xb) F += p.wall_fx[k];
-  r.F_over_rho = F / rho;
+  return F;
+}
+}  // namespace
+
+FluxResiduals flux_residuals(const AveragedProfile& p, double xa, double xb, double rho) {
+  FluxResiduals r;
+  r.F_over_rho = wall_force_between(p, xa, xb) / rho;
   const auto a = p.bins.index(xa), b = p.bins.index(xb);
   if (!a || !b) return r;
   if (p.S.size() == p.bins.n) r.S = p.S[*a] - p.S[*b] - r.F_over_rho;
@@ -56,7 +64,7 @@ AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions
   const double xa = 0.5 * (r.a.y1_section.lo + r.a.y1_section.hi), xb = 0.5 * (r.a.y2_section.lo + r.a.y2_section.hi);
   r.xa = xa;
   r.xb = xb;
-  o.obstacle_force = flux_residuals(p, xa, xb, o.rho).F_over_rho * o.rho;
+  o.obstacle_force = wall_force_between(p, xa, xb);
   r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
   // Flux form of the momentum balance between the section middles.
   if (r.a.depths_found && p.S.size() == p.bins.n) {

@@ -17,6 +17,7 @@ namespace {
 // feels). Pressure (seed eq. 5), artificial viscosity (seed eq. 6, approaching pairs), laminar viscosity
 // (Lo & Shao 2002, seed eq. 16) and the SPS stress divergence (seed eq. 16, Gotoh et al. 2001; tau_rho
 // holds tau/rho^2 per particle, the stress of the previous sweep).
+template <int Dim>
 struct FluidPairMomentum {
   ArtificialViscosity av;
   double h = 0.0, four_nu = 0.0;
@@ -28,7 +29,7 @@ struct FluidPairMomentum {
     if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, pi.c, pj.c, pi.rho, pj.rho);
     V a = (s * F) * rij;
     if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, pi.rho, pj.rho, F) * vij;
-    if constexpr (sizeof(V) == 2 * sizeof(double))
+    if constexpr (Dim == 2)
       if (sps) {
         const V gw = F * rij;
         const auto& ti = pi.tau_rho;
@@ -134,7 +135,7 @@ void SphSystem<Dim, Kernel>::sweep() {
   const MonaghanKosWall<Dim> mk = p_.mk;
   const V g = p_.gravity;
   const double h = p_.h;
-  const FluidPairMomentum mom{av, h, four_nu, laminar, sps};
+  const FluidPairMomentum<Dim> mom{av, h, four_nu, laminar, sps};
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
 #pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
@@ -465,7 +466,7 @@ std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spa
   const Packed* __restrict nb = packed_.data();
   const double support2 = support2_, eta2 = eta2_, support = std::sqrt(support2_);
   const Kernel K = kernel_;
-  const FluidPairMomentum mom{av_, p_.h, 4.0 * p_.nu, p_.nu > 0.0, p_.sps};
+  const FluidPairMomentum<Dim> mom{av_, p_.h, 4.0 * p_.nu, p_.nu > 0.0, p_.sps};
   const auto last = static_cast<double>(n_planes) - 1.0;
   std::vector<double> total(n_planes, 0.0);
   if (n_planes == 0 || !(spacing > 0.0)) return total;
