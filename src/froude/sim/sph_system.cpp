@@ -482,6 +482,7 @@ std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spa
       // Planes X_p = x0 + p spacing with x_j < X_p <= x_i for some neighbour j (x_j > x_i - support).
       const double hi_f = std::floor((xi[0] - x0) / spacing);
       if (hi_f < 0.0 || std::floor((xi[0] - support - x0) / spacing) + 1.0 > last) continue;
+      const double top = std::min(hi_f, last);
       const int nr = cells_.neighbour_ranges(xi, ranges);
       for (int q = 0; q < nr; ++q) {
         const V xs_i = xi - ranges[q].shift;
@@ -491,7 +492,6 @@ std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spa
           const double r2 = norm2(rij);
           if (!(r2 < support2) || kk == k || !(rij[0] > 0.0)) continue;  // j upstream of i: each pair once (NaN: none)
           const double lo_f = std::max(0.0, std::floor((xi[0] - rij[0] - x0) / spacing) + 1.0);
-          const double top = std::min(hi_f, last);
           if (lo_f > top) continue;
           const double r = std::sqrt(r2);
           const V vij = pi_.v - pj.v;
