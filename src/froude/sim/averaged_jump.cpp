@@ -83,6 +83,14 @@ AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions
     r.y1_mass = d::section_mean(x, p.mass_depth, r.a.y1_section);
     r.y2_mass = d::section_mean(x, p.mass_depth, r.a.y2_section);
   }
+  if (r.a.depths_found && p.S_advective.size() == p.bins.n && p.discharge.size() == p.bins.n && p.S.size() == p.bins.n) {
+    r.S1_section = d::section_mean(x, p.S, r.a.y1_section);
+    r.S2_section = d::section_mean(x, p.S, r.a.y2_section);
+    r.A1 = d::section_mean(x, p.S_advective, r.a.y1_section);
+    r.A2 = d::section_mean(x, p.S_advective, r.a.y2_section);
+    r.q1_section = d::section_mean(x, p.discharge, r.a.y1_section);
+    r.q2_section = d::section_mean(x, p.discharge, r.a.y2_section);
+  }
   return r;
 }
 
@@ -176,6 +184,34 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
       mb["section2_volume_vs_planes"] = json_num(Mv2 / P2 - 1.0);
     }
   }
+  // The depth form's error at each section, split exactly: S - M(y) = (S - A - g y^2/2) + (A - q^2/y), the
+  // pressure's departure from hydrostatic plus the velocity profile's, with A = sum V u^2 / w the flux's
+  // advective part, section means. beta = A y / q_s^2 (q_s the section's measured discharge) is the
+  // Boussinesq momentum coefficient (Chow 1959, Open-Channel Hydraulics, section 2-7: 1 for a uniform
+  // profile, 1.01-1.12 in channels). The depth form with the measured beta,
+  // M_beta = g (y1^2 - y2^2)/2 + q^2 (beta1/y1 - beta2/y2) (the momentum principle with beta, Chow 1959,
+  // section 3-7), keeps the hydrostatic pressure and takes the velocity profile from the run: what is left
+  // of its residual is the pressure's share.
+  const bool split = a.depths_found && std::isfinite(r.A1) && std::isfinite(r.A2) && std::isfinite(r.q1_section) &&
+                     std::isfinite(r.q2_section) && std::isfinite(r.S1_section) && std::isfinite(r.S2_section);
+  const double beta1 = split ? r.A1 * a.y1 / (r.q1_section * r.q1_section) : std::nan("");
+  const double beta2 = split ? r.A2 * a.y2 / (r.q2_section * r.q2_section) : std::nan("");
+  const double hyd1 = 0.5 * g * a.y1 * a.y1, hyd2 = 0.5 * g * a.y2 * a.y2;
+  const double Mb = split ? hyd1 - hyd2 + q * q * (beta1 / a.y1 - beta2 / a.y2) : std::nan("");
+  if (split) {
+    mb["beta1"] = json_num(beta1);
+    mb["beta2"] = json_num(beta2);
+    mb["pressure_over_hydrostatic1"] = json_num((r.S1_section - r.A1) / hyd1);
+    mb["pressure_over_hydrostatic2"] = json_num((r.S2_section - r.A2) / hyd2);
+    mb["section1_pressure_error"] = json_num(r.S1_section - r.A1 - hyd1);
+    mb["section2_pressure_error"] = json_num(r.S2_section - r.A2 - hyd2);
+    mb["section1_profile_error"] = json_num(r.A1 - q * q / a.y1);
+    mb["section2_profile_error"] = json_num(r.A2 - q * q / a.y2);
+    mb["beta_M"] = json_num(Mb);
+    mb["beta_residual"] = json_num(Mb - a.F_over_rho);
+    mb["beta_residual_over_F"] = json_num((Mb - a.F_over_rho) / a.F_over_rho);
+    mb["beta_residual_over_S1"] = json_num((Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g));
+  }
   js["momentum_balance"] = mb;
   // The mass depth y_m = sum m_i / (rho0 w): the depth of the section's water at the reference density (its
   // weight per unit bed area over rho0 g). Against the surface depth it is the column's volume error that
@@ -231,6 +267,12 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
                           planes ? fmt::format("; M(y1) {:+.1f} %, M(y2) {:+.1f} % of the planes' fluxes", 100.0 * (Mv1 / P1 - 1.0),
                                                100.0 * (Mv2 / P2 - 1.0))
                                  : std::string());
+  if (split)
+    report += fmt::format("  velocity profile and pressure at the sections: beta1 = {:.4f}, beta2 = {:.4f}; pressure over "
+                          "hydrostatic {:.4f}, {:.4f}; depth form with beta: M = {:.4g} m^3/s^2, M - F/rho = {:.3g} "
+                          "({:+.1f} % of F/rho, {:+.1f} % of S1)\n", beta1, beta2, (r.S1_section - r.A1) / hyd1,
+                          (r.S2_section - r.A2) / hyd2, Mb, Mb - a.F_over_rho, 100.0 * (Mb - a.F_over_rho) / a.F_over_rho,
+                          100.0 * (Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g));
   if (mass)
     report += fmt::format("  mass depth sum m/(rho0 w): y1 = {:.4f} m, y2 = {:.4f} m; the surface depth stands {:+.1f} %, "
                           "{:+.1f} % above it\n", r.y1_mass, r.y2_mass, 100.0 * (a.y1 / r.y1_mass - 1.0),

@@ -21,6 +21,8 @@ struct AveragedProfile {
   std::vector<double> S_planes;           // per bin: time mean of the method-of-planes flux at its centre (empty: not measured)
   std::vector<double> volume_depth;       // per bin: time mean of the clear-water depth sum V_i / w (empty: not measured)
   std::vector<double> mass_depth;         // per bin: time mean of the mass depth sum m_i / (rho0 w) (empty: not measured)
+  std::vector<double> S_advective;        // per bin: time mean of the flux's advective part sum V_i u_i^2 / w (empty: not measured)
+  std::vector<double> discharge;          // per bin: time mean of the discharge sum V_i u_i / w (empty: not measured)
   std::vector<double> wall_x, wall_fx;    // each wall particle's x and mean streamwise force from the fluid, N/m
   double toe_spread = 0.0;                // standard deviation of the instantaneous toe over the window
   double y1_mean = std::nan("");          // mean instantaneous y1 over the window
@@ -34,6 +36,12 @@ struct AveragedJump {
   double y1_volume = std::nan(""), y2_volume = std::nan("");
   // The mass depths sum m_i / (rho0 w) averaged over the y1 and y2 sections (NaN where not measured).
   double y1_mass = std::nan(""), y2_mass = std::nan("");
+  // The momentum flux split, averaged over the y1 and y2 sections (NaN where not measured): the whole flux
+  // S, its advective part A = sum V u^2 / w and the discharge q_s = sum V u / w; the pressure part is S - A.
+  // beta = A y / q_s^2 is the Boussinesq momentum coefficient of the section's velocity profile (1 for a
+  // uniform one); (S - A) / (g y^2/2) the pressure's ratio to hydrostatic.
+  double S1_section = std::nan(""), S2_section = std::nan("");
+  double A1 = std::nan(""), A2 = std::nan(""), q1_section = std::nan(""), q2_section = std::nan("");
   // Standard errors of the flux-form residuals (S and planes) from batch means over the window (JumpMonitor);
   // NaN where not measured (`froude analyse` has no batches).
   double flux_residual_stderr = std::nan(""), planes_residual_stderr = std::nan("");

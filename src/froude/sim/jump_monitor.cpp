@@ -210,7 +210,10 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     // pressure profiles; the depth formula g y^2/2 + q^2/y assumes them uniform and hydrostatic.
     // The clear-water depth of the bin, y_V = sum V_i / w: the water's volume per unit bed area; and the
     // mass depth y_m = sum m_i / (rho0 w): the depth the bin's water would have at the reference density.
-    std::vector<double> qb(bins_.n, 0.0), Sb(bins_.n, 0.0), Vb(bins_.n, 0.0), Mb(bins_.n, 0.0);
+    // The advective part A = sum V_i u_i^2 / w, apart: S - A is the pressure's part, to hold against g y^2/2,
+    // and A y / q^2 the Boussinesq coefficient beta of the velocity profile (Chow 1959, Open-Channel
+    // Hydraulics, section 2-7), which the depth formula takes as 1.
+    std::vector<double> qb(bins_.n, 0.0), Sb(bins_.n, 0.0), Vb(bins_.n, 0.0), Mb(bins_.n, 0.0), Ab(bins_.n, 0.0);
     const double inv_rho0_w = 1.0 / (options_.rho * bins_.width);
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (!mask[i]) continue;
@@ -219,6 +222,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
       const double V = f.mass[i] / f.rho[i], u = f.v[i][0];
       qb[*b] += V * u / bins_.width;
       Sb[*b] += V * (f.p[i] / f.rho[i] + u * u) / bins_.width;
+      Ab[*b] += V * u * u / bins_.width;
       Vb[*b] += V / bins_.width;
       Mb[*b] += f.mass[i] * inv_rho0_w;
     }
@@ -226,6 +230,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     S_avg_.add(Sb);
     vol_avg_.add(Vb);
     mass_avg_.add(Mb);
+    adv_avg_.add(Ab);
     // Method of planes at the bin centres: the pair forces across each plane (SphSystem::plane_stress_x)
     // plus the advected momentum, sum m_i u_i (dx_i/dt) / w over the bin (every fluid particle, buffers
     // included: they exert the forces the sweep books), per rho0.
@@ -443,6 +448,8 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   ap.S_planes = P_avg_.mean();
   ap.volume_depth = vol_avg_.mean();
   ap.mass_depth = mass_avg_.mean();
+  ap.S_advective = adv_avg_.mean();
+  ap.discharge = q_avg_.mean();
   ap.toe_spread = toe_.count() > 1 ? toe_.stddev() : 0.0;
   ap.y1_mean = y1_.count() ? y1_.mean() : std::nan("");
   std::vector<Vec2> mean_force(w.size());
@@ -485,11 +492,12 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   {
     io::CsvSeries c(dir / "jump_profile.csv", {"x", "depth_mean", "depth_std", "eta_mean", "surface_u_mean",
                                                "discharge_mean", "momentum_flux_mean", "momentum_flux_planes_mean",
-                                               "volume_depth_mean", "mass_depth_mean", "samples"});
+                                               "volume_depth_mean", "mass_depth_mean", "momentum_flux_advective_mean",
+                                               "samples"});
     const auto cnt = depth_avg_.count();
     for (std::size_t i = 0; i < bins_.n; ++i)
       c.row({bins_.centre(i), depth[i], depth_sd[i], bed_.z(bins_.centre(i)) + depth[i], us[i], qmean[i], Smean[i],
-             ap.S_planes[i], ap.volume_depth[i], ap.mass_depth[i], static_cast<double>(cnt[i])});
+             ap.S_planes[i], ap.volume_depth[i], ap.mass_depth[i], ap.S_advective[i], static_cast<double>(cnt[i])});
   }
   {
     io::CsvSeries c(dir / "bed_shear.csv", {"x", "tau_b_mean", "tau_b_std"});

@@ -54,6 +54,8 @@ Reanalysis reanalyse_run(const std::filesystem::path& dir, const std::vector<std
   if (prof.has("momentum_flux_planes_mean")) p.S_planes = prof.col("momentum_flux_planes_mean");  // older runs lack it
   if (prof.has("volume_depth_mean")) p.volume_depth = prof.col("volume_depth_mean");  // older runs lack it
   if (prof.has("mass_depth_mean")) p.mass_depth = prof.col("mass_depth_mean");
+  if (prof.has("momentum_flux_advective_mean")) p.S_advective = prof.col("momentum_flux_advective_mean");
+  p.discharge = prof.col("discharge_mean");
   const auto wf = read_run_csv(dir, "wall_forces_mean.csv", "the mean wall forces, written at the end of a flume run by this version; older runs lack it: run the case again");
   p.wall_x = wf.col("x");
   p.wall_fx = wf.col("fx_mean");

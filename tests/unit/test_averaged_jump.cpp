@@ -1,0 +1,121 @@
+// The time-averaged jump's momentum balance (sim/averaged_jump.hpp): the split of the depth form's error
+// into the velocity profile's part (the Boussinesq coefficient beta) and the pressure's part, on a
+// synthetic steady jump whose sections' fluxes are integrated from known profiles.
+// References: the power-law velocity profile u = (n + 1)/n U (z/y)^(1/n) has beta = (n + 1)^2 / (n (n + 2))
+// (Chow 1959, Open-Channel Hydraulics, section 2-7, with the profile's integrals in closed form); the
+// hydrostatic pressure's flux integral is g y^2 / 2; Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "froude/diagnostics/jump.hpp"
+#include "froude/sim/averaged_jump.hpp"
+
+using namespace froude;
+
+namespace {
+
+constexpr double kG = 9.81, kRho = 1000.0, kDx = 0.01, kY1 = 0.1, kF1 = 3.5, kXc = 1.5, kW = 0.05;
+constexpr double kN = 3.0;  // the tailwater's power-law exponent 1/n: beta = 16/15
+
+struct ColumnFlux {
+  double q, A, Pi;  // discharge, advective part sum u^2 dz, pressure part sum g (y - z) dz
+};
+
+// Midpoint sums over 400 cells of a column of depth y whose velocity blends a uniform profile (weight 1 - s)
+// and the power law (weight s), mean velocity U: the fluxes a particle column would carry.
+ColumnFlux column(double y, double U, double s) {
+  const int cells = 400;
+  const double dz = y / cells;
+  ColumnFlux c{0.0, 0.0, 0.0};
+  for (int k = 0; k < cells; ++k) {
+    const double z = (k + 0.5) * dz;
+    const double u = U * ((1.0 - s) + s * (kN + 1.0) / kN * std::pow(z / y, 1.0 / kN));
+    c.q += u * dz;
+    c.A += u * u * dz;
+    c.Pi += kG * (y - z) * dz;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(AveragedJump, SplitsTheDepthFormsErrorIntoVelocityProfileAndPressure) {
+  // A steady jump: a uniform, hydrostatic stream of y1 = 0.1 m at F1 = 3.5, a tanh step to Belanger's y2,
+  // and downstream of the step a tailwater whose velocity profile turns into the 1/3 power law (beta = 16/15)
+  // with hydrostatic pressure. The wall force is set so that the flux form closes exactly. Then beta1 = 1,
+  // beta2 = 16/15 and both pressures hydrostatic, from the midpoint sums, within their quadrature error;
+  // the depth form with beta closes like the flux form; the plain depth form is off by q^2 (beta2 - 1)/y2.
+  const double q = kF1 * std::sqrt(kG * kY1) * kY1;
+  const double y2 = kY1 * diagnostics::belanger_ratio(kF1);
+  AveragedProfile p;
+  p.bins = diagnostics::Bins::cover(0.0, 3.0, kDx);
+  for (std::size_t i = 0; i < p.bins.n; ++i) {
+    const double x = p.bins.centre(i);
+    const double blend = 0.5 * (1.0 + std::tanh((x - kXc) / kW));
+    const double y = kY1 + (y2 - kY1) * blend;
+    const ColumnFlux c = column(y, q / y, blend);
+    p.depth.push_back(y);
+    p.u_s.push_back(q / y);
+    p.discharge.push_back(c.q);
+    p.S_advective.push_back(c.A);
+    p.S.push_back(c.A + c.Pi);
+  }
+  // The profile's own sections (analyse_jump's automatic ones), then the force that closes the flux form.
+  AveragedProfile probe = p;
+  const AveragedJump first = analyse_averaged(probe, q, diagnostics::JumpOptions{});
+  ASSERT_TRUE(first.a.depths_found) << first.a.message;
+  const double F_over_rho = first.S1 - first.S2;
+  p.wall_x = {kXc};
+  p.wall_fx = {kRho * F_over_rho};
+  diagnostics::JumpOptions o;
+  o.rho = kRho;
+  const AveragedJump r = analyse_averaged(p, q, o);
+  ASSERT_TRUE(r.a.depths_found) << r.a.message;
+  io::Json js = io::Json::object();
+  std::string report;
+  jump_summary(r, q, 0.0, std::nan(""), kG, js, report);
+  const io::Json& mb = *js.find("momentum_balance");
+  auto num = [&](const char* k) {
+    const io::Json* v = mb.find(k);
+    EXPECT_NE(v, nullptr) << k;
+    return v ? v->as_number() : std::nan("");
+  };
+  EXPECT_NEAR(num("beta1"), 1.0, 1e-4);                      // uniform stream (the tanh tail: 2e-6)
+  EXPECT_NEAR(num("beta2"), 16.0 / 15.0, 2e-3);              // the 1/3 power law, midpoint sums
+  EXPECT_NEAR(num("pressure_over_hydrostatic1"), 1.0, 1e-3);  // midpoint sums of a linear profile: exact
+  EXPECT_NEAR(num("pressure_over_hydrostatic2"), 1.0, 1e-3);
+  const double S1 = diagnostics::momentum_function(r.a.y1, q, kG);
+  EXPECT_NEAR(num("beta_residual"), 0.0, 2e-3 * S1);
+  // The plain depth form misses by the tailwater's velocity-profile term, q^2 (beta2 - 1) / y2.
+  EXPECT_NEAR(num("residual"), q * q * (16.0 / 15.0 - 1.0) / r.a.y2, 2e-3 * S1);
+  EXPECT_GT(num("residual"), 0.01 * S1);  // 1.5 % of S1: large enough that the test tells the forms apart
+  // The split is exact: S2 - M(y2) = pressure error + profile error (section means).
+  EXPECT_NEAR(num("section2_pressure_error") + num("section2_profile_error"),
+              r.S2_section - diagnostics::momentum_function(r.a.y2, q, kG), 1e-9 * S1);
+  EXPECT_NE(report.find("depth form with beta"), std::string::npos);
+}
+
+TEST(AveragedJump, NoSplitWithoutTheAdvectivePart) {
+  // Older runs' profiles have no advective column: no beta keys, the rest of the balance as before.
+  const double q = kF1 * std::sqrt(kG * kY1) * kY1;
+  const double y2 = kY1 * diagnostics::belanger_ratio(kF1);
+  AveragedProfile p;
+  p.bins = diagnostics::Bins::cover(0.0, 3.0, kDx);
+  for (std::size_t i = 0; i < p.bins.n; ++i) {
+    const double y = kY1 + (y2 - kY1) * 0.5 * (1.0 + std::tanh((p.bins.centre(i) - kXc) / kW));
+    p.depth.push_back(y);
+    p.u_s.push_back(q / y);
+    p.S.push_back(diagnostics::momentum_function(y, q, kG));
+  }
+  const AveragedJump r = analyse_averaged(p, q, diagnostics::JumpOptions{});
+  ASSERT_TRUE(r.a.depths_found);
+  io::Json js = io::Json::object();
+  std::string report;
+  jump_summary(r, q, 0.0, std::nan(""), kG, js, report);
+  EXPECT_EQ(js.find("momentum_balance")->find("beta2"), nullptr);
+  // Belanger's depths with no force: the depth form closes (M = 0 to the step's rounding).
+  EXPECT_NEAR(js.find("momentum_balance")->find("M")->as_number(), 0.0,
+              1e-3 * diagnostics::momentum_function(kY1, q, kG));
+}
