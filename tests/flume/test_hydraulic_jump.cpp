@@ -181,8 +181,12 @@ TEST(HydraulicJump, SluiceGateContraction) {
 // fluid on the block and the bed in between (validation-references 1.8). Asserted in flux form,
 // S1 - S2 = F/rho with S = sum V (p/rho + u^2) measured at the sections, and with the method-of-planes
 // flux (the momentum the discrete system carries through the section planes; measured +2.7 % +- 5 % of
-// F/rho); the depth form g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), which assumes uniform velocity and
-// hydrostatic pressure at both sections, is printed (it misses here: docs/validation-jump.md).
+// F/rho); and in depth form with the measured Boussinesq coefficients, g(y1^2 - y2^2)/2 +
+// q^2 (beta1/y1 - beta2/y2) (Chow 1959, Open-Channel Hydraulics, section 3-7; hydrostatic pressure on
+// the surface depths; measured -4.7 % of F/rho with beta1 = 1.99, beta2 = 1.70: the block's jet and the
+// wandering roller). The depth form with beta = 1, g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), is printed; it
+// misses here (closure -79 %: residual -100 against F/rho = 127 m^3/s^2) because the sections' velocity
+// profiles are far from uniform (docs/validation-jump.md, session 12).
 TEST(HydraulicJump, ObstacleMomentumBalance) {
   const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
   const io::Json s = run(spec, "obstacle");
@@ -193,6 +197,8 @@ TEST(HydraulicJump, ObstacleMomentumBalance) {
       << "S1 = " << num(mb, {"flux_S1"}) << ", S2 = " << num(mb, {"flux_S2"}) << ", F/rho = " << F;
   EXPECT_NEAR(num(mb, {"planes_residual"}) / F, 0.0, 0.10)
       << "P1 = " << num(mb, {"planes_S1"}) << ", P2 = " << num(mb, {"planes_S2"}) << " +- " << num(mb, {"planes_residual_stderr"});
+  EXPECT_NEAR(num(mb, {"beta_residual"}) / F, 0.0, 0.10)
+      << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"}) << ", M_beta = " << num(mb, {"beta_M"});
 }
 
 // Tailgate adjusted to hold a depth (cases/tailgate_control.toml): subcritical inflow q = 0.056 m^2/s,
