@@ -377,6 +377,15 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     for (const char* k : {"volume_y1", "volume_y2", "volume_M"})  // `froude analyse` reads the column back
       EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-7 * std::abs(mb.find(k)->as_number())) << k;
   }
+  // The flux's split at the sections (column momentum_flux_advective_mean): read back by `froude analyse`;
+  // on the start's stream, uniform at the inlet's velocity, the Boussinesq beta1 is 1 to the first steps'
+  // motion (1 %).
+  {
+    EXPECT_NEAR(mb.find("beta1")->as_number(), 1.0, 0.01);
+    for (const char* k : {"beta1", "beta2", "beta_M", "pressure_over_hydrostatic1", "pressure_over_hydrostatic2"})
+      EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-6 * std::abs(mb.find(k)->as_number()) + 1e-9) << k;
+    EXPECT_NE(r.report.find("depth form with beta"), std::string::npos) << r.report;
+  }
   // The mass depth y_m = sum m_i / (rho0 w). Reference: the same whole columns, of mass rho dx^2 with rho
   // the hydrostatic density (at most p/c0^2 = 0.1 % above rho0 here): y_m equals the surface depth to 1 %,
   // and the two ratios are y / y_m.
