@@ -39,6 +39,24 @@ ColumnFlux column(double y, double U, double s) {
   return c;
 }
 
+const double kQ = kF1 * std::sqrt(kG * kY1) * kY1;
+const double kY2 = kY1 * diagnostics::belanger_ratio(kF1);
+
+// The tanh step from y1 to Belanger's y2 on bins of kDx over [0, 3] m: depth and surface velocity; the
+// step's blend (0 upstream, 1 downstream) per bin for the caller's fluxes.
+AveragedProfile step_profile(std::vector<double>& blend) {
+  AveragedProfile p;
+  p.bins = diagnostics::Bins::cover(0.0, 3.0, kDx);
+  blend.clear();
+  for (std::size_t i = 0; i < p.bins.n; ++i) {
+    blend.push_back(0.5 * (1.0 + std::tanh((p.bins.centre(i) - kXc) / kW)));
+    const double y = kY1 + (kY2 - kY1) * blend.back();
+    p.depth.push_back(y);
+    p.u_s.push_back(kQ / y);
+  }
+  return p;
+}
+
 }  // namespace
 
 TEST(AveragedJump, SplitsTheDepthFormsErrorIntoVelocityProfileAndPressure) {
@@ -47,24 +65,17 @@ TEST(AveragedJump, SplitsTheDepthFormsErrorIntoVelocityProfileAndPressure) {
   // with hydrostatic pressure. The wall force is set so that the flux form closes exactly. Then beta1 = 1,
   // beta2 = 16/15 and both pressures hydrostatic, from the midpoint sums, within their quadrature error;
   // the depth form with beta closes like the flux form; the plain depth form is off by q^2 (beta2 - 1)/y2.
-  const double q = kF1 * std::sqrt(kG * kY1) * kY1;
-  const double y2 = kY1 * diagnostics::belanger_ratio(kF1);
-  AveragedProfile p;
-  p.bins = diagnostics::Bins::cover(0.0, 3.0, kDx);
+  const double q = kQ;
+  std::vector<double> blend;
+  AveragedProfile p = step_profile(blend);
   for (std::size_t i = 0; i < p.bins.n; ++i) {
-    const double x = p.bins.centre(i);
-    const double blend = 0.5 * (1.0 + std::tanh((x - kXc) / kW));
-    const double y = kY1 + (y2 - kY1) * blend;
-    const ColumnFlux c = column(y, q / y, blend);
-    p.depth.push_back(y);
-    p.u_s.push_back(q / y);
+    const ColumnFlux c = column(p.depth[i], q / p.depth[i], blend[i]);
     p.discharge.push_back(c.q);
     p.S_advective.push_back(c.A);
     p.S.push_back(c.A + c.Pi);
   }
   // The profile's own sections (analyse_jump's automatic ones), then the force that closes the flux form.
-  AveragedProfile probe = p;
-  const AveragedJump first = analyse_averaged(probe, q, diagnostics::JumpOptions{});
+  const AveragedJump first = analyse_averaged(p, q, diagnostics::JumpOptions{});
   ASSERT_TRUE(first.a.depths_found) << first.a.message;
   const double F_over_rho = first.S1 - first.S2;
   p.wall_x = {kXc};
@@ -99,15 +110,11 @@ TEST(AveragedJump, SplitsTheDepthFormsErrorIntoVelocityProfileAndPressure) {
 
 TEST(AveragedJump, NoSplitWithoutTheAdvectivePart) {
   // Older runs' profiles have no advective column: no beta keys, the rest of the balance as before.
-  const double q = kF1 * std::sqrt(kG * kY1) * kY1;
-  const double y2 = kY1 * diagnostics::belanger_ratio(kF1);
-  AveragedProfile p;
-  p.bins = diagnostics::Bins::cover(0.0, 3.0, kDx);
+  const double q = kQ;
+  std::vector<double> blend;
+  AveragedProfile p = step_profile(blend);
   for (std::size_t i = 0; i < p.bins.n; ++i) {
-    const double y = kY1 + (y2 - kY1) * 0.5 * (1.0 + std::tanh((p.bins.centre(i) - kXc) / kW));
-    p.depth.push_back(y);
-    p.u_s.push_back(q / y);
-    p.S.push_back(diagnostics::momentum_function(y, q, kG));
+    p.S.push_back(diagnostics::momentum_function(p.depth[i], q, kG));
   }
   const AveragedJump r = analyse_averaged(p, q, diagnostics::JumpOptions{});
   ASSERT_TRUE(r.a.depths_found);
