@@ -187,8 +187,8 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   // The depth form's error at each section, split exactly: S - M(y) = (S - A - g y^2/2) + (A - q^2/y), the
   // pressure's departure from hydrostatic plus the velocity profile's, with A = sum V u^2 / w the flux's
   // advective part, section means. beta = A y / q_s^2 (q_s the section's measured discharge) is the
-  // Boussinesq momentum coefficient (Chow 1959, Open-Channel Hydraulics, section 2-7: 1 for a uniform
-  // profile, 1.01-1.12 in channels). The depth form with the measured beta,
+  // Boussinesq momentum coefficient (Chow 1959, Open-Channel Hydraulics, section 2-7 and its Table 2-1:
+  // 1 for a uniform profile, 1.03-1.07 in regular channels). The depth form with the measured beta,
   // M_beta = g (y1^2 - y2^2)/2 + q^2 (beta1/y1 - beta2/y2) (the momentum principle with beta, Chow 1959,
   // section 3-7), keeps the hydrostatic pressure and takes the velocity profile from the run: what is left
   // of its residual is the pressure's share.
