@@ -62,6 +62,9 @@ const io::Json& obj(const io::Json& j, const char* key) {
 //  - Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 with the F1 measured at the toe: within 5 % (the
 //    issue's target; measured -1.6 %, docs/validation-jump.md);
 //  - E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2)): within 5 points (the target; measured +0.9);
+//  - Belanger with the sections' measured Boussinesq coefficients (momentum conservation with the run's
+//    velocity profiles and hydrostatic pressure, Chow 1959, section 3-7; the tailwater's beta2 is 1.18):
+//    within 5 % (measured +0.3 %; docs/validation-jump.md, session 12);
 //  - momentum conservation in flux form (validation-references 1.8 without its uniform-velocity and
 //    hydrostatic assumptions): S1 - S2 = F/rho with S = sum V (p/rho + u^2) per unit width at the y1
 //    and y2 sections and F the bed force between them, within 5 % of S1;
@@ -90,6 +93,8 @@ TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
   EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
   EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
   const io::Json& mb = obj(j, "momentum_balance");
+  EXPECT_NEAR(num(j, {"belanger_beta_deviation"}), 0.0, 0.05)
+      << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"});
   EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
   EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
       << "+- " << num(mb, {"planes_residual_stderr"});

@@ -106,6 +106,12 @@ TEST(AveragedJump, SplitsTheDepthFormsErrorIntoVelocityProfileAndPressure) {
   EXPECT_NEAR(num("section2_pressure_error") + num("section2_profile_error"),
               r.S2_section - diagnostics::momentum_function(r.a.y2, q, kG), 1e-9 * S1);
   EXPECT_NE(report.find("depth form with beta"), std::string::npos);
+  // Belanger with the measured beta: the ratio that conserves momentum with these profiles and no force.
+  // The synthetic jump has Belanger's (beta = 1) depths, so it stands above that ratio by Y_B/Y_beta - 1
+  // = 1.09 % for beta2 = 16/15 at F1 = 3.5 (Viete's formula, Python), to the section means' rounding.
+  EXPECT_NEAR(js.find("y2_over_y1_belanger_beta")->as_number(),
+              diagnostics::belanger_ratio_beta(r.a.F1, num("beta1"), num("beta2")), 1e-12);
+  EXPECT_NEAR(js.find("belanger_beta_deviation")->as_number(), 0.0109, 0.002);
 }
 
 TEST(AveragedJump, NoSplitWithoutTheAdvectivePart) {

@@ -85,6 +85,23 @@ TEST(JumpDiagnostics, MovingJumpConservesMassAndMomentum) {
   EXPECT_LT(belanger_ratio_moving(V1, y1, 0.1, kG), belanger_ratio(3.5));
 }
 
+// Belanger with the Boussinesq coefficients (Chow 1959, section 3-7): the depth must conserve
+// g y^2/2 + beta q^2/y between the sections; beta1 = beta2 = 1 is Belanger's ratio. Reference values: the
+// largest root of Y^3 - (1 + 2 F1^2 beta1) Y + 2 F1^2 beta2 by Viete's trigonometric formula (Python, not
+// this code's Newton iteration): 4.430680767667199 for F1 = 3.5, beta1 = 1.02, beta2 = 1.15. A profile
+// so peaked downstream that no subcritical conjugate exists gives NaN (F1 = 1.2, beta2 = 1.3: the
+// cubic's local minimum is above zero).
+TEST(JumpDiagnostics, BelangerWithBetaConservesMomentum) {
+  for (double F1 : {1.5, 3.5, 7.0}) EXPECT_NEAR(belanger_ratio_beta(F1, 1.0, 1.0), belanger_ratio(F1), 1e-12 * F1);
+  const double F1 = 3.5, b1 = 1.02, b2 = 1.15, Y = belanger_ratio_beta(F1, b1, b2);
+  EXPECT_NEAR(Y, 4.430680767667199, 1e-12);
+  const double y1 = 0.1, q = F1 * std::sqrt(kG * y1) * y1, y2 = Y * y1;
+  EXPECT_NEAR((0.5 * kG * y1 * y1 + b1 * q * q / y1) / (0.5 * kG * y2 * y2 + b2 * q * q / y2), 1.0, 1e-12);
+  EXPECT_LT(Y, belanger_ratio(F1));  // a peaked tailwater profile carries more momentum: less depth needed
+  EXPECT_TRUE(std::isnan(belanger_ratio_beta(1.2, 1.0, 1.3)));
+  EXPECT_TRUE(std::isnan(belanger_ratio_beta(0.0, 1.0, 1.0)));
+}
+
 // The crest the tailgate's setting uses: over it, q passes at the critical depth, i.e. at the least
 // specific energy. Checked independently: the specific energy left over the crest, E(y) - P, has to be
 // the minimum over depths of z + q^2/(2 g z^2) (searched on a fine grid, not the closed form), and the

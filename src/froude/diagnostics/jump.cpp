@@ -211,6 +211,26 @@ double belanger_ratio_moving(double V1, double y1, double c, double g) {
   return belanger_ratio((V1 - c) / std::sqrt(g * y1));
 }
 
+// The momentum balance with the Boussinesq coefficients and hydrostatic pressure (Chow 1959, section 3-7),
+// g y1^2/2 + beta1 q^2/y1 = g y2^2/2 + beta2 q^2/y2, over g y1^2 with Y = y2/y1 and F1^2 = q^2/(g y1^3):
+// (Y^2 - 1)/2 = F1^2 (beta1 - beta2/Y), i.e. f(Y) = Y^3 - a Y + b = 0 with a = 1 + 2 F1^2 beta1,
+// b = 2 F1^2 beta2 (for beta1 = beta2 = 1 it factors as (Y - 1)(Y^2 + Y - 2 F1^2): Belanger). f > 0 for
+// Y >= sqrt(a) and f is convex for Y > 0, so Newton from sqrt(a) falls monotonically to the largest root,
+// the subcritical conjugate; none if f's minimum at sqrt(a/3) is above zero.
+double belanger_ratio_beta(double F1, double beta1, double beta2) {
+  if (!(F1 > 0.0 && beta1 > 0.0 && beta2 > 0.0)) return kNaN;
+  const double a = 1.0 + 2.0 * F1 * F1 * beta1, b = 2.0 * F1 * F1 * beta2;
+  const double ym = std::sqrt(a / 3.0);
+  if (ym * ym * ym - a * ym + b > 0.0) return kNaN;
+  double Y = std::sqrt(a);
+  for (int k = 0; k < 200; ++k) {
+    const double step = (Y * Y * Y - a * Y + b) / (3.0 * Y * Y - a);
+    Y -= step;
+    if (std::abs(step) <= 1e-15 * Y) break;
+  }
+  return Y;
+}
+
 // Critical flow over the crest (Henderson 1966, sections 2.3, 6.5): E(y) = y + q^2/(2 g y^2) upstream
 // equals P + E_c, E_c = 1.5 y_c the least specific energy that passes q.
 double weir_crest_for_depth(double y, double q, double g) {

@@ -212,6 +212,13 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
     mb["beta_residual_over_F"] = json_num((Mb - a.F_over_rho) / a.F_over_rho);
     mb["beta_residual_over_S1"] = json_num((Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g));
   }
+  // Belanger with the measured beta (no force): the sequent-depth ratio momentum conservation asks of a
+  // jump with these velocity profiles; for a free jump, the reference that does not take beta = 1.
+  const double Y_beta = split ? d::belanger_ratio_beta(a.F1, beta1, beta2) : std::nan("");
+  if (split) {
+    js["y2_over_y1_belanger_beta"] = json_num(Y_beta);
+    js["belanger_beta_deviation"] = json_num(a.y2 / a.y1 / Y_beta - 1.0);
+  }
   js["momentum_balance"] = mb;
   // The mass depth y_m = sum m_i / (rho0 w): the depth of the section's water at the reference density (its
   // weight per unit bed area over rho0 g). Against the surface depth it is the column's volume error that
@@ -270,9 +277,10 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   if (split)
     report += fmt::format("  velocity profile and pressure at the sections: beta1 = {:.4f}, beta2 = {:.4f}; pressure over "
                           "hydrostatic {:.4f}, {:.4f}; depth form with beta: M = {:.4g} m^3/s^2, M - F/rho = {:.3g} "
-                          "({:+.1f} % of F/rho, {:+.1f} % of S1)\n", beta1, beta2, (r.S1_section - r.A1) / hyd1,
-                          (r.S2_section - r.A2) / hyd2, Mb, Mb - a.F_over_rho, 100.0 * (Mb - a.F_over_rho) / a.F_over_rho,
-                          100.0 * (Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g));
+                          "({:+.1f} % of F/rho, {:+.1f} % of S1); Belanger with beta {:.3f} (y2/y1 {:+.1f} %)\n", beta1, beta2,
+                          (r.S1_section - r.A1) / hyd1, (r.S2_section - r.A2) / hyd2, Mb, Mb - a.F_over_rho,
+                          100.0 * (Mb - a.F_over_rho) / a.F_over_rho, 100.0 * (Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g),
+                          Y_beta, 100.0 * (a.y2 / a.y1 / Y_beta - 1.0));
   if (mass)
     report += fmt::format("  mass depth sum m/(rho0 w): y1 = {:.4f} m, y2 = {:.4f} m; the surface depth stands {:+.1f} %, "
                           "{:+.1f} % above it\n", r.y1_mass, r.y2_mass, 100.0 * (a.y1 / r.y1_mass - 1.0),
