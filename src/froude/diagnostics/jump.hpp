@@ -136,7 +136,8 @@ double belanger_ratio(double F1);                                // Y = (sqrt(1 
 double belanger_ratio_moving(double V1, double y1, double c, double g);
 // The sequent-depth ratio with the sections' Boussinesq momentum coefficients beta1, beta2 and hydrostatic
 // pressure (Chow 1959, section 3-7): the largest root of Y^3 - (1 + 2 F1^2 beta1) Y + 2 F1^2 beta2 = 0;
-// belanger_ratio(F1) for beta1 = beta2 = 1; NaN when no root above the critical depth exists.
+// belanger_ratio(F1) for beta1 = beta2 = 1; NaN when the cubic has no root above its minimum at
+// sqrt((1 + 2 F1^2 beta1)/3) (no subcritical conjugate: a tailwater profile too peaked for the stream).
 double belanger_ratio_beta(double F1, double beta1, double beta2);
 double belanger_loss_ratio(double F1);                           // (Y - 1)^3 / (4 Y (1 + F1^2/2))
 double specific_energy(double y, double q, double g);            // E = y + q^2/(2 g y^2)
