@@ -210,7 +210,7 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
     mb["beta_M"] = json_num(Mb);
     mb["beta_residual"] = json_num(Mb - a.F_over_rho);
     mb["beta_residual_over_F"] = json_num((Mb - a.F_over_rho) / a.F_over_rho);
-    mb["beta_residual_over_S1"] = json_num((Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g));
+    mb["beta_residual_over_S1"] = json_num((Mb - a.F_over_rho) / M1);
   }
   // Belanger with the measured beta (no force): the sequent-depth ratio momentum conservation asks of a
   // jump with these velocity profiles; for a free jump, the reference that does not take beta = 1.
@@ -279,7 +279,7 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
                           "hydrostatic {:.4f}, {:.4f}; depth form with beta: M = {:.4g} m^3/s^2, M - F/rho = {:.3g} "
                           "({:+.1f} % of F/rho, {:+.1f} % of S1); Belanger with beta {:.3f} (y2/y1 {:+.1f} %)\n", beta1, beta2,
                           (r.S1_section - r.A1) / hyd1, (r.S2_section - r.A2) / hyd2, Mb, Mb - a.F_over_rho,
-                          100.0 * (Mb - a.F_over_rho) / a.F_over_rho, 100.0 * (Mb - a.F_over_rho) / d::momentum_function(a.y1, q, g),
+                          100.0 * (Mb - a.F_over_rho) / a.F_over_rho, 100.0 * (Mb - a.F_over_rho) / M1,
                           Y_beta, 100.0 * (a.y2 / a.y1 / Y_beta - 1.0));
   if (mass)
     report += fmt::format("  mass depth sum m/(rho0 w): y1 = {:.4f} m, y2 = {:.4f} m; the surface depth stands {:+.1f} %, "

@@ -482,7 +482,6 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     if (rs.count() >= 3) aj.flux_residual_stderr = rs.stddev() / std::sqrt(static_cast<double>(rs.count() - 1));
     if (rp.count() >= 3) aj.planes_residual_stderr = rp.stddev() / std::sqrt(static_cast<double>(rp.count() - 1));
   }
-  const auto qmean = q_avg_.mean(), Smean = ap.S;
   {
     // The mean wall forces, for `froude analyse` (the momentum balance with other sections).
     io::CsvSeries c(dir / "wall_forces_mean.csv", {"x", "z", "fx_mean", "fz_mean"});
@@ -496,7 +495,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
                                                "samples"});
     const auto cnt = depth_avg_.count();
     for (std::size_t i = 0; i < bins_.n; ++i)
-      c.row({bins_.centre(i), depth[i], depth_sd[i], bed_.z(bins_.centre(i)) + depth[i], us[i], qmean[i], Smean[i],
+      c.row({bins_.centre(i), depth[i], depth_sd[i], bed_.z(bins_.centre(i)) + depth[i], us[i], ap.discharge[i], ap.S[i],
              ap.S_planes[i], ap.volume_depth[i], ap.mass_depth[i], ap.S_advective[i], static_cast<double>(cnt[i])});
   }
   {

@@ -95,7 +95,7 @@ Reanalysis reanalyse_run(const std::filesystem::path& dir, const std::vector<std
     const AveragedJump first = analyse_averaged(p, 1.0, o);
     q = std::nan("");
     if (first.a.depths_found)
-      if (auto b = p.bins.index(0.5 * (first.a.y1_section.lo + first.a.y1_section.hi))) q = prof.col("discharge_mean")[*b];
+      if (auto b = p.bins.index(0.5 * (first.a.y1_section.lo + first.a.y1_section.hi))) q = p.discharge[*b];
     q_source = "averaged discharge at the y1 section's middle";
   }
   const AveragedJump r = analyse_averaged(p, q, o);
