@@ -40,6 +40,12 @@ target_include_directories(froude_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(froude_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX froude_flags
   PRIVATE froude_warnings)
 target_compile_definitions(froude_lib PUBLIC FROUDE_VERSION="${PROJECT_VERSION}")
+# Figures and the study report: scripts/froude_plot.py under Debian's python3 with python3-matplotlib
+# (scripts/install-deps.sh); `froude plot` and `froude study` call it (FROUDE_PYTHON and
+# FROUDE_PLOT_SCRIPT in the environment override these at run time).
+set(FROUDE_PYTHON "/usr/bin/python3" CACHE FILEPATH "python3 with matplotlib, for the figures")
+target_compile_definitions(froude_lib PRIVATE FROUDE_PYTHON="${FROUDE_PYTHON}"
+  FROUDE_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/froude_plot.py")
 
 add_executable(froude apps/froude.cpp)
 target_link_libraries(froude PRIVATE froude_lib CLI11::CLI11 froude_warnings)

@@ -17,6 +17,8 @@
 #include "froude/sim/reanalyse.hpp"
 #include "froude/sim/run.hpp"
 #include "froude/sim/simulation.hpp"
+#include "froude/study/study.hpp"
+#include "froude/study/study_table.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -63,7 +65,53 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   analyse->add_option("--json", json_out, "also write the analysis as JSON to this file");
 
+  std::string study_file, study_out;
+  int jobs = 0;
+  bool plan = false, no_plots = false;
+  auto* study = app.add_subcommand("study", "Run a study: a base case over factors (case key paths with lists of values), "
+                                            "each case in its own folder, then study.csv / study.json, the figures and "
+                                            "report.html. Resumable: complete cases are not run again.");
+  study->add_option("study", study_file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+  study->add_option("--jobs,-j", jobs, "cases run at once (default: cores / threads)")->check(CLI::Range(1, 1024));
+  study->add_option("--threads,-t", threads, "OpenMP threads per case (default 1, or cores / jobs)")->check(CLI::Range(1, 1024));
+  study->add_option("--out,-o", study_out, "output folder (default: runs/<study name>)");
+  study->add_flag("--plan", plan, "print each case's particle counts, steps and estimated wall time; run nothing");
+  study->add_flag("--no-plots", no_plots, "skip the figures and report.html");
+
+  std::string plot_dir;
+  auto* plot = app.add_subcommand("plot", "Draw a run's figures (depth profile with the array, sections, toe and "
+                                          "Belanger's y2; particle snapshot; bed shear; velocity profiles) into "
+                                          "RUN_DIR/figures, or a study's figures and report.html.");
+  plot->add_option("dir", plot_dir, "a run's or a study's output folder")->required()->check(CLI::ExistingDirectory);
+
   CLI11_PARSE(app, argc, argv);
+
+  if (plot->parsed()) {
+    const bool is_study = std::filesystem::exists(std::filesystem::path(plot_dir) / "study.csv");
+    return froude::study::draw_figures(is_study ? "study" : "run", plot_dir) ? 0 : 1;
+  }
+  if (study->parsed()) {
+    try {
+      const froude::study::StudySpec spec = froude::study::parse_study_file(study_file);
+      froude::study::StudyOptions so;
+      so.out_dir = study_out;
+      so.jobs = jobs;
+      so.threads = threads;
+      so.plan_only = plan;
+      so.plots = !no_plots;
+      so.froude_exe = std::filesystem::read_symlink("/proc/self/exe");
+      so.stop = &g_stop;
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      return froude::study::run_study(spec, so);
+    } catch (const froude::CaseError& e) {
+      std::fprintf(stderr, "error in study %s: %s\n", study_file.c_str(), e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
 
   if (analyse->parsed()) {
     try {

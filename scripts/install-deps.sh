@@ -2,7 +2,7 @@
 # Installs froude's build dependencies from Debian packages (Debian 12), only those missing.
 # Run as root (or with sudo available). Nothing is downloaded from anywhere else.
 set -euo pipefail
-packages=(g++ cmake make libtomlplusplus-dev libfmt-dev libcli11-dev libgtest-dev libbenchmark-dev python3)
+packages=(g++ cmake make libtomlplusplus-dev libfmt-dev libcli11-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

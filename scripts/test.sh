@@ -2,7 +2,9 @@
 # The test command: install missing packages, then build and run the whole test suite twice:
 #  1. developer build (Release, warnings as errors): unit, CLI and verification tests;
 #  2. sanitizer build (address + undefined behaviour, warnings as errors): the same suite, less the
-#     whole-flume runs (label "flume"; their code paths are in the unit tests).
+#     whole-flume runs (label "flume"; their code paths are in the unit tests), the study tests and the
+#     two longest verification runs.
+# The long validation runs (label "validation") are not part of it: scripts/validate.sh.
 # Usage: scripts/test.sh [--fast]   (--fast: skip the sanitizer build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +17,7 @@ cmake -S . -B build-dev -DCMAKE_BUILD_TYPE=Release -DFROUDE_WERROR=ON -DFROUDE_S
 cmake --build build-dev -j"$jobs"
 # Unit and CLI tests in parallel; verification runs one at a time (each uses every core through
 # OpenMP, and oversubscribed OpenMP barriers are slow).
-ctest --test-dir build-dev --output-on-failure -j"$jobs" -LE "verification|flume"
+ctest --test-dir build-dev --output-on-failure -j"$jobs" -LE "verification|flume|validation"
 ctest --test-dir build-dev --output-on-failure -j1 -L "verification|flume"
 
 if [ "${1:-}" != "--fast" ]; then
@@ -24,7 +26,9 @@ if [ "${1:-}" != "--fast" ]; then
     -DFROUDE_BUILD_BENCH=OFF -DFROUDE_SHARED_DIR="$shared" > /dev/null
   cmake --build build-asan -j"$jobs"
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "verification|flume"
-  # The whole-flume runs (label "flume") take minutes in the developer build; here they are left out.
-  ctest --test-dir build-asan --output-on-failure -j1 -L verification
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "verification|flume|validation|study"
+  # The whole-flume runs (label "flume") take minutes in the developer build; here they are left out,
+  # and so are the two longest verification runs (the Buchner dam break at H/dx = 60 and the still tank
+  # at h = 1.3 dx, 1-2 minutes each in the developer build), whose code paths the others cover.
+  ctest --test-dir build-asan --output-on-failure -j1 -L verification -E "Buchner|SeedSmoothingLength"
 fi

@@ -19,15 +19,31 @@ if(verification_sources)
   gtest_discover_tests(froude_verification PROPERTIES LABELS verification TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 endif()
 
-# Whole flume runs (minutes each): label "flume", so that the sanitizer build, 5-10x slower, can
-# leave them out (scripts/test.sh); its unit tests still run the flume code paths.
+# Whole flume runs of the test suite (label "flume", under 3 minutes each on 2 cores): the sanitizer
+# build, 5-10x slower, leaves them out (scripts/test.sh); its unit tests still run the flume code paths.
 file(GLOB flume_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flume/*.cpp)
 if(flume_sources)
   add_executable(froude_flume_verification ${flume_sources})
   target_link_libraries(froude_flume_verification PRIVATE froude_lib GTest::gtest_main froude_warnings)
   target_compile_definitions(froude_flume_verification PRIVATE ${test_defs})
-  gtest_discover_tests(froude_flume_verification PROPERTIES LABELS flume TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(froude_flume_verification PROPERTIES LABELS flume TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endif()
+
+# Long validation runs (label "validation", 4-20 minutes each): not in the test suite; scripts/validate.sh
+# runs them and writes their numbers to docs/validation-results.md.
+file(GLOB validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+if(validation_sources)
+  add_executable(froude_validation ${validation_sources})
+  target_link_libraries(froude_validation PRIVATE froude_lib GTest::gtest_main froude_warnings)
+  target_compile_definitions(froude_validation PRIVATE ${test_defs})
+  gtest_discover_tests(froude_validation PROPERTIES LABELS validation TIMEOUT 3600 DISCOVERY_TIMEOUT 60)
 endif()
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 300)
+
+# The study layer: the plotting script and report on a synthetic study (python3 with matplotlib), and
+# `froude study` end to end on a tiny study (label "study").
+add_test(NAME study_plots COMMAND ${FROUDE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/study/test_plots.py)
+add_test(NAME study_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/test_study_cli.sh $<TARGET_FILE:froude>)
+set_tests_properties(study_plots study_cli PROPERTIES LABELS study TIMEOUT 300)

@@ -1,7 +1,9 @@
-// Hydraulic-jump validation (issue 4): whole flume runs through run_case, so the numbers checked are
-// the ones a user gets in summary.json. References: Belanger's sequent depths and the energy loss
-// (shared/docs/validation-references.md 1.2), the sluice-gate contraction coefficient (1.7), the
-// momentum balance of a forced jump (1.8), and mass conservation of the open boundaries.
+// Whole flume runs in the test suite (label "flume", developer build; each under 3 minutes on 2
+// cores): the volume-corrected free jump against Belanger, the sluice gate's contraction and the
+// tailgate's depth control. The long runs (the free jump at y1/dx = 5, the obstacle's momentum balance,
+// the tailgate's toe control) are tests/validation/, run by scripts/validate.sh. References:
+// shared/docs/validation-references.md (Belanger 1.2, the contraction coefficient 1.7), mass conservation
+// of the open boundaries, and the weir equation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,107 +14,12 @@
 #include "froude/io/csv.hpp"
 #include "froude/sim/run.hpp"
 #include "../verification/verification_util.hpp"
+#include "flume_util.hpp"
 
 using namespace froude;
-
-namespace {
-
-io::Json run(const CaseSpec& spec, const std::string& tag, RunResult* out = nullptr) {
-  RunOptions o;
-  o.out_dir = std::filesystem::temp_directory_path() / ("froude_vjump_" + tag);
-  o.progress = false;
-  o.frames = false;
-  RunResult r = run_case(spec, o);
-  EXPECT_EQ(r.status, RunStatus::completed) << r.message;
-  std::printf("%s", r.report.c_str());
-  if (out) *out = r;
-  return r.summary;
-}
-
-double num(const io::Json& j, std::initializer_list<const char*> path) {
-  const io::Json* p = &j;
-  for (const char* k : path) {
-    p = p->find(k);
-    if (!p) {
-      ADD_FAILURE() << "summary.json has no " << k;
-      return std::nan("");
-    }
-  }
-  return p->is_null() ? std::nan("") : p->as_number();
-}
-
-// A member table of the summary; a missing one fails the test instead of crashing it.
-const io::Json& obj(const io::Json& j, const char* key) {
-  static const io::Json empty = io::Json::object();
-  const io::Json* p = j.find(key);
-  if (!p) {
-    ADD_FAILURE() << "summary.json has no " << key;
-    return empty;
-  }
-  return *p;
-}
-
-}  // namespace
-
-// Free jump at F1 = 3.5 between an inlet and an outlet, y1/dx = 5 (cases/free_jump_inlet.toml). The
-// outlet holds a fixed tailwater and the inlet's velocity is adjusted to hold the toe at x = 1.5 m
-// (flume.inlet.hold_toe_at), so the jump stands still and V1 settles where the jump's own momentum
-// balance holds; averages over 12-24 s, after the basin has drained to its steady state.
-// References and tolerances:
-//  - Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 with the F1 measured at the toe: within 5 % (the
-//    issue's target; measured -1.6 %, docs/validation-jump.md);
-//  - E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2)): within 5 points (the issue's target; measured +0.9);
-//  - Belanger with the sections' measured Boussinesq coefficients (momentum conservation with the run's
-//    velocity profiles and hydrostatic pressure, Chow 1959, section 3-7; the tailwater's beta2 is 1.18):
-//    within 5 % (measured +0.3 %; docs/validation-jump.md, session 12);
-//  - momentum conservation in flux form (validation-references 1.8 without its uniform-velocity and
-//    hydrostatic assumptions): S1 - S2 = F/rho with S = sum V (p/rho + u^2) per unit width at the y1
-//    and y2 sections and F the bed force between them, within 5 % of S1;
-//  - momentum conservation of the discrete system: the method-of-planes flux (pair forces across the
-//    section planes, through the bed's particles too, plus the advected momentum) P1 - P2 = F/rho within
-//    1 % of S1 (exact for a steady window; the batch standard error is about 0.8 % of S1; measured -0.2 %);
-//  - the water's volume: the clear-water depth sum V/w of the tailwater (y2 section) within 8 % of its
-//    surface depth, of the supercritical stream (y1) within 3 % (an incompressible column has y_V = y).
-//    Measured 0.945 and 0.984: downstream of the roller the particles stand wider apart than their
-//    continuity densities say, an error first order in dx (y_V/y at y2 0.889, 0.927, 0.945 for
-//    dx = 0.033, 0.025, 0.02; docs/validation-jump.md, session 10); the bound guards against it growing;
-//  - a jump that stands still: over the window the outflow equals the inflow within 3 % and the toe
-//    drifts less than 0.05 m/s (a drift c shifts Belanger's ratio by about c / sqrt(g y1), 5 %);
-//  - mass: held = initial + in - out - lost to round-off, and the discharge measured in the
-//    supercritical stream (x = 0.5 m) equals the inlet's mean q = V1 y1 over the window within 1 %;
-//  - F1 at the toe within 10 % of the case's 3.5 (the control moves V1, and the stream thickens
-//    towards the toe).
-TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
-  const CaseSpec spec = test::load_case("free_jump_inlet.toml");
-  RunResult r;
-  const io::Json s = run(spec, "free", &r);
-  const io::Json& j = obj(s, "jump");
-  const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"});
-  const double Y = diagnostics::belanger_ratio(F1);
-  EXPECT_NEAR(F1, 3.5, 0.35);
-  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
-  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
-  const io::Json& mb = obj(j, "momentum_balance");
-  EXPECT_NEAR(num(j, {"belanger_beta_deviation"}), 0.0, 0.05)
-      << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"});
-  EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
-  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
-      << "+- " << num(mb, {"planes_residual_stderr"});
-  EXPECT_NEAR(num(mb, {"volume_y2"}) / num(j, {"y2"}), 1.0, 0.08);
-  EXPECT_NEAR(num(mb, {"volume_y1"}) / num(j, {"y1"}), 1.0, 0.03);
-  const io::Json& m = obj(j, "mass_balance");
-  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
-  EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
-  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
-  const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
-  const auto& x = t.col("x");
-  const auto& q = t.col("discharge_mean");
-  const double q_in = spec.flume->inlet->depth * num(j, {"inlet_velocity_mean"});
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (std::abs(x[i] - 0.5) < 0.011) {
-      EXPECT_NEAR(q[i] / q_in, 1.0, 0.01) << "x = " << x[i];
-    }
-}
+using test::num;
+using test::obj;
+using test::run;
 
 // The same free jump with numerics.volume_correction = "summation" (filters/volume_correction.hpp), at
 // dx = 1/30 m (y1/dx = 3), where the tailwater's volume error is largest without it: there the
@@ -181,31 +88,6 @@ TEST(HydraulicJump, SluiceGateContraction) {
   EXPECT_NEAR(y_min / (Cc * a), 1.0, 0.10);
 }
 
-// Forced jump on a solid block (the seed's obstacle case, coarse): the momentum balance between the
-// y1 and y2 sections closes within 10 % of F/rho (the issue's target), F the streamwise force of the
-// fluid on the block and the bed in between (validation-references 1.8). Asserted in flux form,
-// S1 - S2 = F/rho with S = sum V (p/rho + u^2) measured at the sections, and with the method-of-planes
-// flux (the momentum the discrete system carries through the section planes; measured +2.7 % +- 5 % of
-// F/rho); and in depth form with the measured Boussinesq coefficients, g(y1^2 - y2^2)/2 +
-// q^2 (beta1/y1 - beta2/y2) (Chow 1959, Open-Channel Hydraulics, section 3-7; hydrostatic pressure on
-// the surface depths; measured -4.7 % of F/rho with beta1 = 1.99, beta2 = 1.70: the block's jet and the
-// wandering roller). The depth form with beta = 1, g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), is printed; it
-// misses here (closure -79 %: residual -100 against F/rho = 127 m^3/s^2) because the sections' velocity
-// profiles are far from uniform (docs/validation-jump.md, session 12).
-TEST(HydraulicJump, ObstacleMomentumBalance) {
-  const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
-  const io::Json s = run(spec, "obstacle");
-  const io::Json& mb = obj(obj(s, "jump"), "momentum_balance");
-  const double F = num(mb, {"F_over_rho"});
-  EXPECT_GT(F, 0.0) << "the block is pushed downstream";
-  EXPECT_NEAR(num(mb, {"flux_residual"}) / F, 0.0, 0.10)
-      << "S1 = " << num(mb, {"flux_S1"}) << ", S2 = " << num(mb, {"flux_S2"}) << ", F/rho = " << F;
-  EXPECT_NEAR(num(mb, {"planes_residual"}) / F, 0.0, 0.10)
-      << "P1 = " << num(mb, {"planes_S1"}) << ", P2 = " << num(mb, {"planes_S2"}) << " +- " << num(mb, {"planes_residual_stderr"});
-  EXPECT_NEAR(num(mb, {"beta_residual"}) / F, 0.0, 0.10)
-      << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"}) << ", M_beta = " << num(mb, {"beta_M"});
-}
-
 // Tailgate adjusted to hold a depth (cases/tailgate_control.toml): subcritical inflow q = 0.056 m^2/s,
 // target 0.2 m at x = 1.0 m, averages over 8-16 s. References:
 //  - the control objective: the held depth within 3 % of the target;
@@ -228,35 +110,4 @@ TEST(HydraulicJump, TailgateHoldsDepth) {
               100.0 * (H_run / H - 1.0));
   EXPECT_NEAR(H_run / H, 1.0, 0.10);
   EXPECT_NEAR(num(obj(j, "mass_balance"), {"window_out_over_in"}), 1.0, 0.02);
-}
-
-// Tailgate adjusted to hold the jump's toe (cases/tailgate_toe.toml): inlet y1 = 0.1 m at F1 = 3.5,
-// target toe 1.5 m, the gate 5.5 m downstream, open end; averages over 24-40 s (the start pushes the
-// toe upstream and the control brings it back by about 25 s). References and tolerances:
-//  - the control objective: the mean toe within 0.15 m (1.5 y1) of the target, drifting less than
-//    0.05 m/s (as the free jump: a drift c shifts Belanger's ratio by about c / sqrt(g y1));
-//  - Belanger y2/y1 within 5 % (the issue's target) and E_L/E1 within 5 points, from the summary's
-//    automatic sections: the y1 section ends where the averaged profile leaves its upstream plateau
-//    (3 % of the rise, here at 0.99 m), upstream of where the toe's excursions raise the mean depth
-//    (0.114 m at 1.0 m, 0.131 m at 1.2 m; with the section ending 2 sigma_toe before the mean toe,
-//    at 1.26 m, y1 was 0.116 m and y2/y1 +6.3 % off Belanger; docs/validation-jump.md);
-//  - that section measures the inlet's stream: y1 within 5 % of the inlet's 0.1 m (the stream
-//    thickens a little by the bed's drag before the toe);
-//  - steady state: outflow / inflow over the window within 3 % of 1; mass identity to round-off.
-TEST(HydraulicJump, TailgateHoldsToe) {
-  const CaseSpec spec = test::load_case("tailgate_toe.toml");
-  RunResult r;
-  const io::Json s = run(spec, "tailgate_toe", &r);
-  const io::Json& j = obj(s, "jump");
-  EXPECT_NEAR(num(j, {"x_toe"}), *spec.flume->tailgate->hold_toe_at, 0.15);
-  EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
-  const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"}), Y = diagnostics::belanger_ratio(F1);
-  std::printf("tailgate toe: y1 %.4f m, F1 %.3f, y2/y1 %.3f, Belanger %.3f (%+.1f %%)\n", num(j, {"y1"}), F1, ratio, Y,
-              100.0 * (ratio / Y - 1.0));
-  EXPECT_NEAR(num(j, {"y1"}) / spec.flume->inlet->depth, 1.0, 0.05);
-  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
-  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
-  const io::Json& m = obj(j, "mass_balance");
-  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
-  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
 }

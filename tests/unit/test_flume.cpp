@@ -56,16 +56,25 @@ std::string expect_case_error(const std::string& text, const std::vector<std::st
 
 TEST(Flume, InletFromDischargeAndFroudeMatchesTheSeed) {
   // Seed section 3.2: q = 10.96 m^2/s gives y1 = 1.76, 1.0, 0.846, 0.788 m for F1 = 1.5, 3.5, 4.5, 5.0
-  // (y1 = (q / (F1 sqrt g))^(2/3)); the seed prints them to 2-3 digits.
+  // (y1 = (q / (F1 sqrt g))^(2/3)); the seed prints them to 2-3 digits. The inlet's columns hold whole
+  // particles, so y1 is the nearest multiple of dx and q is kept: V1 = q / y1, and F1 = q / (sqrt(g)
+  // y1^1.5) is off the asked value by at most 1.5 (dx/2) / y1 (relative).
   const double expect[][2] = {{1.5, 1.76}, {3.5, 1.0}, {4.5, 0.846}, {5.0, 0.788}};
-  for (const auto& e : expect) {
-    const std::string text = "[case]\nname = \"t\"\n[numerics]\ndx = 0.1\n[time]\nend = 1.0\n[flume]\nlength = 20.0\n"
-                             "wall_height = 12.0\n[flume.inlet]\ndischarge = 10.96\nfroude = " + std::to_string(e[0]) + "\n";
-    const CaseSpec s = parse_case_string(text, {}, "test");
-    ASSERT_TRUE(s.flume && s.flume->inlet);
-    EXPECT_NEAR(s.flume->inlet->depth, e[1], 0.005) << "F1 = " << e[0];
-    EXPECT_NEAR(s.flume->inlet->velocity * s.flume->inlet->depth, 10.96, 1e-12);
-    EXPECT_NEAR(s.flume->inlet->velocity / std::sqrt(9.81 * s.flume->inlet->depth), e[0], 1e-12);
+  for (const double dx : {0.01, 0.03}) {
+    for (const auto& e : expect) {
+      const std::string text = "[case]\nname = \"t\"\n[numerics]\ndx = " + std::to_string(dx) +
+                               "\n[time]\nend = 1.0\n[flume]\nlength = 20.0\n"
+                               "wall_height = 12.0\n[flume.inlet]\ndischarge = 10.96\nfroude = " + std::to_string(e[0]) + "\n";
+      const CaseSpec s = parse_case_string(text, {}, "test");
+      ASSERT_TRUE(s.flume && s.flume->inlet);
+      const double y1 = s.flume->inlet->depth;
+      EXPECT_NEAR(y1, e[1], 0.5 * dx + 0.005) << "F1 = " << e[0];
+      EXPECT_NEAR(y1 / dx, std::round(y1 / dx), 1e-9) << "F1 = " << e[0];
+      EXPECT_NEAR(s.flume->inlet->velocity * y1, 10.96, 1e-12);
+      const double F1 = s.flume->inlet->velocity / std::sqrt(9.81 * y1);
+      EXPECT_NEAR(F1 / e[0] - 1.0, 0.0, 1.5 * 0.5 * dx / y1 + 1e-9) << "F1 = " << e[0] << ", dx = " << dx;
+      Simulation sim(s);  // and the flume builds (its inlet-depth check passes)
+    }
   }
 }
 

@@ -78,7 +78,7 @@ struct Obstacle { double x = 0.0, thickness = 0.79, height = 1.58; };  // solid 
 struct PorousArray {                   // staggered cylinder array (seed section 3.2, eq. 18)
   double x = 13.88, length = 4.0, height = 1.0, diameter = 0.16;
   int rows = 6;                        // rows along the flow; 0 = chosen with the per-row count
-  double porosity = 0.85;              // phi = 1 - V_s / V_t, (0, 1]; 1 = no obstacle; 0 is [flume.obstacle]
+  double porosity = 0.85;              // phi = 1 - V_s / V_t, [0, 1]; 1 = no obstacle; 0 = a solid block of the outline
   double porosity_tolerance = 0.02;    // |achieved - target| allowed
 };
 struct Reservoir { double length = 20.0, depth = 10.0; };  // upstream of the gate, hydrostatic start

@@ -31,7 +31,7 @@ inline constexpr Range volume_correction_blend = {0.0, 1.0, true, false};  // (0
 
 inline constexpr Range porous_rows = closed(0, 200);
 inline constexpr Range inlet_froude = {1.0, 20.0, true, false};  // supercritical inflow
-inline constexpr Range porosity = {0.0, 1.0, true, false};     // 0 is [flume.obstacle]
+inline constexpr Range porosity = {0.0, 1.0, false, false};    // 0 solid block, 1 no obstacle
 
 inline constexpr Range t_end = positive();
 inline constexpr Range series_interval = positive();

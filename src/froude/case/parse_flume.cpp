@@ -85,7 +85,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
     t.read("height", v.height);
   });
   read_feature(r, "porous", kPorousKeys, f.porous, [](const Reader& t, PorousArray& v) {
-    t.require("porosity", "the target porosity phi = 1 - V_s/V_t, (0, 1]");
+    t.require("porosity", "the target porosity phi = 1 - V_s/V_t, [0, 1] (0: a solid block of the outline, 1: no obstacle)");
     t.read("x", v.x);
     t.read("length", v.length);
     t.read("height", v.height);
@@ -95,7 +95,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
     t.read("porosity_tolerance", v.porosity_tolerance);
   });
   const double g = std::hypot(s.gravity[0], s.gravity[1]);
-  read_feature(r, "inlet", kInletKeys, f.inlet, [g](const Reader& t, Inlet& v) {
+  read_feature(r, "inlet", kInletKeys, f.inlet, [g, dx = s.dx](const Reader& t, Inlet& v) {
     t.read("length", v.length);
     t.read("hold_toe_at", v.hold_toe_at);
     t.read("toe_response_time", v.toe_response_time);
@@ -112,6 +112,10 @@ void read_flume(const Reader& top, CaseSpec& s) {
       check_range(t.key("discharge"), q, positive());
       check_range(t.key("froude"), F, case_limits::inlet_froude);
       v.depth = std::pow(q / (F * std::sqrt(g)), 2.0 / 3.0);
+      // The inlet's columns hold whole particles: y1 is taken to the nearest multiple of dx (at least
+      // one) and q is kept, so V1 = q / y1 and the built F1 = q / (sqrt(g) y1^1.5) differs from the
+      // asked one by 1.5 times y1's rounding ([derived] inlet_froude in resolved.toml gives it).
+      if (dx > 0.0) v.depth = std::max(1.0, std::round(v.depth / dx)) * dx;
       v.velocity = q / v.depth;
       return;
     }

@@ -164,7 +164,7 @@ void check_flume(const CaseSpec& s) {
     check_range("flume.porous.height", f.porous->height, case_detail::Range{0.0, f.wall_height, true, false});
     check_range("flume.porous.diameter", f.porous->diameter, pos);
     check_range("flume.porous.rows", f.porous->rows, lim::porous_rows);
-    check_range("flume.porous.porosity", f.porous->porosity, case_detail::Range{0.0, 1.0, true, false});
+    check_range("flume.porous.porosity", f.porous->porosity, case_limits::porosity);
     check_range("flume.porous.porosity_tolerance", f.porous->porosity_tolerance, case_detail::Range{0.0, 0.5, true, false});
   }
   if (f.inlet) {

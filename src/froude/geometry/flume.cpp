@@ -221,7 +221,16 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
                                   f.obstacle->thickness, support, f.obstacle->thickness / (2 * h / dx)));
     L.walls.push_back(bed_block(f, f.obstacle->x, f.obstacle->thickness, f.obstacle->height, walls, "obstacle"));
   }
-  if (f.porous && f.porous->porosity < 1.0) {
+  if (f.porous && f.porous->porosity == 0.0) {
+    // Porosity 0: the seed's solid block, the array's outline filled (body "porous", so that the
+    // force on it is reported as the array's).
+    const PorousArray& p = *f.porous;
+    check_in_basin(p.x, p.length, "flume.porous.x");
+    L.walls.push_back(bed_block(f, p.x, p.length, p.height, walls, "porous"));
+    L.porosity_target = 0.0;
+    L.porosity_geometric = 0.0;
+    L.porosity_particles = 0.0;
+  } else if (f.porous && f.porous->porosity < 1.0) {
     const PorousArray& p = *f.porous;
     check_in_basin(p.x, p.length, "flume.porous.x");
     CylinderArraySpec cs{p.x, p.length, bed_z(f, p.x), p.height, p.diameter, p.rows, p.porosity,

@@ -140,6 +140,12 @@ void Json::push_back(Json v) {
   items_.push_back(std::move(v));
 }
 
+const Json& Json::at(std::size_t i) const {
+  if (kind_ != Kind::Array) wrong_kind("array", kind_);
+  if (i >= items_.size()) throw Error("JSON: index " + std::to_string(i) + " past the array's " + std::to_string(items_.size()) + " elements");
+  return items_[i];
+}
+
 std::size_t Json::size() const { return kind_ == Kind::Array || kind_ == Kind::Object ? items_.size() : 0; }
 
 bool Json::as_bool() const {

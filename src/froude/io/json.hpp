@@ -55,6 +55,9 @@ class Json {
   // Appends to an array; a null value becomes an empty array first, any other non-array throws.
   void push_back(Json v);
 
+  // Element i of an array; throws froude::Error for other kinds or an index out of range.
+  const Json& at(std::size_t i) const;
+
   // Members of an object or elements of an array; 0 for other kinds.
   std::size_t size() const;
 
