@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   std::string case_file, out_dir;
   int threads = 0;
   std::vector<std::string> overrides;
-  bool no_frames = false, quiet = false;
+  bool no_frames = false, quiet = false, verbose = false;
 
   auto* run = app.add_subcommand("run",
                                  "Run a case. Writes resolved.toml, frames/*.vtp + frames.pvd (open in ParaView), "
@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_flag("--no-frames", no_frames, "skip VTK frames (series and summary only)");
   run->add_flag("--quiet,-q", quiet, "no progress lines");
+  run->add_flag("--verbose,-v", verbose, "flumes: also print every diagnostic of the jump (the momentum balance's forms, "
+                                         "the sections, the volume and mass depths); all are in summary.json");
 
   auto* check = app.add_subcommand("check", "Validate a case and print the resolved case (defaults and derived "
                                             "values) without running it.");
@@ -154,6 +156,7 @@ int main(int argc, char** argv) {
                 r.t, static_cast<long long>(r.steps), r.wall_seconds, r.n_fluid, r.n_wall, r.particle_steps_per_s);
     std::printf("mass %.6g kg/m (initial %.6g, %zu particles left the domain); kinetic %.4g J/m, potential %.4g J/m\n",
                 r.mass, r.mass_initial, r.removed, r.kinetic, r.potential);
+    if (verbose && !r.report_detail.empty()) std::printf("%s", r.report_detail.c_str());
     if (!r.report.empty()) std::printf("%s", r.report.c_str());
     std::printf("output: %s (summary.json, series.csv, frames.pvd, resolved.toml)\n", r.out_dir.string().c_str());
     if (r.status == froude::RunStatus::unstable) {

@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFROUDE_BUILD_TESTS=OFF -DFROUDE_BUILD_BENCH=OFF > /dev/null
 cmake --build build -j"$(nproc)" --target froude
-# The default case: a coarse porous flume; the run ends by printing the jump's F1, y2/y1 beside
-# Belanger's value, E_L/E1 and the momentum balance (the dam break: cases/dam_break_2d.toml).
-./build/froude run cases/porous_jump_coarse.toml --out runs/porous_jump_coarse "$@"
+# The default case: a jump held on a porous cylinder array; the run ends with the engineer's report
+# (F1, y1, y2, y2/y1 beside Belanger's, E_L/E1, the jump length, the toe, steady or not, warnings).
+./build/froude run cases/porous_jump_quick.toml --out runs/porous_jump_quick "$@"

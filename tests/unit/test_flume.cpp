@@ -273,7 +273,7 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   // The quick-start flume for a few steps: every flume output exists and the summary has the jump
   // block with the porous array as built (the code paths of the long verification runs, cheap enough
   // for the sanitizer build).
-  CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_coarse.toml",
+  CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_quick.toml",
                                {"time.end=0.02", "time.average_from=0.0", "time.series_interval=0.005", "time.output_interval=0.01"});
   RunOptions o;
   o.out_dir = std::filesystem::temp_directory_path() / "froude_unit_flume_run";
@@ -362,7 +362,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     EXPECT_NEAR(mb.find("planes_residual")->as_number(), P1 - P2 - F, 1e-9 * P1);
     EXPECT_NEAR(mb.find("section1_depth_vs_planes")->as_number(), M1 / P1 - 1.0, 1e-12);
     EXPECT_NEAR(mb.find("section2_depth_vs_planes")->as_number(), M2 / P2 - 1.0, 1e-12);
-    EXPECT_NE(r.report.find("momentum flux through the planes"), std::string::npos) << r.report;
+    EXPECT_NE(r.report_detail.find("momentum flux through the planes"), std::string::npos) << r.report_detail;
     // Batch standard errors: the run has them (7 samples over 10 batches: 7 batches), `analyse` has no batches.
     for (const char* k : {"flux_residual_stderr", "planes_residual_stderr"}) {
       const double e = mb.find(k)->is_null() ? std::nan("") : mb.find(k)->as_number();
@@ -382,7 +382,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     const double Mv = 0.5 * g * (yv1 * yv1 - yv2 * yv2) + qq * qq * (1.0 / yv1 - 1.0 / yv2);
     EXPECT_NEAR(mb.find("volume_M")->as_number(), Mv, 1e-9 * std::abs(Mv) + 1e-12);
     EXPECT_NEAR(mb.find("volume_residual")->as_number(), Mv - F, 1e-9 * std::abs(Mv) + 1e-12);
-    EXPECT_NE(r.report.find("clear-water depth"), std::string::npos) << r.report;
+    EXPECT_NE(r.report_detail.find("clear-water depth"), std::string::npos) << r.report_detail;
     for (const char* k : {"volume_y1", "volume_y2", "volume_M"})  // `froude analyse` reads the column back
       EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-7 * std::abs(mb.find(k)->as_number())) << k;
   }
@@ -393,7 +393,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     EXPECT_NEAR(mb.find("beta1")->as_number(), 1.0, 0.01);
     for (const char* k : {"beta1", "beta2", "beta_M", "pressure_over_hydrostatic1", "pressure_over_hydrostatic2"})
       EXPECT_NEAR(mb2.find(k)->as_number(), mb.find(k)->as_number(), 1e-6 * std::abs(mb.find(k)->as_number()) + 1e-9) << k;
-    EXPECT_NE(r.report.find("depth form with beta"), std::string::npos) << r.report;
+    EXPECT_NE(r.report_detail.find("depth form with beta"), std::string::npos) << r.report_detail;
   }
   // The mass depth y_m = sum m_i / (rho0 w). Reference: the same whole columns, of mass rho dx^2 with rho
   // the hydrostatic density (at most p/c0^2 = 0.1 % above rho0 here): y_m equals the surface depth to 1 %,
@@ -403,7 +403,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     EXPECT_NEAR(ym1 / j.find("y1")->as_number(), 1.0, 0.01);
     EXPECT_NEAR(ym2 / j.find("y2")->as_number(), 1.0, 0.01);
     EXPECT_NEAR(j.find("surface_over_mass_y2")->as_number(), j.find("y2")->as_number() / ym2, 1e-12);
-    EXPECT_NE(r.report.find("mass depth"), std::string::npos) << r.report;
+    EXPECT_NE(r.report_detail.find("mass depth"), std::string::npos) << r.report_detail;
     for (const char* k : {"mass_y1", "mass_y2"})  // `froude analyse` reads the column back
       EXPECT_NEAR(a.json.find(k)->as_number(), j.find(k)->as_number(), 1e-7 * j.find(k)->as_number()) << k;
   }

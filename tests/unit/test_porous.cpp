@@ -184,7 +184,7 @@ TEST(PorousCylinderArray, LimitsAndBadValues) {
   EXPECT_TRUE(open.centres.empty());
   EXPECT_EQ(open.porosity_achieved, 1.0);
   std::string key;
-  EXPECT_NE(error_of(seed(0.0, 6), 0.02, &key).find("solid obstacle"), std::string::npos);
+  EXPECT_NE(error_of(seed(0.0, 6), 0.02, &key).find("solid block"), std::string::npos);
   EXPECT_EQ(key, "flume.porous.porosity");
   auto big = seed(0.85, 6);
   big.diameter = 1.2;
@@ -221,4 +221,41 @@ TEST(PorousLatticePorosity, ConvergesToGeometric) {
   const double finer = lattice_porosity(a, s.x0, s.length, s.z_bed, s.height, kD / 80);
   EXPECT_NEAR(finer, a.porosity_achieved, 0.002);
   EXPECT_EQ(lattice_porosity(CylinderArray{}, 0, 1, 0, 1, 0.1), 1.0) << "no cylinders";
+}
+
+// Layout "even_gaps": the seed's array (D = 0.16 m, 4 m x 1 m) at porosity 0.68 is resolved at
+// dx = 0.024 m (every clearance between walls >= 3 dx), where the tube bank needs dx <= 0.0125. The
+// references are computed here from the centres themselves, not from the designer's own numbers:
+// the porosity by eq. 18 from the count, the clearances by brute force over every pair of cylinders and
+// every cylinder to the bed, the even rows' equal spacing (bed, in-row and top clearances one gap).
+TEST(PorousCylinderArray, EvenGapsResolvesTheSeedsPorosity068) {
+  const double dx = 0.024;
+  CylinderArraySpec s = seed(0.68, 0);
+  s.layout = PorousLayout::even_gaps;
+  const CylinderArray a = design_cylinder_array(s, dx, kPrefix);
+  const double N = static_cast<double>(a.centres.size());
+  EXPECT_NEAR(a.porosity_achieved, 1.0 - N * kPi * kD * kD / (4.0 * kL * kH), 1e-12);
+  EXPECT_NEAR(a.porosity_achieved, 0.68, 0.02);
+  double gap = 1e300;
+  for (std::size_t i = 0; i < a.centres.size(); ++i) {
+    const Vec2& c = a.centres[i];
+    gap = std::min(gap, c[1] - 0.5 * kD);  // to the bed
+    EXPECT_GE(c[0] - 0.5 * kD, kX0 - 1e-12);          // inside the region
+    EXPECT_LE(c[0] + 0.5 * kD, kX0 + kL + 1e-12);
+    EXPECT_LE(c[1] + 0.5 * kD, kH + 1e-12);
+    for (std::size_t j = i + 1; j < a.centres.size(); ++j)
+      gap = std::min(gap, std::hypot(c[0] - a.centres[j][0], c[1] - a.centres[j][1]) - kD);
+  }
+  EXPECT_GE(gap, 3.0 * dx * (1.0 - 1e-9));
+  EXPECT_NEAR(gap, a.min_gap, 1e-12);
+  // An even row: n cylinders with one clearance g at the bed, between them and at the top.
+  std::vector<double> z;
+  for (const Vec2& c : a.centres)
+    if (std::abs(c[0] - a.centres.front()[0]) < 1e-12) z.push_back(c[1]);
+  ASSERT_GE(z.size(), 2u);
+  const double g = z[0] - 0.5 * kD;
+  for (std::size_t k = 1; k < z.size(); ++k) EXPECT_NEAR(z[k] - z[k - 1] - kD, g, 1e-12);
+  EXPECT_NEAR(kH - z.back() - 0.5 * kD, g, 1e-12);
+  // The tube bank cannot resolve it at this dx.
+  EXPECT_NE(error_of(seed(0.68, 0), dx).find("cannot be reached"), std::string::npos);
 }

@@ -15,6 +15,9 @@ enum class BeemanPosition { sphysics, textbook };                // corrector us
 enum class BeemanStart { priming_step, copy_rates };             // zero-length first step, or F^{-1} := F^0
 enum class WallKind { dynamic, monaghan_kos };
 enum class Lattice { square, staggered };                         // staggered = BCC (second particle at +dx/2,+dz/2)
+// Cylinder array layout across the flow: even rows at (k + 1/2) S_T from the bed ("tube_bank": bed and top
+// clearances half the in-row gap), or with every clearance equal to the in-row gap ("even_gaps").
+enum class PorousLayout { tube_bank, even_gaps };
 enum class ShapeKind { box, polygon, polyline };
 enum class FluidSide { left, right, both, inside, outside };      // which side of a wall line the fluid is on
 enum class ProbeKind { pressure, front, depth };
@@ -80,6 +83,7 @@ struct PorousArray {                   // staggered cylinder array (seed section
   int rows = 6;                        // rows along the flow; 0 = chosen with the per-row count
   double porosity = 0.85;              // phi = 1 - V_s / V_t, [0, 1]; 1 = no obstacle; 0 = a solid block of the outline
   double porosity_tolerance = 0.02;    // |achieved - target| allowed
+  PorousLayout layout = PorousLayout::tube_bank;
 };
 struct Reservoir { double length = 20.0, depth = 10.0; };  // upstream of the gate, hydrostatic start
 struct Inlet {                         // prescribed supercritical inflow: depth y1, velocity V1

@@ -240,6 +240,7 @@ std::string case_to_toml(const CaseSpec& s) {
       w.integer("rows", f.porous->rows);
       w.num("porosity", f.porous->porosity);
       w.num("porosity_tolerance", f.porous->porosity_tolerance);
+      w.str("layout", to_string(f.porous->layout));
     }
     if (f.inlet) {
       w.table("flume.inlet");

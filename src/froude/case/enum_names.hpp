@@ -73,6 +73,10 @@ inline constexpr std::array<EnumName<Lattice>, 2> lattice{{
     {"square", Lattice::square},
     {"staggered", Lattice::staggered},
 }};
+inline constexpr std::array<EnumName<PorousLayout>, 2> porous_layout{{
+    {"tube_bank", PorousLayout::tube_bank},
+    {"even_gaps", PorousLayout::even_gaps},
+}};
 inline constexpr std::array<EnumName<ShapeKind>, 3> shape{{
     {"box", ShapeKind::box},
     {"polygon", ShapeKind::polygon},
@@ -132,6 +136,7 @@ constexpr std::span<const EnumName<DensityDiffusion>> enum_names(DensityDiffusio
   return enum_tables::density_diffusion;
 }
 constexpr std::span<const EnumName<Lattice>> enum_names(Lattice) { return enum_tables::lattice; }
+constexpr std::span<const EnumName<PorousLayout>> enum_names(PorousLayout) { return enum_tables::porous_layout; }
 constexpr std::span<const EnumName<ShapeKind>> enum_names(ShapeKind) { return enum_tables::shape; }
 constexpr std::span<const EnumName<FluidSide>> enum_names(FluidSide) { return enum_tables::fluid_side; }
 constexpr std::span<const EnumName<ProbeKind>> enum_names(ProbeKind) { return enum_tables::probe; }
@@ -181,6 +186,7 @@ constexpr std::string_view to_string(Turbulence v) { return enum_to_string(v); }
 constexpr std::string_view to_string(FlumeEnd v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityDiffusion v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Lattice v) { return enum_to_string(v); }
+constexpr std::string_view to_string(PorousLayout v) { return enum_to_string(v); }
 constexpr std::string_view to_string(ShapeKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(FluidSide v) { return enum_to_string(v); }
 constexpr std::string_view to_string(ProbeKind v) { return enum_to_string(v); }

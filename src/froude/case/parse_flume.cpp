@@ -93,6 +93,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
     t.read("rows", v.rows, case_limits::porous_rows);
     t.read("porosity", v.porosity);
     t.read("porosity_tolerance", v.porosity_tolerance);
+    t.read_enum("layout", v.layout);
   });
   const double g = std::hypot(s.gravity[0], s.gravity[1]);
   read_feature(r, "inlet", kInletKeys, f.inlet, [g, dx = s.dx](const Reader& t, Inlet& v) {

@@ -74,7 +74,7 @@ inline constexpr KeyDef kTailgateKeys[] = {{"x"},           {"height"},        {
                                     {"max_height"}};
 inline constexpr KeyDef kObstacleKeys[] = {{"x"}, {"thickness"}, {"height"}};
 inline constexpr KeyDef kPorousKeys[] = {{"x"},    {"length"},   {"height"},            {"diameter"},
-                                  {"rows"}, {"porosity"}, {"porosity_tolerance"}};
+                                  {"rows"}, {"porosity"}, {"porosity_tolerance"}, {"layout"}};
 inline constexpr KeyDef kInletKeys[] = {{"depth"},  {"velocity"},    {"froude"},           {"discharge"},
                                         {"length"}, {"hold_toe_at"}, {"toe_response_time"}};
 inline constexpr KeyDef kOutletKeys[] = {{"depth"}, {"length"}, {"hold_toe_at"}, {"toe_response_time"}};

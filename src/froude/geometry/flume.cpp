@@ -234,7 +234,7 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     const PorousArray& p = *f.porous;
     check_in_basin(p.x, p.length, "flume.porous.x");
     CylinderArraySpec cs{p.x, p.length, bed_z(f, p.x), p.height, p.diameter, p.rows, p.porosity,
-                         p.porosity_tolerance};
+                         p.porosity_tolerance, p.layout};
     const CylinderArray arr = design_cylinder_array(cs, dx, "flume.porous");
     for (const auto& c : arr.centres) {
       const Polyline circ = circle_polygon(c, 0.5 * arr.diameter, dx);  // wall particles every ~dx

@@ -19,13 +19,25 @@ constexpr double kRelEps = 1e-9;  // rounding slack in the gap and tolerance com
 struct Layout {
   int rows = 0, n = 0, count = 0;
   double s_l = 0.0, s_t = 0.0, porosity = 1.0, min_gap = 0.0;
+  double z_first = 0.0;  // the first cylinder of an even row, above the bed
 };
 
 Layout evaluate(const CylinderArraySpec& s, int rows, int n) {
-  Layout c{rows, n, (rows + 1) / 2 * n + rows / 2 * (n - 1), s.length / rows, s.height / n, 1.0, 0.0};
+  Layout c{rows, n, (rows + 1) / 2 * n + rows / 2 * (n - 1), s.length / rows, s.height / n, 1.0, 0.0, 0.0};
   const double d = s.diameter, r = 0.5 * d;
   c.porosity = 1.0 - c.count * std::numbers::pi * d * d / (4.0 * s.length * s.height);
-  double g = std::min(0.5 * c.s_l - r, 0.5 * c.s_t - r);  // ends; even rows to bed and top
+  double edge = 0.5 * c.s_t - r;  // even rows to bed and top
+  double ends = 0.5 * c.s_l - r;  // first and last rows to the region's ends
+  c.z_first = 0.5 * c.s_t;
+  if (s.layout == PorousLayout::even_gaps) {
+    const double gap = (s.height - n * d) / (n + 1);
+    c.s_t = d + gap;
+    c.z_first = gap + r;
+    edge = gap;
+    // The region's ends are not walls: the end rows need only lie inside it (no clearance to resolve).
+    if (ends >= 0.0) ends = std::numeric_limits<double>::infinity();
+  }
+  double g = std::min(ends, edge);
   if (n >= 2) g = std::min(g, c.s_t - d);                  // neighbours in a row
   if (n >= 2 && rows >= 2) g = std::min(g, std::hypot(c.s_l, 0.5 * c.s_t) - d);  // adjacent rows
   if (rows >= 3) g = std::min(g, 2.0 * c.s_l - d);          // rows two apart (same z)
@@ -87,8 +99,8 @@ CylinderArray design_cylinder_array(const CylinderArraySpec& s, double dx, const
                                                  s.diameter, s.length, s.height));
   if (s.rows < 0) throw CaseError(key("rows"), fmt::format("rows must be >= 0 (0 = choose); got {}", s.rows));
   if (!(s.porosity > 0.0 && s.porosity <= 1.0))
-    throw CaseError(key("porosity"), fmt::format("porosity {} must be in (0, 1]; porosity 0 is a solid block: "
-                                                 "describe it as a solid obstacle instead",
+    throw CaseError(key("porosity"), fmt::format("porosity {} must be in (0, 1] for a cylinder array (the flume builds "
+                                                 "porosity 0 as a solid block of the array's outline)",
                                                  s.porosity));
   if (!(s.porosity_tolerance >= 0.0 && s.porosity_tolerance < 1.0))
     throw CaseError(key("porosity_tolerance"),
@@ -149,9 +161,9 @@ CylinderArray design_cylinder_array(const CylinderArraySpec& s, double dx, const
   for (int i = 0; i < c.rows; ++i) {
     const double x = s.x0 + (i + 0.5) * c.s_l;
     if (i % 2 == 0)
-      for (int k = 0; k < c.n; ++k) a.centres.push_back(Vec2{{x, s.z_bed + (k + 0.5) * c.s_t}});
+      for (int k = 0; k < c.n; ++k) a.centres.push_back(Vec2{{x, s.z_bed + c.z_first + k * c.s_t}});
     else
-      for (int k = 1; k < c.n; ++k) a.centres.push_back(Vec2{{x, s.z_bed + k * c.s_t}});
+      for (int k = 1; k < c.n; ++k) a.centres.push_back(Vec2{{x, s.z_bed + c.z_first + (k - 0.5) * c.s_t}});
   }
   return a;
 }

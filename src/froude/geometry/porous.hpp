@@ -10,7 +10,14 @@
 // S_L = L / rows, row i centred at x0 + (i + 1/2) S_L. Transverse pitch S_T = H / n for an integer n:
 // even rows (i = 0, 2, ...) hold n cylinders at z_bed + (k + 1/2) S_T, k = 0..n-1; odd rows are
 // shifted by S_T / 2 and hold n - 1 at z_bed + k S_T, k = 1..n-1 (none cuts the bed or the top).
-// So N = ceil(rows/2) n + floor(rows/2) (n - 1). n is chosen to bring the porosity closest to the
+// So N = ceil(rows/2) n + floor(rows/2) (n - 1). That is layout "tube_bank" (the bed and the top are
+// the bank's symmetry planes: their clearance is half the in-row gap). Layout "even_gaps" keeps the
+// counts and the shift but spaces an even row so that the bed, the top and the in-row clearances are
+// one gap g = (H - n D) / (n + 1): S_T = D + g, even rows at z_bed + g + D/2 + k S_T, odd rows between
+// them; the first and last rows need only lie inside the region (its ends are not walls, so their
+// clearance is not a gap to resolve). At the same porosity its smallest clearance is larger than the
+// tube bank's (the bed clearance is the whole gap, not half of it), so the same array is resolved at a
+// coarser dx. n is chosen to bring the porosity closest to the
 // target; with rows = 0 the row count is searched too (1..kMaxAutoRows, the seed's 6 preferred on a
 // tie, then the layout with the largest smallest gap).
 //
@@ -21,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/case/case.hpp"
 #include "froude/core/vec.hpp"
 #include "froude/geometry/polyline.hpp"
 
@@ -39,6 +47,7 @@ struct CylinderArraySpec {
   int rows = 0;          // transverse rows along the flow; 0 = choose (see above)
   double porosity = 1.0; // target phi in (0, 1]; 1 = no cylinders; 0 (solid block) is refused
   double porosity_tolerance = 0.02;  // |achieved - target| allowed (absolute)
+  PorousLayout layout = PorousLayout::tube_bank;  // across the flow (see below)
 };
 
 struct CylinderArray {

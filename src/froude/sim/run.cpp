@@ -11,6 +11,7 @@
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
 #include "froude/io/atomic_file.hpp"
+#include "froude/sim/jump_report.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/io/json.hpp"
 #include "froude/io/vtk.hpp"
@@ -268,7 +269,18 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     vc["kappa"] = sim.engine().params().volume.kappa;
     js["volume_correction"] = vc;
   }
-  if (jump) js["jump"] = jump->finish(sim, dir, res.report);
+  if (jump) {
+    js["jump"] = jump->finish(sim, dir, res.report_detail);
+    // The engineer's report and the verdict (steady, warnings); the research lines go to --verbose.
+    JumpContext jc = jump_context(spec);
+    jc.status = status_name(res.status);
+    const JumpVerdict v = judge_jump(js["jump"], jc);
+    res.report = engineer_report(js["jump"], jc, v);
+    js["jump"]["steady"] = v.steady;
+    io::Json w = io::Json::array();
+    for (const auto& s : v.warnings) w.push_back(s);
+    js["jump"]["warnings"] = w;
+  }
   io::Json files = io::Json::object();
   files["resolved_case"] = "resolved.toml";
   files["series"] = "series.csv";

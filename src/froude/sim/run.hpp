@@ -25,7 +25,8 @@ enum class RunStatus { completed, interrupted, unstable };
 struct RunResult {
   RunStatus status = RunStatus::completed;
   std::string message;           // diagnosis when unstable
-  std::string report;            // flumes: the jump's characteristics, as printed at the end
+  std::string report;            // flumes: the engineer's report (sim/jump_report.hpp), as printed at the end
+  std::string report_detail;     // flumes: every diagnostic line (the momentum balance's forms, ...), for --verbose
   double t = 0.0;
   std::int64_t steps = 0, sweeps = 0;
   std::size_t n_fluid = 0, n_wall = 0, removed = 0;

@@ -237,7 +237,9 @@ StudySpec parse_study_file(const std::filesystem::path& file) {
       c.factors.emplace_back(s.factor_keys[f], text);
       c.factor_numbers.push_back(value_number(*combo[f]));
       c.overrides.push_back(fmt::format("{}={}", s.factor_keys[f], text));
-      c.id += (c.id.empty() ? "" : "_") + shorts[f] + safe(text);
+      const std::string shown = combo[f]->is_string() ? std::string(combo[f]->as_string()->get()) : text;
+      if (!c.id.empty()) c.id += '_';
+      c.id += shorts[f] + safe(shown);
     }
     if (c.id.empty()) c.id = "base";
     if (ovr)
@@ -266,7 +268,9 @@ CaseSpec case_spec(const StudySpec& study, const StudyCase& c) {
     } catch (const CaseError& e) {
       std::string list;
       for (const auto& f : c.factors) list += (list.empty() ? "" : ", ") + f.first + " = " + f.second;
-      throw CaseError(e.key, fmt::format("{} (study case '{}': {})", e.what(), c.id, list));
+      std::string what = e.what();
+      if (!e.key.empty() && what.rfind(e.key + ": ", 0) == 0) what.erase(0, e.key.size() + 2);  // the key once
+      throw CaseError(e.key, fmt::format("{} (study case '{}': {})", what, c.id, list));
     }
   };
   CaseSpec spec = parse(ov);
@@ -280,7 +284,9 @@ CaseSpec case_spec(const StudySpec& study, const StudyCase& c) {
       else if (spec.flume->obstacle) x = spec.flume->obstacle->x;
       else throw CaseError("study.hold_toe_at", "\"array_face\" needs [flume.porous] or [flume.obstacle] in the base case");
     }
-    if (spec.flume->outlet) {
+    if (spec.flume->inlet && spec.flume->inlet->hold_toe_at) {
+      ov.push_back(fmt::format("flume.inlet.hold_toe_at={}", x));  // the case holds the toe with the inflow
+    } else if (spec.flume->outlet) {
       ov.push_back(fmt::format("flume.outlet.hold_toe_at={}", x));
       ov.push_back("flume.outlet.depth=0.0");
     } else if (spec.flume->tailgate) {

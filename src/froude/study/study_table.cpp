@@ -11,6 +11,7 @@
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/io/json_read.hpp"
+#include "froude/sim/jump_report.hpp"
 
 namespace froude::study {
 namespace {
@@ -126,11 +127,7 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
   if (s.flume && s.flume->tailgate && s.flume->tailgate->hold_toe_at) toe_target = *s.flume->tailgate->hold_toe_at;
   if (s.flume && s.flume->inlet && s.flume->inlet->hold_toe_at) toe_target = *s.flume->inlet->hold_toe_at;
 
-  const double F1 = num(j, {"F1"}), y1 = num(j, {"y1"}), y2 = num(j, {"y2"}), x_toe = num(j, {"x_toe"});
-  const double out_in = num(j, {"mass_balance", "window_out_over_in"}), drift = num(j, {"toe_velocity"});
-  const bool steady = rec.status == "completed" && std::isfinite(out_in) && std::abs(out_in - 1.0) <= kSteadyMass &&
-                      std::isfinite(drift) && std::isfinite(y1) && std::abs(drift) <= kSteadyToe * std::sqrt(g * y1);
-  row["steady"] = steady ? "yes" : "no";
+  const double y2 = num(j, {"y2"}), x_toe = num(j, {"x_toe"});
   row["porosity_asked"] = phi;
   const double built = num(j, {"porous", "porosity_geometric"});
   row["porosity_built"] = std::isfinite(built) ? built : phi;
@@ -180,8 +177,6 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
       if (any) {
         if (na) up_max = a_max, up_mean = a_sum / na;
         if (nb) dn_max = b_max, dn_mean = b_sum / nb;
-      } else {
-        warn.push_back("bed shear unavailable (bed_shear.csv is zero: no modelled bed stress in this case)");
       }
     } catch (const Error& e) {
       warn.push_back(std::string("bed_shear.csv unreadable: ") + e.what());
@@ -195,23 +190,14 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
   const double ws = num(&summary, {"wall_seconds"});
   row["wall_seconds"] = std::isfinite(ws) ? ws : rec.wall_s;
 
-  // Warnings: what should not be trusted in this row.
-  if (rec.status != "completed") warn.insert(warn.begin(), "run " + rec.status);
-  if (rec.status == "completed") {
-    const double samples = num(j, {"samples"});
-    if (!(samples >= kMinSamples)) warn.push_back(fmt::format("only {} samples in the averaging window", fmt_num(samples)));
-    if (!steady)
-      warn.push_back(fmt::format("not steady: outflow/inflow {} over the window, toe drift {} m/s", fmt_num(out_in), fmt_num(drift)));
-    if (std::isfinite(toe_target) && std::isfinite(x_toe) && std::isfinite(y1) && std::abs(x_toe - toe_target) > kToeTolerance_y1 * y1)
-      warn.push_back(fmt::format("toe at {} m, off its target {} m", fmt_num(x_toe), fmt_num(toe_target)));
-    if (phi < 1.0 && std::isfinite(x_toe) && std::isfinite(ax) && std::isfinite(y1) &&
-        (x_toe < ax - kToeTolerance_y1 * y1 || x_toe > ax + alen))
-      warn.push_back("toe off the array");
-    if (std::isfinite(F1) && std::isfinite(F1_asked) && std::abs(F1 / F1_asked - 1.0) > kF1Tolerance)
-      warn.push_back(fmt::format("measured F1 {} is {:+.0f} % from the asked {}", fmt_num(F1), 100 * (F1 / F1_asked - 1), fmt_num(F1_asked)));
-    if (const io::Json* m = j ? j->find("message") : nullptr; m && m->kind() == io::Json::Kind::String)
-      warn.push_back(m->as_string());
-  }
+  // Steady or not and the warnings: the same judgement as the run's report (sim/jump_report.hpp).
+  JumpContext jc = jump_context(s);
+  jc.status = rec.status;
+  static const io::Json empty = io::Json::object();
+  JumpVerdict v = judge_jump(j ? *j : empty, jc);
+  if (rec.status == "pending" || rec.status == "running") v.warnings.clear();
+  row["steady"] = v.steady ? "yes" : "no";
+  warn.insert(warn.end(), v.warnings.begin(), v.warnings.end());
   std::string w;
   for (const auto& x : warn) w += (w.empty() ? "" : "; ") + x;
   row["warnings"] = w;

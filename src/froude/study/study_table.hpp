@@ -28,16 +28,6 @@ struct CaseRecord {
   bool resumed = false;                // complete from an earlier run of the study
 };
 
-// The criteria of a steady jump (stated in docs/guide.md): over the averaging window the outflow equals
-// the inflow within kSteadyMass, and the toe drifts less than kSteadyToe sqrt(g y1) (a drift c shifts
-// Belanger's ratio by about c / sqrt(g y1)).
-inline constexpr double kSteadyMass = 0.03;
-inline constexpr double kSteadyToe = 0.05;
-// Warnings: measured F1 this far from the asked one (relative); the toe this far from its target, in y1.
-inline constexpr double kF1Tolerance = 0.05;
-inline constexpr double kToeTolerance_y1 = 2.0;
-inline constexpr int kMinSamples = 50;
-
 // One case's row: the column names of study_columns() in order, numbers or text.
 io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& plan, const CaseRecord& rec,
                   const std::filesystem::path& case_dir);

@@ -1,0 +1,51 @@
+// What a hydraulic engineer reads at the end of a flume run: the jump's characteristics against the
+// classical free jump in a dozen lines, whether the jump was steady, and warnings where a number should
+// not be trusted. The same judgement (steady or not, the warnings) fills the study's table. It reads
+// the summary's "jump" block (jump_monitor.cpp, averaged_jump.cpp), so that `froude run`, `froude
+// analyse` and `froude study` judge a run alike. The research diagnostics (the forms of the momentum
+// balance, the volume and mass depths) stay in summary.json and `froude run --verbose`.
+#pragma once
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "froude/case/case.hpp"
+#include "froude/io/json.hpp"
+
+namespace froude {
+
+// A steady jump: over the averaging window the outflow equals the inflow within kSteadyMass, and the
+// toe drifts less than kSteadyToe sqrt(g y1) (a drift c shifts Belanger's ratio by about c / sqrt(g y1)).
+inline constexpr double kSteadyMass = 0.03;
+inline constexpr double kSteadyToe = 0.05;
+// Warnings: the measured F1 this far from the asked one (relative); the toe this many y1 from its
+// target; fewer samples than this in the window; the y1 section outside uniform supercritical flow
+// (Boussinesq beta1 above, or the pressure's part below this fraction of hydrostatic).
+inline constexpr double kF1Tolerance = 0.05;
+inline constexpr double kToeTolerance_y1 = 2.0;
+inline constexpr int kMinSamples = 50;
+inline constexpr double kUniformBeta = 1.1;
+inline constexpr double kUniformPressure = 0.8;
+
+// What the case asked, for judging the jump.
+struct JumpContext {
+  std::string status = "completed";     // the run's status
+  double g = 9.81;
+  double F1_asked = std::nan("");       // the inlet's F1 as asked (or as built)
+  double toe_target = std::nan("");     // where a toe control holds the toe (m)
+  double array_x = std::nan(""), array_length = std::nan("");  // porous array or solid block (m)
+  double porosity_asked = 1.0;          // 1 no obstacle, 0 solid block
+  bool bed_shear_modelled = true;       // laminar viscosity on: the bed's shear stress is computed
+};
+JumpContext jump_context(const CaseSpec& spec);
+
+struct JumpVerdict {
+  bool steady = false;
+  std::vector<std::string> warnings;
+};
+JumpVerdict judge_jump(const io::Json& jump, const JumpContext& c);
+
+// The engineer's report: at most 9 lines plus one per warning.
+std::string engineer_report(const io::Json& jump, const JumpContext& c, const JumpVerdict& v);
+
+}  // namespace froude

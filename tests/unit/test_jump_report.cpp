@@ -1,0 +1,118 @@
+// The engineer's report and its judgement (sim/jump_report.hpp) on a hand-made summary "jump" block:
+// the steady criterion at its stated thresholds (outflow/inflow within 3 %, toe drift below
+// 0.05 sqrt(g y1): 0.0495 m/s at y1 = 0.1 m), each warning on its own cause and none on a clean jump,
+// and a report of at most 9 lines plus one per warning.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "froude/io/json.hpp"
+#include "froude/sim/jump_report.hpp"
+
+using namespace froude;
+
+namespace {
+
+io::Json clean_jump() {
+  io::Json j = io::Json::object();
+  j["samples"] = 150;
+  io::Json w = io::Json::array();
+  w.push_back(5.0);
+  w.push_back(8.0);
+  j["window"] = w;
+  j["y1"] = 0.1;
+  j["y2"] = 0.44;
+  j["F1"] = 3.45;
+  j["V1"] = 3.42;
+  j["q"] = 0.342;
+  j["y2_over_y1"] = 4.4;
+  j["y2_over_y1_belanger"] = 4.4;
+  j["EL_over_E1"] = 0.32;
+  j["EL_over_E1_belanger"] = 0.32;
+  j["jump_length"] = 2.6;
+  j["roller_length"] = 1.4;
+  j["x_toe"] = 1.62;
+  j["x_toe_spread"] = 0.05;
+  j["toe_velocity"] = 0.04;
+  io::Json m = io::Json::object();
+  m["window_out_over_in"] = 1.02;
+  j["mass_balance"] = m;
+  io::Json mb = io::Json::object();
+  mb["beta1"] = 1.01;
+  mb["pressure_over_hydrostatic1"] = 0.98;
+  j["momentum_balance"] = mb;
+  return j;
+}
+
+JumpContext context() {
+  JumpContext c;
+  c.F1_asked = 3.5;
+  c.toe_target = 1.6;
+  c.array_x = 1.6;
+  c.array_length = 1.0;
+  c.porosity_asked = 0.78;
+  return c;
+}
+
+bool has(const JumpVerdict& v, const std::string& what) {
+  return std::any_of(v.warnings.begin(), v.warnings.end(), [&](const std::string& w) { return w.find(what) != std::string::npos; });
+}
+
+}  // namespace
+
+TEST(JumpReport, CleanJumpIsSteadyWithoutWarnings) {
+  const JumpVerdict v = judge_jump(clean_jump(), context());
+  EXPECT_TRUE(v.steady);
+  EXPECT_TRUE(v.warnings.empty()) << v.warnings.front();
+  const std::string r = engineer_report(clean_jump(), context(), v);
+  EXPECT_LE(std::count(r.begin(), r.end(), '\n'), 9);
+  EXPECT_NE(r.find("y2/y1 = 4.4 (Belanger 4.4: +0.0 %)"), std::string::npos) << r;
+  EXPECT_NE(r.find("steady   yes"), std::string::npos) << r;
+}
+
+TEST(JumpReport, SteadyCriterionAtItsThresholds) {
+  io::Json j = clean_jump();
+  j["toe_velocity"] = 0.051;  // above 0.05 sqrt(9.81 * 0.1) = 0.0495 m/s
+  EXPECT_FALSE(judge_jump(j, context()).steady);
+  j["toe_velocity"] = -0.049;
+  EXPECT_TRUE(judge_jump(j, context()).steady);
+  j["mass_balance"]["window_out_over_in"] = 0.969;
+  const JumpVerdict v = judge_jump(j, context());
+  EXPECT_FALSE(v.steady);
+  EXPECT_TRUE(has(v, "not steady"));
+  JumpContext c = context();
+  c.status = "unstable";
+  j["mass_balance"]["window_out_over_in"] = 1.0;
+  EXPECT_FALSE(judge_jump(j, c).steady);
+  EXPECT_TRUE(has(judge_jump(j, c), "run unstable"));
+}
+
+TEST(JumpReport, EachWarningOnItsCause) {
+  auto with = [](const char* key, double v) {
+    io::Json j = clean_jump();
+    j[key] = v;
+    return judge_jump(j, context());
+  };
+  EXPECT_TRUE(has(with("samples", 20), "only 20 samples"));
+  EXPECT_TRUE(has(with("x_toe", 1.35), "off its target"));  // 2.5 y1 upstream of the target
+  EXPECT_FALSE(has(with("x_toe", 1.45), "off its target")); // 1.5 y1
+  EXPECT_TRUE(has(with("x_toe", 2.7), "toe off the array"));
+  EXPECT_TRUE(has(with("F1", 3.3), "measured F1"));         // -5.7 % from 3.5
+  EXPECT_FALSE(has(with("F1", 3.4), "measured F1"));        // -2.9 %
+  io::Json j = clean_jump();
+  j["momentum_balance"]["beta1"] = 1.27;
+  EXPECT_TRUE(has(judge_jump(j, context()), "not in uniform supercritical flow"));
+  j = clean_jump();
+  j["momentum_balance"]["pressure_over_hydrostatic1"] = 0.55;
+  EXPECT_TRUE(has(judge_jump(j, context()), "not in uniform supercritical flow"));
+  JumpContext c = context();
+  c.bed_shear_modelled = false;
+  EXPECT_TRUE(has(judge_jump(clean_jump(), c), "bed shear unavailable"));
+  // No obstacle: the toe's place relative to the array is not judged.
+  c = context();
+  c.porosity_asked = 1.0;
+  io::Json far = clean_jump();
+  far["x_toe"] = 2.7;
+  EXPECT_FALSE(has(judge_jump(far, c), "toe off the array"));
+}
