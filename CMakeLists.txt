@@ -40,6 +40,25 @@ target_include_directories(froude_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(froude_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX froude_flags
   PRIVATE froude_warnings)
 target_compile_definitions(froude_lib PUBLIC FROUDE_VERSION="${PROJECT_VERSION}")
+# The commit this build comes from, taken at configure time: `git describe --always --dirty` when
+# the source is a git checkout (.git is a folder, or a file in a worktree), else "unknown" (a
+# tarball). Reconfigure (cmake -S . -B build) to refresh it after committing.
+set(FROUDE_GIT_COMMIT "unknown")
+if(EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty
+                    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+                    OUTPUT_VARIABLE froude_describe OUTPUT_STRIP_TRAILING_WHITESPACE
+                    RESULT_VARIABLE froude_describe_rc ERROR_QUIET)
+    if(froude_describe_rc EQUAL 0 AND NOT froude_describe STREQUAL "")
+      set(FROUDE_GIT_COMMIT "${froude_describe}")
+    endif()
+  endif()
+endif()
+message(STATUS "froude ${PROJECT_VERSION}, commit ${FROUDE_GIT_COMMIT}")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/froude/core/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FROUDE_GIT_COMMIT=\"${FROUDE_GIT_COMMIT}\"")
 
 add_executable(froude apps/froude.cpp)
 target_link_libraries(froude PRIVATE froude_lib CLI11::CLI11 froude_warnings)
