@@ -1,5 +1,8 @@
 #include "froude/io/csv.hpp"
 
+#include <sys/types.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
@@ -72,10 +75,17 @@ CsvSeries::CsvSeries(const std::filesystem::path& file, std::vector<std::string>
   header += '\n';
   out_.reset(std::fopen(file_.c_str(), "wb"));
   if (!out_) throw Error(where + "cannot create: " + std::strerror(errno));
+  // Unbuffered: each fwrite goes to the file at once, so that nothing of a failed row stays in a
+  // buffer to be written later, after the truncation.
+  std::setvbuf(out_.get(), nullptr, _IONBF, 0);
   if (std::fwrite(header.data(), 1, header.size(), out_.get()) != header.size() ||
       std::fflush(out_.get()) != 0) {
-    throw Error(where + "cannot write: " + std::strerror(errno));
+    const int err = errno;
+    failed_ = true;
+    if (::ftruncate(::fileno(out_.get()), 0) != 0) { /* the error below stands */ }
+    throw Error(where + "cannot write the header: " + std::strerror(err != 0 ? err : EIO));
   }
+  committed_ = static_cast<long long>(header.size());
 }
 
 void CsvSeries::row(const std::vector<double>& values) {
@@ -91,10 +101,26 @@ void CsvSeries::row(const std::vector<double>& values) {
     line_.append(buf, static_cast<std::size_t>(len));
   }
   line_ += '\n';
+  if (failed_)
+    throw Error("CSV '" + file_.string() + "': an earlier row could not be written; the file ends at row " +
+                std::to_string(rows_));
+  errno = 0;
   if (std::fwrite(line_.data(), 1, line_.size(), out_.get()) != line_.size() ||
       std::fflush(out_.get()) != 0) {
-    throw Error("CSV '" + file_.string() + "': cannot write: " + std::strerror(errno));
+    const int err = errno != 0 ? errno : EIO;
+    failed_ = true;
+    // Whole rows or nothing: cut the part of this row that reached the file.
+    const int fd = ::fileno(out_.get());
+    const bool cut = ::ftruncate(fd, static_cast<off_t>(committed_)) == 0 &&
+                     ::lseek(fd, static_cast<off_t>(committed_), SEEK_SET) >= 0;
+    std::clearerr(out_.get());
+    throw Error("CSV '" + file_.string() + "': cannot write row " + std::to_string(rows_ + 1) + ": " +
+                std::strerror(err) +
+                (cut ? "; the file is kept up to its last complete row (" + std::to_string(rows_) + " rows)"
+                     : "; the file could not be truncated back to its last complete row"));
   }
+  committed_ += static_cast<long long>(line_.size());
+  ++rows_;
 }
 
 const std::vector<double>& CsvTable::col(std::string_view name) const {

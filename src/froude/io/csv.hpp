@@ -1,5 +1,6 @@
-// CSV time series: a writer that keeps every finished row on disk (each row is flushed, so a
-// killed run loses nothing but the row being written) and a reader for numeric CSV files with a
+// CSV time series: a writer that keeps every finished row on disk (each row is written whole and
+// flushed, so a killed run loses nothing but the row being written, and a full disk leaves the file
+// at its last complete row) and a reader for numeric CSV files with a
 // header line (the project's own output and the validation data in shared/validation-data/).
 #pragma once
 #include <cstddef>
@@ -19,9 +20,13 @@ class CsvSeries {
   // or when the file cannot be opened.
   CsvSeries(const std::filesystem::path& file, std::vector<std::string> columns);
 
-  // Appends one row, numbers printed with 10 significant digits ("%.10g"), and flushes it.
-  // Throws froude::Error if values.size() != columns().size() or the write fails.
+  // Appends one row, numbers printed with 10 significant digits ("%.10g"), and flushes it. The row
+  // is built in a buffer and written with one unbuffered fwrite: on a short write (a full disk, a
+  // file size limit) the file is truncated back to its last complete row and froude::Error names
+  // the file, the row and the system's reason. Throws froude::Error too if values.size() !=
+  // columns().size(). After a failed write every later row() throws.
   void row(const std::vector<double>& values);
+  std::size_t rows() const { return rows_; }  // complete rows on disk
 
   const std::vector<std::string>& columns() const { return columns_; }
   const std::filesystem::path& file() const { return file_; }
@@ -34,6 +39,9 @@ class CsvSeries {
   std::vector<std::string> columns_;
   std::unique_ptr<std::FILE, Closer> out_;
   std::string line_;  // reused row buffer
+  long long committed_ = 0;  // bytes on disk in complete lines (header and rows)
+  std::size_t rows_ = 0;
+  bool failed_ = false;
 };
 
 // A numeric CSV file read column-wise: names[i] is the header of columns[i].
