@@ -169,6 +169,11 @@ struct CaseSpec {
   VolumeCorrection volume_correction = VolumeCorrection::none;  // filters/volume_correction.hpp
   int volume_correction_every = 10;  // steps, [1, 100000]
   double volume_correction_blend = 0.01;  // fraction of the gap closed per application, (0, 1]
+  // Fluid that leaves the domain box (not through an outlet) above this fraction of the initial plus
+  // inflow mass stops the run as unstable, [0, 1]; 1 = never.
+  double max_fluid_loss = 0.01;
+  // Largest particle count (fluid + walls, estimated from the geometry before anything is built).
+  double max_particles = 5e6;
 
   // [time]
   double t_end = 1.0;                // s

@@ -28,6 +28,8 @@ inline constexpr Range wall_layers = closed(0, 20);
 inline constexpr Range filter_every = closed(1, 100000);
 inline constexpr Range volume_correction_every = closed(1, 100000);
 inline constexpr Range volume_correction_blend = {0.0, 1.0, true, false};  // (0, 1]
+inline constexpr Range max_fluid_loss = closed(0.0, 1.0);   // fraction of the initial + inflow mass
+inline constexpr Range max_particles = closed(1.0, 1e10);  // fluid + wall particles (estimated)
 
 inline constexpr Range porous_rows = closed(0, 200);
 inline constexpr Range inlet_froude = {1.0, 20.0, true, false};  // supercritical inflow
@@ -37,6 +39,14 @@ inline constexpr Range t_end = positive();
 inline constexpr Range series_interval = positive();
 inline constexpr Range progress_interval = positive();
 // output_interval: [0, t_end]
+// Intervals (time.output_interval when > 0, time.series_interval, the control response times) must
+// be at least the time step's floor max(numerics.dt_min, interval_floor_of_end * time.end): a smaller
+// one is lost in rounding (the output schedule would never advance).
+inline constexpr double interval_floor_of_end = 1e-9;
+// Flumes: numerics.dx against the flume's own scales: the basin holds at least this many spacings,
+// and every depth (reservoir, inlet, outlet, initial water) at least `min_spacings_per_depth`.
+inline constexpr double min_spacings_per_length = 10.0;
+inline constexpr double min_spacings_per_depth = 3.0;
 
 // numerics.dx against the domain: at least `min_cells_each_way` cells of `cell_over_h` * h along
 // each axis, at most `max_cells` cells in the whole domain.

@@ -138,6 +138,8 @@ std::string case_to_toml(const CaseSpec& s) {
   w.str("volume_correction", to_string(s.volume_correction));
   w.integer("volume_correction_every", s.volume_correction_every);
   w.num("volume_correction_blend", s.volume_correction_blend);
+  w.num("max_fluid_loss", s.max_fluid_loss);
+  w.num("max_particles", s.max_particles);
   w.table("numerics.beeman");
   w.str("position", to_string(s.beeman_position));
   w.str("start", to_string(s.beeman_start));

@@ -198,6 +198,8 @@ void read_numerics(const Reader& top, CaseSpec& s) {
   r.read_enum("volume_correction", s.volume_correction);
   r.read("volume_correction_every", s.volume_correction_every, case_limits::volume_correction_every);
   r.read("volume_correction_blend", s.volume_correction_blend);
+  r.read("max_fluid_loss", s.max_fluid_loss);
+  r.read("max_particles", s.max_particles);
   const Reader b(r.table("beeman"), r.key("beeman"));
   b.allow(kBeemanKeys);
   b.read_enum("position", s.beeman_position);

@@ -83,6 +83,43 @@ void check_polygon_area(const std::string& key, const std::vector<Point2>& v) {
 
 void check_numerics_rest(const CaseSpec& s);
 
+// The time step's floor: intervals below it are lost in rounding against the run's times.
+double interval_floor(const CaseSpec& s) { return std::max(s.dt_min, lim::interval_floor_of_end * s.t_end); }
+
+// An interval of the case (s): at least the floor, so that an output schedule always advances.
+void check_interval(const CaseSpec& s, const std::string& key, double value) {
+  const double floor = interval_floor(s);
+  if (!(value >= floor))
+    throw CaseError(key, fmt::format("value {} s is below the time step's floor {:.6g} s (the larger of "
+                                     "numerics.dt_min = {} s and {} x time.end); allowed >= {:.6g} s",
+                                     format_number(value), floor, format_number(s.dt_min),
+                                     format_number(lim::interval_floor_of_end), floor));
+}
+
+// Flumes (domain from the flume): dx against the flume's own lengths and depths. The lower bound
+// on dx is the particle budget (numerics.max_particles), checked on the expanded flume.
+void check_flume_dx(const CaseSpec& s) {
+  const Flume& f = *s.flume;
+  struct Scale {
+    const char* key;
+    double value, spacings;
+  };
+  std::vector<Scale> scales = {{"flume.length", f.length, lim::min_spacings_per_length},
+                               {"flume.wall_height", f.wall_height, lim::min_spacings_per_depth}};
+  if (f.reservoir) scales.push_back({"flume.reservoir.depth", f.reservoir->depth, lim::min_spacings_per_depth});
+  if (f.reservoir) scales.push_back({"flume.reservoir.length", f.reservoir->length, lim::min_spacings_per_depth});
+  if (f.initial_depth > 0.0) scales.push_back({"flume.initial_depth", f.initial_depth, lim::min_spacings_per_depth});
+  if (f.outlet && f.outlet->depth > 0.0) scales.push_back({"flume.outlet.depth", f.outlet->depth, lim::min_spacings_per_depth});
+  for (const Scale& sc : scales) {
+    const double dx_hi = sc.value / sc.spacings;
+    if (s.dx > dx_hi * (1 + 1e-9))
+      throw CaseError("numerics.dx",
+                      fmt::format("value {} m is out of range; allowed (0, {:.6g}] for this flume: {} = {} m must hold at "
+                                  "least {} particle spacings",
+                                  format_number(s.dx), dx_hi, sc.key, format_number(sc.value), sc.spacings));
+  }
+}
+
 void check_section(const std::string& key, const Point2& p) {
   check_finite(key, p);
   if (!(p[1] > p[0]))
@@ -147,6 +184,7 @@ void check_flume(const CaseSpec& s) {
     }
     if (t.hold_toe_at) check_range("flume.tailgate.hold_toe_at", *t.hold_toe_at, case_detail::closed(0.0, t.x));
     check_range("flume.tailgate.response_time", t.response_time, pos);
+    check_interval(s, "flume.tailgate.response_time", t.response_time);
     const double hmax = t.max_height > 0.0 ? t.max_height : f.wall_height;
     check_range("flume.tailgate.max_height", t.max_height, case_detail::closed(0.0, f.wall_height));
     check_range("flume.tailgate.min_height", t.min_height, case_detail::Range{0.0, hmax, false, true});
@@ -181,13 +219,16 @@ void check_flume(const CaseSpec& s) {
                                                    "(flume.tailgate.hold_toe_at), not both");
     }
     check_range("flume.inlet.toe_response_time", f.inlet->toe_response_time, pos);
+    check_interval(s, "flume.inlet.toe_response_time", f.inlet->toe_response_time);
   }
   if (f.outlet) {
     check_range("flume.outlet.depth", f.outlet->depth, case_detail::closed(0.0, f.wall_height));
     check_range("flume.outlet.length", f.outlet->length, nonneg);
     if (f.outlet->hold_toe_at) check_range("flume.outlet.hold_toe_at", *f.outlet->hold_toe_at, case_detail::closed(0.0, f.length));
     check_range("flume.outlet.toe_response_time", f.outlet->toe_response_time, pos);
+    check_interval(s, "flume.outlet.toe_response_time", f.outlet->toe_response_time);
   }
+  check_flume_dx(s);
   if (s.jump) {
     const JumpDiagnosticsSpec& j = *s.jump;
     if (j.x_range) check_section("jump.x_range", *j.x_range);
@@ -230,6 +271,8 @@ void check_numerics_rest(const CaseSpec& s) {
   if (s.dt_max && s.dt_min > *s.dt_max)
     case_detail::throw_out_of_range("numerics.dt_min", s.dt_min, Range{0.0, *s.dt_max, true, false},
                                     "dt_min must not exceed numerics.dt_max");
+  check_range("numerics.max_fluid_loss", s.max_fluid_loss, lim::max_fluid_loss);
+  check_range("numerics.max_particles", s.max_particles, lim::max_particles);
   check_range("numerics.sort_every", s.sort_every, lim::sort_every);
   check_range("numerics.wall_layers", s.wall_layers, lim::wall_layers);
   // Enums built in code from out-of-range integers.
@@ -337,6 +380,8 @@ void validate_case(const CaseSpec& s) {
   check_range("time.end", s.t_end, lim::t_end);
   check_range("time.output_interval", s.output_interval, case_detail::closed(0.0, s.t_end));
   check_range("time.series_interval", s.series_interval, lim::series_interval);
+  if (s.output_interval > 0.0) check_interval(s, "time.output_interval", s.output_interval);
+  check_interval(s, "time.series_interval", s.series_interval);
   check_range("time.progress_interval", s.progress_interval, lim::progress_interval);
   if (!(s.average_from >= 0.0 && s.average_from <= s.t_end))
     throw CaseError("time.average_from",
