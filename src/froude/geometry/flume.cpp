@@ -95,6 +95,12 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
                                                                f.sluice_gate->opening, f.wall_height));
   }
   L.gate_x = f.sluice_gate ? gate_x + gate_t : 0.0;
+  // The gate stands in the flume, upstream of the basin's end (a gate past it holds no basin: the
+  // water would fall off the bed).
+  if (f.sluice_gate && !(L.gate_x < f.length))
+    throw CaseError("flume.sluice_gate.x", fmt::format("value {:.4g} m puts the gate (to x = {:.4g} m) at or past the basin's "
+                                                       "end flume.length = {:.4g} m; allowed x < {:.4g} m",
+                                                       gate_x, L.gate_x, f.length, f.length - gate_t));
   double in_len = 0.0;
   if (f.reservoir) {
     x_left = gate_x - f.reservoir->length;

@@ -36,7 +36,7 @@ class Engine final : public EngineBase<Dim> {
     sys_.move_walls(dt);  // moving gates: positions at t + dt (the step's sweeps saw them at t, with their velocity)
     sys_.wrap_periodic();
     open_boundaries(dt);
-    removed_last_ = sys_.remove_outside(mass_lost_);
+    removed_last_ = sys_.remove_outside(mass_lost_, loss_);
     removed_ += removed_last_;
     // Density filter between steps, every N steps (seed-methods 1.2 item 8); it leaves the rate history alone.
     if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) filter_singular_ += sys_.filter_density(filter_);
@@ -82,6 +82,7 @@ class Engine final : public EngineBase<Dim> {
   double mass_in() const override { return mass_in_; }
   double mass_out() const override { return mass_out_; }
   double mass_lost() const override { return mass_lost_; }
+  const DomainLoss<Dim>& domain_loss() const override { return loss_; }
   double outlet_velocity() const override { return sys_.params().open.out_velocity; }
   void set_outlet_velocity(double u) override {
     sys_.set_outlet_velocity(u);
@@ -200,6 +201,7 @@ class Engine final : public EngineBase<Dim> {
   std::size_t removed_ = 0, removed_last_ = 0;
   std::int64_t next_id_ = 0;
   double phase_ = 0.0, mass_in_ = 0.0, mass_out_ = 0.0, mass_lost_ = 0.0;
+  DomainLoss<Dim> loss_;  // mass_lost_ by side
 };
 
 }  // namespace

@@ -40,6 +40,8 @@ class EngineBase {
   virtual double mass_in() const = 0;
   virtual double mass_out() const = 0;
   virtual double mass_lost() const = 0;
+  // mass_lost() by the side of the domain box it left by, and where (sim/sph_system.hpp).
+  virtual const DomainLoss<Dim>& domain_loss() const = 0;
   // Outlet buffer velocity (open boundaries); the tailwater control changes it during the run.
   virtual double outlet_velocity() const = 0;
   virtual void set_outlet_velocity(double u) = 0;

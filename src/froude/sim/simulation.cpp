@@ -8,6 +8,9 @@
 
 #include "froude/core/error.hpp"
 #include "froude/geometry/builder.hpp"
+#include "froude/geometry/case_checks.hpp"
+#include "froude/geometry/estimate.hpp"
+#include "froude/sim/state_check.hpp"
 
 namespace froude {
 
@@ -45,6 +48,13 @@ Simulation::Simulation(const CaseSpec& in) {
   d.support = 2.0 * d.h;
   spec_ = with_flume(in, d);
   const CaseSpec& spec = spec_;
+  // Bounded set-up: the particle count from the geometry, before anything is built; then the
+  // geometry checks (fluid or walls outside the domain, overlaps, probes and sections).
+  const std::size_t user_fluid = in.fluid.size(), user_walls = in.walls_geom.size();
+  const geometry::ParticleEstimate estimate = geometry::estimate_particles(spec, user_fluid, user_walls, d.h);
+  geometry::check_particle_budget(spec, estimate);
+  d.particles_estimated = estimate.total();
+  geometry::check_case_geometry(spec, user_fluid, user_walls, d.flume ? &*d.flume : nullptr, d.warnings);
   d.h_swl = geometry::reference_depth(spec);
   if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");
   if (!(d.g > 0.0)) throw CaseError("physics.gravity", "zero gravity needs physics.h_swl and a sound speed; not supported");
@@ -240,38 +250,21 @@ void Simulation::set_body_velocity(const std::string& name, double w) {
 }
 
 void Simulation::check_state() const {
-  const auto& f = engine_->fluid();
-  const double rho0 = spec_.rho0;
-  auto where = [&](std::size_t i) {
-    return fmt::format("fluid particle id {} at (x, z) = ({:.4g}, {:.4g}) m", f.id[i], f.x[i][0], f.x[i][1]);
-  };
-  // One parallel pass: the largest density deviation (its index, ties to the lowest) and the first
-  // non-finite particle. Deterministic whatever the thread count.
-  const std::size_t n = f.size();
-  double worst_dev = -1.0;
-  std::size_t bad = n;
-#pragma omp parallel for schedule(static) reduction(max : worst_dev) reduction(min : bad)
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool finite = std::isfinite(f.x[i][0]) && std::isfinite(f.x[i][1]) && std::isfinite(f.v[i][0]) &&
-                        std::isfinite(f.v[i][1]) && std::isfinite(f.rho[i]);
-    if (!finite) bad = std::min(bad, i);
-    worst_dev = std::max(worst_dev, std::abs(f.rho[i] / rho0 - 1.0));
-  }
-  if (bad < n)
-    throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: non-finite position, velocity or density "
-                                      "of {}", t_, steps_, where(bad)));
-  std::size_t worst = 0;
-  if (worst_dev > 0.5)
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(f.rho[i] / rho0 - 1.0) == worst_dev) {
-        worst = i;
-        break;
-      }
-  if (f.size() > 0 && worst_dev > 0.5)
+  if (const auto bad = find_unstable_particle(engine_->fluid(), engine_->walls(), spec_.rho0, derived_.bodies))
+    throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: {}", t_, steps_, *bad));
+  // Fluid that left the domain box (not through an outlet, which is accounted as mass out).
+  const double lost = fluid_loss_fraction();
+  if (lost > spec_.max_fluid_loss) {
+    const auto& L = engine_->domain_loss();
     throw SimulationError(fmt::format(
-        "unstable at t = {:.6g} s, step {}: density {:.5g} kg/m^3 ({:.3g} rho0) of {}; allowed 0.5-1.5 rho0 "
-        "(a weakly compressible run keeps it within a few per cent: raise physics.coef_sound or lower numerics.cfl)",
-        t_, steps_, f.rho[worst], f.rho[worst] / rho0, where(worst)));
+        "unstable at t = {:.6g} s, step {}: {:.6g} kg/m of fluid ({:.3g} % of the initial + inflow mass {:.6g} kg/m) "
+        "left the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m, above numerics.max_fluid_loss = {:.3g} %: by side {}; "
+        "removed within [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m (enlarge domain.min / domain.max, close the walls, "
+        "or find why the fluid leaves)",
+        t_, steps_, engine_->mass_lost(), 100.0 * lost, mass0_ + engine_->mass_in(), spec_.domain_min[0],
+        spec_.domain_max[0], spec_.domain_min[1], spec_.domain_max[1], 100.0 * spec_.max_fluid_loss,
+        domain_loss_text(), L.lo[0], L.hi[0], L.lo[1], L.hi[1]));
+  }
   if (dt_ < spec_.dt_min && t_ < spec_.t_end) {
     const auto& st = engine_->last_stats();
     throw SimulationError(fmt::format(
@@ -279,6 +272,21 @@ void Simulation::check_state() const {
         "acceleration {:.4g} m/s^2, largest sound speed {:.4g} m/s, viscous rate {:.4g} 1/s)",
         t_, steps_, dt_, spec_.dt_min, st.max_acc, st.max_c, st.max_mu));
   }
+}
+
+double Simulation::fluid_loss_fraction() const {
+  const double total = mass0_ + engine_->mass_in();
+  return total > 0.0 ? engine_->mass_lost() / total : 0.0;
+}
+
+std::string Simulation::domain_loss_text() const {
+  static constexpr const char* kSide[] = {"x min", "x max", "z min", "z max"};
+  const auto& L = engine_->domain_loss();
+  std::string s;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (L.count[k] > 0)
+      s += fmt::format("{}{} {:.6g} kg/m ({} particles)", s.empty() ? "" : ", ", kSide[k], L.mass[k], L.count[k]);
+  return s.empty() ? "none" : s;
 }
 
 double Simulation::kinetic_energy() const {

@@ -31,6 +31,8 @@ struct DerivedValues {
   double dt_initial = 0.0;         // first time step, s
   std::vector<std::string> bodies; // wall body names (WallSet::body indexes this)
   std::optional<geometry::FlumeLayout> flume;  // the expanded [flume], when there is one
+  double particles_estimated = 0.0;  // from the geometry, before building (geometry/estimate.hpp)
+  std::vector<std::string> warnings; // named warnings of the set-up ("key: text", geometry/case_checks.hpp)
 };
 
 class Simulation {
@@ -52,6 +54,11 @@ class Simulation {
   double potential_energy() const;  // sum -m g.x (zero at the origin), J/m
   double total_mass() const;
   double initial_mass() const { return mass0_; }
+  // Fluid removed because it left the domain box (not through an outlet), as a fraction of the
+  // initial plus inflow mass; above numerics.max_fluid_loss the run stops as unstable.
+  double fluid_loss_fraction() const;
+  // The mass that left the domain by side, "x min 0.12 kg/m (40 particles), z min ..." ("none").
+  std::string domain_loss_text() const;
   std::vector<double> probe_values();  // in spec().probes order
 
   // Bodies that move vertically as rigid bodies (a sluice gate on a schedule, an adjusted tailgate):

@@ -334,6 +334,16 @@ void SphSystem<Dim, Kernel>::sort_by_cell() {
 
 template <int Dim, class Kernel>
 std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
+  return remove_outside(mass, nullptr);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>& loss) {
+  return remove_outside(mass, &loss);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>* loss) {
   const std::size_t n = fluid_.size();
   std::vector<char> keep(n, 1);
   std::size_t removed = 0;
@@ -346,7 +356,9 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
     }
     removed += keep[i] ? 0 : 1;
   }
-  if (removed > 0) mass += remove(keep);
+  if (removed == 0) return 0;
+  if (loss) record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
+  mass += remove(keep);
   return removed;
 }
 

@@ -19,6 +19,7 @@
 #include "froude/physics/pair_terms.hpp"
 #include "froude/physics/sps_turbulence.hpp"
 #include "froude/physics/tait_eos.hpp"
+#include "froude/sim/domain_loss.hpp"
 
 namespace froude {
 
@@ -107,6 +108,13 @@ class SphSystem {
   // Remove fluid particles outside the domain box (non-finite ones stay, for check_state); returns how
   // many, and adds their mass to `mass`.
   std::size_t remove_outside(double& mass);
+  // The same, also recording by side and place in `loss` (the mass added to `mass` is unchanged).
+  std::size_t remove_outside(double& mass, DomainLoss<Dim>& loss);
+
+ private:
+  std::size_t remove_outside(double& mass, DomainLoss<Dim>* loss);
+
+ public:
   // Remove the fluid particles for which keep[i] == 0; returns their mass.
   double remove(const std::vector<char>& keep);
   // Append n fluid particles (every field sized; the caller fills them). Returns the first new index.

@@ -1,0 +1,173 @@
+// Set-up checks that keep fluid from being lost or added without a word, and keep the set-up
+// bounded (issue 18): intervals against the time step's floor, dx against a flume's scales, the
+// particle budget estimated before anything is built, fluid blocks that overlap, walls outside the
+// domain or through the fluid, probes and jump sections outside the flume, named warnings.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "froude/case/parse.hpp"
+#include "froude/core/error.hpp"
+#include "froude/geometry/estimate.hpp"
+#include "froude/sim/simulation.hpp"
+
+using namespace froude;
+
+namespace {
+
+// A tank with a water column (the dam break's shape, coarse).
+const std::string kTank = R"(
+[domain]
+min = [-0.2, -0.2]
+max = [2.2, 2.0]
+[numerics]
+dx = 0.05
+[time]
+end = 0.1
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.5, 1.0]
+[[wall]]
+shape = "box"
+min = [0.0, 0.0]
+max = [2.0, 1.5]
+open_top = true
+)";
+
+// A sluice-gate flume (reservoir 1 m long, 0.4 m deep, gate opening 0.1 m).
+const std::string kGateFlume = R"(
+[numerics]
+dx = 0.02
+[time]
+end = 0.1
+[flume]
+length = 2.0
+wall_height = 0.6
+end = "open"
+[flume.reservoir]
+length = 1.0
+depth = 0.4
+[flume.sluice_gate]
+opening = 0.1
+)";
+
+// The CaseError of parsing and building the case ("key | message"), or "" when there is none.
+std::string case_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    const CaseSpec s = parse_case_string(text, overrides, "test");
+    Simulation sim(s);
+  } catch (const CaseError& e) {
+    return e.key + " | " + e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+std::vector<std::string> warnings_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  const Simulation sim(parse_case_string(text, overrides, "test"));
+  return sim.derived().warnings;
+}
+
+}  // namespace
+
+// The hang of issue 18: series_interval = 1e-20 was accepted and the output schedule never advanced.
+TEST(CaseChecks, IntervalBelowTheTimeStepFloorIsAnError) {
+  const std::string e = case_error(kTank, {"time.series_interval=1e-20"});
+  EXPECT_TRUE(has(e, "time.series_interval | ")) << e;
+  EXPECT_TRUE(has(e, "1e-20") && has(e, "floor") && has(e, "numerics.dt_min")) << e;
+  EXPECT_TRUE(has(case_error(kTank, {"time.output_interval=1e-12"}), "time.output_interval | "));
+  // The floor is the larger of dt_min and 1e-9 end: 1e-10 is below 1e-9 (dt_min's default).
+  EXPECT_TRUE(has(case_error(kTank, {"time.series_interval=1e-10"}), "time.series_interval"));
+  EXPECT_EQ(case_error(kTank, {"time.series_interval=1e-9", "time.output_interval=0"}), "");
+  EXPECT_TRUE(has(case_error(kGateFlume, {"numerics.dt_min=0.01", "numerics.dt_max=0.1", "time.series_interval=0.001"}),
+                  "time.series_interval"));
+}
+
+TEST(CaseChecks, FlumeDxAgainstItsLengthAndDepths) {
+  // The 1 mm basin of issue 18.
+  const std::string e = case_error(kGateFlume, {"flume.length=0.001"});
+  EXPECT_TRUE(has(e, "numerics.dx | ") && has(e, "flume.length") && has(e, "10 particle spacings")) << e;
+  const std::string d = case_error(kGateFlume, {"flume.reservoir.depth=0.04"});
+  EXPECT_TRUE(has(d, "numerics.dx | ") && has(d, "flume.reservoir.depth")) << d;
+  EXPECT_EQ(case_error(kGateFlume), "");
+}
+
+// dx = 1e-4 on a 0.5 m x 1 m column is 5e7 particles (the domain allows that dx): refused at once,
+// before any allocation (it used to build them all, or end in std::bad_alloc or the OOM killer).
+TEST(CaseChecks, ParticleBudgetIsCheckedBeforeBuilding) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string e = case_error(kTank, {"numerics.dx=1e-4"});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_TRUE(has(e, "numerics.dx | ") && has(e, "an estimated 5.0") && has(e, "numerics.max_particles = 5e+06")) << e;
+  // The limit is a key; the estimate is close to the count built.
+  EXPECT_TRUE(has(case_error(kTank, {"numerics.max_particles=100"}), "numerics.dx"));
+  EXPECT_TRUE(has(case_error(kTank, {"numerics.max_particles=0"}), "numerics.max_particles"));
+  const Simulation sim(parse_case_string(kTank));
+  const double built = static_cast<double>(sim.derived().n_fluid + sim.derived().n_wall);
+  EXPECT_NEAR(sim.derived().particles_estimated / built, 1.0, 0.1);
+  // A flume 1e5 wall heights long: the key is the length.
+  const std::string f = case_error(kGateFlume, {"flume.length=6e4"});
+  EXPECT_TRUE(has(f, "flume.length | ") && has(f, "wall heights")) << f;
+}
+
+TEST(CaseChecks, MaxFluidLossRange) {
+  const std::string e = case_error(kTank, {"numerics.max_fluid_loss=1.5"});
+  EXPECT_TRUE(has(e, "numerics.max_fluid_loss | ") && has(e, "[0, 1]")) << e;
+  EXPECT_EQ(parse_case_string(kTank).max_fluid_loss, 0.01);
+}
+
+// Two overlapping blocks gave coincident particle pairs and extra mass (issue 18).
+TEST(CaseChecks, OverlappingFluidBlocksAreAnError) {
+  const std::string two = kTank + "\n[[fluid]]\nmin = [0.25, 0.0]\nmax = [1.0, 0.5]\n";
+  const std::string e = case_error(two);
+  EXPECT_TRUE(has(e, "fluid[1] | fluid[1]: overlaps fluid[0]")) << e;
+  // Blocks that only touch are fine, on either lattice.
+  const std::string touching = kTank + "\n[[fluid]]\nmin = [0.5, 0.0]\nmax = [1.0, 0.5]\nlattice = \"staggered\"\n";
+  EXPECT_EQ(case_error(touching), "");
+}
+
+// A tank wall moved past the domain deleted the water that reached it (issue 18).
+TEST(CaseChecks, WallOutsideTheDomainIsAnError) {
+  const std::string e = case_error(kTank, {"wall[0].max=[40,1.5]"});
+  EXPECT_TRUE(has(e, "wall[0].max | ") && has(e, "outside the domain")) << e;
+  // Along a periodic axis the domain is the period: walls may span it.
+  EXPECT_EQ(case_error(kTank, {"domain.periodic=\"x\"", "wall[0].max=[2.2,1.5]"}).find("outside the domain"),
+            std::string::npos);
+}
+
+// Fluid started partly outside its tank (issue 18): the tank's wall runs through the block.
+TEST(CaseChecks, WallThroughTheFluidIsAnError) {
+  const std::string e = case_error(kTank, {"fluid[0].min=[-0.15,0.0]"});
+  EXPECT_TRUE(has(e, "fluid[0] | fluid[0]: wall[0] runs through")) << e;
+}
+
+TEST(CaseChecks, ProbesAndJumpSectionsOutsideAreErrors) {
+  const std::string probe = kTank + "\n[[probe]]\nkind = \"pressure\"\nname = \"p\"\nat = [5.0, 0.1]\n";
+  EXPECT_TRUE(has(case_error(probe), "probe[0].at | probe[0].at: pressure probe \"p\""));
+  const std::string depth = kTank + "\n[[probe]]\nkind = \"depth\"\nname = \"d\"\nat = [1.0, -1.0]\n";
+  EXPECT_EQ(case_error(depth), "");  // a depth gauge's at[1] is its bed level, not a point
+  const std::string g = case_error(kGateFlume + "\n[jump]\ngauges = [0.5, 30.0]\n");
+  EXPECT_TRUE(has(g, "jump.gauges[1] | jump.gauges[1]: x = 30 m is outside the flume")) << g;
+  const std::string y = case_error(kGateFlume + "\n[jump]\ny2_section = [1.0, 9.0]\n");
+  EXPECT_TRUE(has(y, "jump.y2_section[1]")) << y;
+}
+
+// The sluice gate at x = 100 in a 2 m flume lost all its water in 3 steps (issue 18).
+TEST(CaseChecks, GateOutsideTheFlumeIsAnError) {
+  const std::string e = case_error(kGateFlume, {"flume.sluice_gate.x=100"});
+  EXPECT_TRUE(has(e, "flume.sluice_gate.x | ") && has(e, "basin's end")) << e;
+}
+
+TEST(CaseChecks, NamedWarnings) {
+  EXPECT_TRUE(warnings_of(kGateFlume).empty());
+  const auto g = warnings_of(kGateFlume, {"flume.sluice_gate.opening=0.5"});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_TRUE(has(g[0], "flume.sluice_gate.opening: ") && has(g[0], "holds nothing back")) << g[0];
+  EXPECT_TRUE(warnings_of(kTank).empty());
+  const auto f = warnings_of(kTank + "\n[[fluid]]\nmin = [-0.15, 1.6]\nmax = [-0.05, 1.8]\n");
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_TRUE(has(f[0], "fluid[1]: ") && has(f[0], "outside every container")) << f[0];
+}
