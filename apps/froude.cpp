@@ -13,6 +13,7 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
+#include "froude/core/version.hpp"
 #include "froude/io/json.hpp"
 #include "froude/sim/reanalyse.hpp"
 #include "froude/sim/run.hpp"
@@ -28,18 +29,20 @@ int main(int argc, char** argv) {
       "froude: weakly compressible SPH for hydraulic jumps (2D).\n"
       "Case files are TOML in SI units; see README.md, section 'Case format'."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("froude ") + FROUDE_VERSION);
+  app.set_version_flag("--version", std::string("froude ") + froude::version_string());
 
   std::string case_file, out_dir;
   int threads = 0;
   std::vector<std::string> overrides;
-  bool no_frames = false, quiet = false;
+  bool no_frames = false, quiet = false, overwrite = false;
 
   auto* run = app.add_subcommand("run",
                                  "Run a case. Writes resolved.toml, frames/*.vtp + frames.pvd (open in ParaView), "
                                  "series.csv and summary.json to the output folder.\n"
                                  "Ctrl-C stops after writing the current state (exit code 130).");
-  run->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  // A case file that cannot be read is a case error (exit 2, from parse_case_file), so no
+  // CLI::ExistingFile check here.
+  run->add_option("case", case_file, "case file (TOML)")->required();
   run->add_option("--out,-o", out_dir, "output folder (default: runs/<case name>)");
   run->add_option("--threads,-t", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_option("--set,-s", overrides,
@@ -48,10 +51,13 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_flag("--no-frames", no_frames, "skip VTK frames (series and summary only)");
   run->add_flag("--quiet,-q", quiet, "no progress lines");
+  run->add_flag("--overwrite", overwrite,
+                "replace a previous run in the output folder (its files are deleted first); without it, a "
+                "folder that holds a run is refused (exit code 2)");
 
   auto* check = app.add_subcommand("check", "Validate a case and print the resolved case (defaults and derived "
                                             "values) without running it.");
-  check->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("case", case_file, "case file (TOML)")->required();
   check->add_option("--set,-s", overrides, "override a case key (as for run)")->allow_extra_args(false);
 
   std::string run_dir, json_out;
@@ -63,7 +69,14 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   analyse->add_option("--json", json_out, "also write the analysis as JSON to this file");
 
-  CLI11_PARSE(app, argc, argv);
+  // Usage errors (an unknown flag, a missing argument) exit with 2, like a case error; --help and
+  // --version exit with 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
 
   if (analyse->parsed()) {
     try {
@@ -84,6 +97,7 @@ int main(int argc, char** argv) {
     const froude::CaseSpec spec = froude::parse_case_file(case_file, overrides);
     if (check->parsed()) {
       froude::Simulation sim(spec);
+      for (const auto& w : sim.derived().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       std::cout << froude::resolved_case_toml(spec, sim.derived());
       return 0;
     }
@@ -93,19 +107,22 @@ int main(int argc, char** argv) {
     opt.progress = !quiet;
     opt.frames = !no_frames;
     opt.stop = &g_stop;
+    opt.existing = overwrite ? froude::ExistingRun::replace : froude::ExistingRun::refuse;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    std::printf("froude %s: case '%s', %d thread(s), output in %s\n", FROUDE_VERSION, spec.name.c_str(),
-                omp_get_max_threads(), opt.out_dir.string().c_str());
+    std::printf("froude %s: case '%s', %d thread(s), output in %s\n", froude::version_string().c_str(),
+                spec.name.c_str(), omp_get_max_threads(), opt.out_dir.string().c_str());
     std::fflush(stdout);
+    opt.on_warning = [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); };
     const froude::RunResult r = froude::run_case(spec, opt);
     std::printf("\n%s: t = %.4g s in %lld steps, %.1f s wall, %zu fluid + %zu wall particles, %.3g particle-steps/s\n",
                 r.status == froude::RunStatus::completed     ? "completed"
                 : r.status == froude::RunStatus::interrupted ? "interrupted"
                                                              : "UNSTABLE",
                 r.t, static_cast<long long>(r.steps), r.wall_seconds, r.n_fluid, r.n_wall, r.particle_steps_per_s);
-    std::printf("mass %.6g kg/m (initial %.6g, %zu particles left the domain); kinetic %.4g J/m, potential %.4g J/m\n",
-                r.mass, r.mass_initial, r.removed, r.kinetic, r.potential);
+    std::printf("mass %.6g kg/m (initial %.6g, %zu particles left the domain: %.4g kg/m, %s); kinetic %.4g J/m, "
+                "potential %.4g J/m\n",
+                r.mass, r.mass_initial, r.removed, r.mass_left_domain, r.left_domain_by.c_str(), r.kinetic, r.potential);
     if (!r.report.empty()) std::printf("%s", r.report.c_str());
     std::printf("output: %s (summary.json, series.csv, frames.pvd, resolved.toml)\n", r.out_dir.string().c_str());
     if (r.status == froude::RunStatus::unstable) {
@@ -115,6 +132,9 @@ int main(int argc, char** argv) {
     return r.status == froude::RunStatus::interrupted ? 130 : 0;
   } catch (const froude::CaseError& e) {
     std::fprintf(stderr, "error in case %s: %s\n", case_file.c_str(), e.what());
+    return 2;
+  } catch (const froude::UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -8,4 +8,5 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFROUDE_BUILD_TESTS=OFF -DFROUDE
 cmake --build build -j"$(nproc)" --target froude
 # The default case: a coarse porous flume; the run ends by printing the jump's F1, y2/y1 beside
 # Belanger's value, E_L/E1 and the momentum balance (the dam break: cases/dam_break_2d.toml).
-./build/froude run cases/porous_jump_coarse.toml --out runs/porous_jump_coarse "$@"
+# --overwrite: the script reruns into the same folder, replacing the previous run.
+./build/froude run cases/porous_jump_coarse.toml --out runs/porous_jump_coarse --overwrite "$@"

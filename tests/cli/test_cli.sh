@@ -6,6 +6,11 @@
 #  - Ctrl-C (SIGINT) stops the run after writing the current state: exit code 130, summary.json
 #    says "interrupted", every file complete;
 #  - analyse refuses a folder that holds no run;
+#  - usage errors (unknown flag, missing argument) and a missing case file exit 2;
+#  - --version and summary.json carry the version with the commit; summary.json says "running"
+#    while the run is in progress;
+#  - a run into a folder that holds a run is refused (exit 2) unless --overwrite; the temporaries of
+#    a killed run are removed at the start;
 #  - help texts exist.
 set -uo pipefail
 froude="$1"; cases="$2"; work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -36,6 +41,7 @@ check "resolved case shows c0" 'grep -q "^c0 = " "$work/resolved"'
 pid=$!
 for _ in $(seq 1 100); do [ -s "$work/int/series.csv" ] && break; sleep 0.1; done
 sleep 1
+check "summary says running while the run is in progress" 'grep -q "\"status\": \"running\"" "$work/int/summary.json"'
 kill -INT $pid; wait $pid; rc=$?
 check "interrupt exit code 130 (got $rc)" '[ $rc -eq 130 ]'
 check "summary says interrupted" 'grep -q "\"status\": \"interrupted\"" "$work/int/summary.json"'
@@ -53,6 +59,36 @@ check "unstable summary kept" 'grep -q "\"status\": \"unstable\"" "$work/unst/su
 mkdir -p "$work/empty"
 "$froude" analyse "$work/empty" > /dev/null 2> "$work/e6"; rc=$?
 check "analyse of a non-run folder exits 1 naming resolved.toml (got $rc)" '[ $rc -eq 1 ] && grep -q "resolved.toml" "$work/e6" && [ -z "$(ls -A "$work/empty")" ]'
+
+# Usage errors exit 2, like case errors; so does a missing case file (a case error).
+"$froude" run --no-such-flag "$cases/still_tank_2d.toml" > /dev/null 2> "$work/e7"; rc=$?
+check "unknown flag exits 2 (got $rc)" '[ $rc -eq 2 ] && grep -q -- "--no-such-flag" "$work/e7"'
+"$froude" run > /dev/null 2>&1; rc=$?
+check "missing argument exits 2 (got $rc)" '[ $rc -eq 2 ]'
+"$froude" frobnicate > /dev/null 2>&1; rc=$?
+check "unknown subcommand exits 2 (got $rc)" '[ $rc -eq 2 ]'
+"$froude" run "$work/no-such-case.toml" --out "$work/nocase" > /dev/null 2> "$work/e8"; rc=$?
+check "missing case file exits 2 naming it (got $rc)" '[ $rc -eq 2 ] && grep -q "no-such-case.toml" "$work/e8" && [ ! -e "$work/nocase" ]'
+
+# Version: --version and summary.json name the version and the commit.
+"$froude" --version > "$work/v" 2>&1; rc=$?
+check "--version exits 0 and names the commit" '[ $rc -eq 0 ] && grep -q "^froude [0-9][0-9.]* (commit [^)]*)" "$work/v"'
+check "summary carries the version" 'grep -q "\"version\": \"[0-9][0-9.]* (commit " "$work/int/summary.json"'
+check "summary names units" 'grep -q "\"units\": {" "$work/int/summary.json" && grep -q "\"mass_final\": \"kg/m\"" "$work/int/summary.json"'
+
+# A rerun into a folder that holds a run is refused and touches nothing; --overwrite replaces it.
+cp "$work/int/summary.json" "$work/summary.before"
+"$froude" run "$cases/still_tank_2d.toml" --out "$work/int" --set time.end=0.02 --set time.output_interval=0.01 --quiet > /dev/null 2> "$work/e9"; rc=$?
+check "rerun into a run's folder exits 2 (got $rc)" '[ $rc -eq 2 ] && grep -q "holds a previous run" "$work/e9" && grep -q -- "--overwrite" "$work/e9"'
+check "refused rerun leaves the folder untouched" 'cmp -s "$work/summary.before" "$work/int/summary.json"'
+"$froude" run "$cases/still_tank_2d.toml" --out "$work/int" --set time.end=0.02 --set time.output_interval=0.01 --quiet --overwrite > /dev/null 2>&1; rc=$?
+check "--overwrite replaces the run (got $rc)" '[ $rc -eq 0 ] && grep -q "\"case\": \"still_tank_2d\"" "$work/int/summary.json" && grep -q "\"status\": \"completed\"" "$work/int/summary.json"'
+check "--overwrite leaves no frame of the old run" '[ "$(ls "$work/int/frames" | grep -c "^frame_.*\.vtp$")" -eq "$(grep -c "frames/frame_" "$work/int/frames.pvd")" ]'
+
+# Temporaries of a killed run are removed at the next start.
+mkdir -p "$work/stale/frames"; touch "$work/stale/summary.json.tmp.4242" "$work/stale/frames/frame_00002.vtp.tmp.4242"
+"$froude" run "$cases/still_tank_2d.toml" --out "$work/stale" --set time.end=0.02 --set time.output_interval=0.01 --quiet > /dev/null 2>&1; rc=$?
+check "stale temporaries removed (got $rc)" '[ $rc -eq 0 ] && [ ! -e "$work/stale/summary.json.tmp.4242" ] && [ ! -e "$work/stale/frames/frame_00002.vtp.tmp.4242" ]'
 
 # Help.
 "$froude" --help > "$work/h1" 2>&1; "$froude" run --help > "$work/h2" 2>&1

@@ -275,6 +275,12 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "surface_profiles.csv",
                         "series.csv", "summary.json", "wall_forces_mean.csv"})
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
+  // Every file of the folder is one that a rerun clears (sim/output_folder.hpp kRunFiles).
+  for (const auto& e : std::filesystem::directory_iterator(o.out_dir)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "frames" || std::find(std::begin(kRunFiles), std::end(kRunFiles), name) != std::end(kRunFiles))
+        << name << " is not in kRunFiles";
+  }
   // Surface profiles at every output time (0, 0.01, 0.02 s). At t = 0 the supercritical stream
   // upstream of flume.jump_start is the inlet's lattice of depth y1 = 0.1 m: the top particle sits at
   // y1 - dx/2, so the measured depth (top + dx/2) is y1 to round-off; allow dx/4.

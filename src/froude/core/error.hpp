@@ -1,5 +1,6 @@
-// Error types. CaseError carries the key path of a case-file value; SimulationError carries a
-// diagnosis of an unstable run (where, when, which quantity).
+// Error types. CaseError carries the key path of a case-file value; UsageError is a refused request
+// (exit code 2, like a case error); SimulationError carries a diagnosis of an unstable run (where,
+// when, which quantity).
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,12 @@ struct CaseError : Error {
   std::string key;
   CaseError(std::string key_path, const std::string& what)
       : Error(key_path.empty() ? what : key_path + ": " + what), key(std::move(key_path)) {}
+};
+
+// A request the program refuses before doing anything, as it refuses a bad case (exit code 2): an
+// output folder that holds a previous run, without --overwrite.
+struct UsageError : Error {
+  using Error::Error;
 };
 
 // A run that went unstable or cannot continue.

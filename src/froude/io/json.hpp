@@ -57,6 +57,8 @@ class Json {
 
   // Members of an object or elements of an array; 0 for other kinds.
   std::size_t size() const;
+  // An object's keys in insertion order (empty for other kinds).
+  const std::vector<std::string>& keys() const { return keys_; }
 
   // Accessors; each throws froude::Error if the kind differs.
   bool as_bool() const;

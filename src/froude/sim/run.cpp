@@ -15,6 +15,8 @@
 #include "froude/io/json.hpp"
 #include "froude/io/vtk.hpp"
 #include "froude/sim/jump_monitor.hpp"
+#include "froude/sim/output_folder.hpp"
+#include "froude/sim/run_summary.hpp"
 #include "froude/sim/simulation.hpp"
 
 namespace froude {
@@ -89,15 +91,58 @@ void write_frame(Simulation& sim, const fs::path& dir, io::PvdCollection& pvd, i
   pvd.add(sim.time(), name);
 }
 
+// The next time of an output schedule (0, interval, 2 interval, ...) after t: `next` advanced by
+// whole intervals. An interval lost in rounding against `next` would never advance: validate_case
+// keeps intervals above the time step's floor, and this stops a code-built case that is not.
+void advance_schedule(double& next, double interval, double t, const char* key) {
+  do {
+    const double later = next + interval;
+    if (!(later > next))
+      throw Error(fmt::format("{} = {:.3g} s is lost in rounding at t = {:.6g} s: the output schedule cannot advance",
+                              key, interval, next));
+    next = later;
+  } while (next <= t);
+}
+
+// The time loop and the outputs of run_case, after the folder is prepared; `js` is the summary so far.
+RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js);
+
 }  // namespace
 
 RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
-  using clock = std::chrono::steady_clock;
+  check_output_folder(opt.out_dir, opt.existing);  // UsageError before anything is built or written
   Simulation sim(spec);  // CaseError propagates before anything is written
   const DerivedValues& d = sim.derived();
   const fs::path dir = opt.out_dir;
+  if (opt.existing == ExistingRun::replace) clear_run_files(dir);  // no file of an older run survives
+  remove_run_temporaries(dir);                                     // left by a killed run
   fs::create_directories(dir / "frames");
+  if (opt.on_warning)
+    for (const auto& w : d.warnings) opt.on_warning(w);
   io::write_file_atomic(dir / "resolved.toml", resolved_case_toml(spec, d));
+  // summary.json at once, "running": a run killed from now on leaves no stale summary of another run.
+  io::Json js = summary_head(sim, omp_get_max_threads());
+  io::write_json_file(dir / "summary.json", js);
+  try {
+    return run_loop(spec, sim, opt, js);
+  } catch (const std::exception& e) {
+    // An error during the run (a full disk, ...): the summary says so, if it can still be written.
+    js["status"] = "failed";
+    js["message"] = e.what();
+    try {
+      io::write_json_file(dir / "summary.json", js);
+    } catch (const std::exception&) {
+    }
+    throw;
+  }
+}
+
+namespace {
+
+RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js) {
+  using clock = std::chrono::steady_clock;
+  const DerivedValues& d = sim.derived();
+  const fs::path dir = opt.out_dir;
 
   std::vector<std::string> cols = {"time", "steps", "dt", "fluid_particles", "mass", "kinetic_energy",
                                    "potential_energy", "mechanical_energy"};
@@ -150,18 +195,21 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   auto outputs_due = [&](bool force) {
     if (surface && (force || sim.time() >= next_surface - 1e-12)) {
       write_surface();
-      next_surface = spec.output_interval > 0.0 ? next_surface + spec.output_interval : 1e300;
-      while (spec.output_interval > 0.0 && next_surface <= sim.time()) next_surface += spec.output_interval;
+      if (spec.output_interval > 0.0)
+        advance_schedule(next_surface, spec.output_interval, sim.time(), "time.output_interval");
+      else
+        next_surface = 1e300;
     }
     if (opt.frames && (force || sim.time() >= next_frame - 1e-12)) {
       write_frame(sim, dir, pvd, frame++);
-      next_frame = spec.output_interval > 0.0 ? next_frame + spec.output_interval : 1e300;
-      while (spec.output_interval > 0.0 && next_frame <= sim.time()) next_frame += spec.output_interval;
+      if (spec.output_interval > 0.0)
+        advance_schedule(next_frame, spec.output_interval, sim.time(), "time.output_interval");
+      else
+        next_frame = 1e300;
     }
     if (force || sim.time() >= next_row - 1e-12) {
       write_row();
-      next_row += spec.series_interval;
-      while (next_row <= sim.time()) next_row += spec.series_interval;
+      advance_schedule(next_row, spec.series_interval, sim.time(), "time.series_interval");
     }
   };
 
@@ -212,6 +260,8 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   res.potential = sim.potential_energy();
   res.mass = sim.total_mass();
   res.mass_initial = sim.initial_mass();
+  res.mass_left_domain = sim.engine().mass_lost();
+  res.left_domain_by = sim.domain_loss_text();
 
   if (shear && shear_samples > 0) {
     // One row a wall particle: its point on the wall surface, the surface normal, and the mean force
@@ -227,19 +277,15 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     }
   }
 
-  io::Json js = io::Json::object();
-  js["case"] = spec.name;
   js["status"] = status_name(res.status);
   if (!res.message.empty()) js["message"] = res.message;
   js["time"] = res.t;
   js["t_end"] = spec.t_end;
   js["steps"] = static_cast<long long>(res.steps);
   js["sweeps"] = static_cast<long long>(res.sweeps);
-  js["threads"] = omp_get_max_threads();
-  js["fluid_particles_initial"] = d.n_fluid;
   js["fluid_particles"] = res.n_fluid;
-  js["wall_particles"] = res.n_wall;
   js["particles_removed"] = res.removed;
+  add_domain_loss(sim, js);
   js["wall_seconds"] = wall;
   js["particle_steps_per_second"] = res.particle_steps_per_s;
   js["particle_sweeps_per_second"] = wall > 0 ? static_cast<double>(d.n_fluid) * static_cast<double>(res.sweeps) / wall : 0.0;
@@ -277,9 +323,12 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     if (spec.jump && !spec.jump->velocity_stations.empty()) files["velocity_profiles"] = "velocity_profiles.csv";
   }
   js["files"] = files;
+  js["units"] = summary_units(js, spec);
   io::write_json_file(dir / "summary.json", js);
   res.summary = js;
   return res;
 }
+
+}  // namespace
 
 }  // namespace froude

@@ -1,7 +1,8 @@
 // The run driver: a Simulation plus its output folder. Writes resolved.toml (the case echoed with
 // every default, then the derived values), VTK frames and their .pvd collection, series.csv and
-// summary.json; prints progress lines; stops cleanly on a stop request (Ctrl-C) or instability,
-// keeping what it wrote. Every file is written atomically or row by row, so nothing is half-written.
+// summary.json (first with "status": "running", then at the end); prints progress lines; stops
+// cleanly on a stop request (Ctrl-C) or instability, keeping what it wrote. Every file is written
+// atomically or row by row (whole rows only), so nothing is half-written.
 #pragma once
 #include <atomic>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "froude/case/case.hpp"
 #include "froude/io/json.hpp"
+#include "froude/sim/output_folder.hpp"
 
 namespace froude {
 
@@ -18,6 +20,11 @@ struct RunOptions {
   bool progress = true;                      // progress lines on stdout
   bool frames = true;                        // VTK frames
   const std::atomic<bool>* stop = nullptr;   // set asynchronously (signal handler) to stop the run
+  // A previous run in out_dir: replaced (its files deleted first) or refused (UsageError, nothing
+  // touched; the command line without --overwrite).
+  ExistingRun existing = ExistingRun::replace;
+  // Called with each named warning of the set-up ("key: text") before the run starts.
+  std::function<void(const std::string&)> on_warning;
 };
 
 enum class RunStatus { completed, interrupted, unstable };
@@ -32,12 +39,16 @@ struct RunResult {
   double wall_seconds = 0.0;
   double particle_steps_per_s = 0.0;
   double kinetic = 0.0, potential = 0.0, mass = 0.0, mass_initial = 0.0;
+  double mass_left_domain = 0.0;  // kg/m removed by the domain box (not through an outlet)
+  std::string left_domain_by;     // by side: "z min 0.3 kg/m (12 particles)", or "none"
   std::filesystem::path out_dir;
   io::Json summary;              // what summary.json holds
 };
 
-// Runs the case to t_end. Throws CaseError when the case cannot be built (nothing is written then);
-// returns status unstable with a diagnosis when the run blows up (output so far kept).
+// Runs the case to t_end. Throws UsageError when the folder holds a run and options.existing is
+// refuse, CaseError when the case cannot be built (nothing is written then); returns status unstable
+// with a diagnosis when the run blows up (output so far kept). Leftover temporaries of a killed run
+// in the folder are deleted at the start.
 RunResult run_case(const CaseSpec& spec, const RunOptions& options);
 
 // The resolved case as TOML: case_to_toml(spec) then a [derived] table (ignored when read back).
