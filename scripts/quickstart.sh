@@ -8,4 +8,5 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFROUDE_BUILD_TESTS=OFF -DFROUDE
 cmake --build build -j"$(nproc)" --target froude
 # The default case: a jump held on a porous cylinder array; the run ends with the engineer's report
 # (F1, y1, y2, y2/y1 beside Belanger's, E_L/E1, the jump length, the toe, steady or not, warnings).
-./build/froude run cases/porous_jump_quick.toml --out runs/porous_jump_quick "$@"
+# --overwrite: the script reruns into the same folder, replacing the previous run.
+./build/froude run cases/porous_jump_quick.toml --out runs/porous_jump_quick --overwrite "$@"

@@ -284,6 +284,12 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "surface_profiles.csv",
                         "series.csv", "summary.json", "wall_forces_mean.csv"})
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
+  // Every file of the folder is one that a rerun clears (sim/output_folder.hpp kRunFiles).
+  for (const auto& e : std::filesystem::directory_iterator(o.out_dir)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "frames" || std::find(std::begin(kRunFiles), std::end(kRunFiles), name) != std::end(kRunFiles))
+        << name << " is not in kRunFiles";
+  }
   // Surface profiles at every output time (0, 0.01, 0.02 s). At t = 0 the supercritical stream
   // upstream of flume.jump_start is the inlet's lattice of depth y1 = 0.1 m: the top particle sits at
   // y1 - dx/2, so the measured depth (top + dx/2) is y1 to round-off; allow dx/4.
@@ -633,4 +639,25 @@ TEST(Flume, BasinBelowAnInletStartsMassConsistent) {
   } catch (const CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("flume.tailgate.depth_gauge_x"), std::string::npos) << e.what();
   }
+}
+
+// The outlet bed's wall particles keep a hydrostatic density. The buffer's fluid leaves at its end, and
+// the walls under it integrated that removal as a compression: in the quick-start flume the bed's
+// particles at the outlet's end reached 1.5 rho0 (the instability check's bound) within 0.28 s, and
+// 26 rho0 in longer runs. Reference: hydrostatics, rho = rho0 (1 + rho0 g d / B)^(1/7) < 1.001 rho0 for
+// the d < 0.5 m of water over this bed; allowed 2 % for the weakly compressible flow's fluctuations.
+TEST(Flume, OutletBedWallsKeepTheirDensity) {
+  const CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_quick.toml",
+                                     {"time.end=0.3", "time.output_interval=0.1", "time.average_from=0",
+                                      "flume.porous.porosity=1.0", "flume.inlet.froude=3.0"});
+  Simulation sim(s);
+  while (sim.time() < 0.3) sim.step();
+  const auto& w = sim.engine().walls();
+  double worst = 0.0, x_worst = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (w.x[k][0] > s.flume->length - 0.2 && std::abs(w.rho[k] / s.rho0 - 1.0) > worst) {  // the outlet's reach
+      worst = std::abs(w.rho[k] / s.rho0 - 1.0);
+      x_worst = w.x[k][0];
+    }
+  EXPECT_LT(worst, 0.02) << "wall particle at x = " << x_worst << " m";
 }

@@ -273,6 +273,13 @@ void SphSystem<Dim, Kernel>::sweep() {
           if (wall_diffuse) dr += diff(rhok, pj.rho, pj.m, g, rkj, F, r2, 1.0 / (r2 + eta2));
         }
       }
+      // Walls under an open boundary's buffer hold their density: the buffer's particles move
+      // kinematically and leave (or enter) abruptly at its end, so the continuity sum there measures
+      // the particles' removal, not a compression, and integrated it drove the outlet bed's density
+      // to many times rho0. The buffer's fluid feels no wall force, and the basin's fluid within 2h
+      // of the buffer sees these walls at the start's (hydrostatic) density.
+      const double xw = xk[0];
+      if ((p_.open.outlet && xw >= p_.open.out_x_start) || (p_.open.inlet && xw < p_.open.in_x_hi)) dr = 0.0;
       walls_.drho[k] = dr;
     }
   }
@@ -334,6 +341,16 @@ void SphSystem<Dim, Kernel>::sort_by_cell() {
 
 template <int Dim, class Kernel>
 std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
+  return remove_outside(mass, nullptr);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>& loss) {
+  return remove_outside(mass, &loss);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>* loss) {
   const std::size_t n = fluid_.size();
   std::vector<char> keep(n, 1);
   std::size_t removed = 0;
@@ -346,7 +363,9 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
     }
     removed += keep[i] ? 0 : 1;
   }
-  if (removed > 0) mass += remove(keep);
+  if (removed == 0) return 0;
+  if (loss) record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
+  mass += remove(keep);
   return removed;
 }
 
