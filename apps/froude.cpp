@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -63,6 +64,10 @@ int main(int argc, char** argv) {
                                             "values) without running it.");
   check->add_option("case", case_file, "case file (TOML)")->required();
   check->add_option("--set,-s", overrides, "override a case key (as for run)")->allow_extra_args(false);
+  bool estimate = false;
+  check->add_flag("--estimate", estimate, "also estimate the run's cost on this machine: steps from the first time "
+                                          "step, wall time from about a second of steps timed here (--threads)");
+  check->add_option("--threads,-t", threads, "OpenMP threads for --estimate (default: all cores)")->check(CLI::Range(1, 1024));
 
   std::string run_dir, json_out;
   auto* analyse = app.add_subcommand("analyse", "Analyse a finished flume run's averages again (jump_profile.csv, "
@@ -149,6 +154,18 @@ int main(int argc, char** argv) {
       froude::Simulation sim(spec);
       for (const auto& w : sim.derived().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       std::cout << froude::resolved_case_toml(spec, sim.derived());
+      if (estimate) {
+        // On stderr, so that stdout stays a case file.
+        const froude::DerivedValues& d = sim.derived();
+        const double steps = std::ceil(spec.t_end / d.dt_initial);
+        std::string how;
+        const int t = threads > 0 ? threads : omp_get_max_threads();
+        const double rate = froude::study::measure_throughput(spec, t, how);
+        std::fprintf(stderr, "estimate: %zu fluid + %zu wall particles, about %.3g steps (dt %.3g s at the start), "
+                     "about %s on %d thread(s) (%s)\n", d.n_fluid, d.n_wall, steps, d.dt_initial,
+                     froude::study::format_duration(steps * static_cast<double>(d.n_fluid + d.n_wall) / rate).c_str(), t,
+                     how.c_str());
+      }
       return 0;
     }
     if (threads > 0) omp_set_num_threads(threads);

@@ -293,7 +293,7 @@ TEST(JumpDiagnostics, ExplicitSectionsOverrideAutomaticOnes) {
 }
 
 TEST(JumpDiagnostics, Y1SectionEndsWhereTheAveragedProfileLeavesItsPlateau) {
-  // Reference: the time-averaged profile of a wandering toe (session 6's tailgate run): a stream of exactly
+  // Reference: the time-averaged profile of a wandering toe (the tailgate toe run, docs/validation-jump.md): a stream of exactly
   // y1 = 0.1 up to x = 0.8, then a linear rise of 0.03 per 0.5 m (the toe's excursions) into the tanh step at
   // xc = 1.5. The toe (10 % of the rise) is on the step; the old section [toe - 6 y1, toe - y1] reached into
   // the ramp (its mean is > 5 % above 0.1). The plateau's end is where the ramp crosses the 3 %-of-the-rise
@@ -413,4 +413,43 @@ TEST(JumpDiagnostics, BedShearBinning) {
   ASSERT_EQ(tau.size(), 24u);
   for (std::size_t b = 0; b < 20; ++b) EXPECT_NEAR(tau[b], 2.0, 1e-12) << b;
   for (std::size_t b = 20; b < 24; ++b) EXPECT_TRUE(std::isnan(tau[b])) << b;
+}
+
+// The surface over a submerged obstacle. Reference: the lattice's own surface, 0.5 m of water (top
+// particles at 0.5 - dx/2, depth 0.5 within dx/2) with a cylinder of D = 0.2 m centred 0.2 m above the
+// bed cut out of it. Without the cylinder's wall particles the connected column stops at the
+// cylinder's foot (depth about 0.1 m: the defect the quick start showed at every cylinder); with them
+// passed as solids it crosses the cylinder and finds the water's surface, and the solids neither set
+// the top nor count as fluid.
+TEST(JumpDiagnostics, SurfaceCrossesASubmergedObstacle) {
+  const double xc = 0.5, zc = 0.2, r = 0.1;
+  auto in_cylinder = [&](double x, double z) { return std::hypot(x - xc, z - zc) < r + 0.5 * kDx; };
+  Field f, all = lattice(1.0, [](double) { return 0.5; }, [](double, double) { return 1.0; });
+  std::vector<Vec2> solid;
+  for (std::size_t i = 0; i < all.pos.size(); ++i) {
+    if (in_cylinder(all.pos[i][0], all.pos[i][1])) {
+      if (std::hypot(all.pos[i][0] - xc, all.pos[i][1] - zc) < r) solid.push_back(all.pos[i]);  // the wall's particles
+      continue;
+    }
+    f.pos.push_back(all.pos[i]);
+    f.vel.push_back(all.vel[i]);
+  }
+  const Bins bins = Bins::cover(0.0, 1.0, kDx);
+  const std::size_t b = *bins.index(xc);
+  EXPECT_LT(surface_profile(f.pos, f.vel, bins, kSpec).depth[b], 0.15);  // without the solids: the foot
+  SurfaceSpec spec = kSpec;
+  spec.solids = solid;
+  const SurfaceProfile p = surface_profile(f.pos, f.vel, bins, spec);
+  for (std::size_t k = 0; k < p.x.size(); ++k) {
+    EXPECT_NEAR(p.depth[k], 0.5, 0.5 * kDx + 1e-12) << p.x[k];
+    EXPECT_DOUBLE_EQ(p.u_s[k], 1.0);
+  }
+  int fluid_in_bin = 0;
+  for (const Vec2& q : f.pos) fluid_in_bin += bins.index(q[0]) == b;
+  EXPECT_EQ(p.count[b], fluid_in_bin);
+  // An emergent obstacle (solids above the water) does not lift the surface.
+  std::vector<Vec2> tall = solid;
+  for (double z = 0.5; z < 0.8; z += kDx) tall.push_back({{xc, z}});
+  spec.solids = tall;
+  EXPECT_NEAR(surface_profile(f.pos, f.vel, bins, spec).depth[b], 0.5, 0.5 * kDx + 1e-12);
 }

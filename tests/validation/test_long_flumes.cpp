@@ -31,7 +31,7 @@ using test::run;
 //  - E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2)): within 5 points (the target; measured +0.9);
 //  - Belanger with the sections' measured Boussinesq coefficients (momentum conservation with the run's
 //    velocity profiles and hydrostatic pressure, Chow 1959, section 3-7; the tailwater's beta2 is 1.18):
-//    within 5 % (measured +0.3 %; docs/validation-jump.md, session 12);
+//    within 5 % (measured +0.3 %; docs/validation-jump.md);
 //  - momentum conservation in flux form (validation-references 1.8 without its uniform-velocity and
 //    hydrostatic assumptions): S1 - S2 = F/rho with S = sum V (p/rho + u^2) per unit width at the y1
 //    and y2 sections and F the bed force between them, within 5 % of S1;
@@ -42,7 +42,7 @@ using test::run;
 //    surface depth, of the supercritical stream (y1) within 3 % (an incompressible column has y_V = y).
 //    Measured 0.945 and 0.984: downstream of the roller the particles stand wider apart than their
 //    continuity densities say, an error first order in dx (y_V/y at y2 0.889, 0.927, 0.945 for
-//    dx = 0.033, 0.025, 0.02; docs/validation-jump.md, session 10); the bound guards against it growing;
+//    dx = 0.033, 0.025, 0.02; docs/validation-jump.md); the bound guards against it growing;
 //  - a jump that stands still: over the window the outflow equals the inflow within 3 % and the toe
 //    drifts less than 0.05 m/s (a drift c shifts Belanger's ratio by about c / sqrt(g y1), 5 %);
 //  - mass: held = initial + in - out - lost to round-off, and the discharge measured in the
@@ -95,7 +95,7 @@ TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
 // the surface depths; measured -4.7 % of F/rho with beta1 = 1.99, beta2 = 1.70: the block's jet and the
 // wandering roller). The depth form with beta = 1, g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), is printed; it
 // misses here (closure -79 %: residual -100 against F/rho = 127 m^3/s^2) because the sections' velocity
-// profiles are far from uniform (docs/validation-jump.md, session 12).
+// profiles are far from uniform (docs/validation-jump.md).
 TEST(HydraulicJump, ObstacleMomentumBalance) {
   const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
   const io::Json s = run(spec, "obstacle");

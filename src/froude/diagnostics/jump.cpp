@@ -24,6 +24,7 @@ void check_particles(std::span<const Vec2> pos, std::span<const Vec2> vel, Mask 
 // One particle of a bin: height above the bed and horizontal velocity.
 struct Sample {
   double s, u;
+  bool solid = false;  // an obstacle's wall particle: bridges the column, never its top
 };
 
 // The connected column of one bin (definition in jump.hpp): sorted upwards, taken from the bed while every
@@ -32,22 +33,28 @@ SurfacePoint column_surface(std::vector<Sample>& col, double bed_z, const Surfac
   std::sort(col.begin(), col.end(), [](const Sample& a, const Sample& b) { return a.s < b.s; });
   const double gap = spec.max_gap * spec.dx;
   double reach = 0.0;  // the bed, then the highest particle taken
-  std::size_t n = 0;
+  std::size_t n = 0, top = 0;
+  int fluid = 0;
   for (const Sample& c : col) {
     if (c.s > reach + gap) break;
     reach = std::max(reach, c.s);
     ++n;
+    if (!c.solid) {
+      top = n;  // one past the highest fluid particle so far
+      ++fluid;
+    }
   }
-  if (n == 0) return {kNaN, kNaN, kNaN, 0};
-  const double s_top = col[n - 1].s;
+  if (fluid == 0) return {kNaN, kNaN, kNaN, 0};
+  const double s_top = col[top - 1].s;
   double su = 0.0;
   int nu = 0;
-  for (std::size_t k = n; k-- > 0 && col[k].s >= s_top - spec.top_band * spec.dx;) {
+  for (std::size_t k = top; k-- > 0 && col[k].s >= s_top - spec.top_band * spec.dx;) {
+    if (col[k].solid) continue;
     su += col[k].u;
     ++nu;
   }
   const double depth = s_top + 0.5 * spec.dx;
-  return {bed_z + depth, depth, su / nu, static_cast<int>(n)};
+  return {bed_z + depth, depth, su / nu, fluid};
 }
 
 double median_finite(std::vector<double> v) {
@@ -131,8 +138,10 @@ SurfaceProfile surface_profile(std::span<const Vec2> positions, std::span<const 
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!kept(keep, i)) continue;
     const Vec2& p = positions[i];
-    if (const auto b = bins.index(p[0])) col[*b].push_back({p[1] - spec.bed.z(p[0]), velocities[i][0]});
+    if (const auto b = bins.index(p[0])) col[*b].push_back({p[1] - spec.bed.z(p[0]), velocities[i][0], false});
   }
+  for (const Vec2& p : spec.solids)
+    if (const auto b = bins.index(p[0])) col[*b].push_back({p[1] - spec.bed.z(p[0]), 0.0, true});
   SurfaceProfile out{bins, bins.centres(), {}, {}, {}, {}};
   for (std::size_t b = 0; b < bins.n; ++b) {
     const SurfacePoint sp = column_surface(col[b], spec.bed.z(out.x[b]), spec);
@@ -322,7 +331,8 @@ JumpAnalysis analyse_jump(std::span<const double> x, std::span<const double> dep
   }
   r.depths_found = std::isfinite(r.y1) && std::isfinite(r.y2) && r.y1 > 0.0 && r.y2 > 0.0;
   if (!r.depths_found) {
-    note(r.message, "y1 or y2 not found (empty averaging window)");
+    note(r.message, r.toe_found ? "y1 or y2 not found: the sections hold no averaged depth (set jump.y1_section / jump.y2_section)"
+                                : "y1 or y2 not found: no toe in the averaged profile (no rise from a supercritical stream)");
     return r;
   }
 

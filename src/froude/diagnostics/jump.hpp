@@ -55,11 +55,15 @@ struct Bins {
 // the column:  depth = s_top + dx/2,  eta = bed_z(x_centre) + depth  (= z_top + dx/2 on a horizontal bed).
 // Surface velocity u_s = mean horizontal velocity of the column particles with s >= s_top - top_band*dx.
 // A bin with no column (no particle, or the lowest one more than max_gap*dx above the bed) gives NaN.
+// Solids standing in the water (a porous array's cylinders, a block, a weir) are passed as `solids`
+// (their wall particles' positions): they carry the column through themselves like water but never
+// set its top, so the surface over a submerged obstacle is the water's, not the obstacle's foot.
 struct SurfaceSpec {
   double dx = 0.0;        // particle spacing (> 0)
   Bed bed{};
   double max_gap = 2.5;   // largest vertical gap inside the column, in units of dx
   double top_band = 1.5;  // surface-velocity layer below the top particle, in units of dx
+  std::span<const Vec2> solids{};  // wall particles of obstacles in the water (bridge the column)
 };
 
 struct SurfaceProfile {

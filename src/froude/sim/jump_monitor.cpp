@@ -57,6 +57,9 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
       body_index_.push_back(static_cast<int>(b));
     }
   body_force_.resize(bodies_.size());
+  bridging_.assign(dv.bodies.size(), 0);
+  for (std::size_t b = 0; b < dv.bodies.size(); ++b)
+    bridging_[b] = dv.bodies[b] == "porous" || dv.bodies[b] == "obstacle" || dv.bodies[b] == "weir" || dv.bodies[b] == "tailgate";
   if (s.flume->outlet && L.outlet && L.q > 0.0) {
     outlet_ = true;
     yt_ = yt0_ = L.out_depth;
@@ -107,7 +110,7 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
       if (L.inlet) tg_y_ff_ = L.in_depth * d::belanger_ratio(L.in_velocity / std::sqrt(g_ * L.in_depth));
       // The gauge: in the uniform tailwater, past the jump's end (L_j ~ 6 y2, the USBR rule; validation-references 1.4) and 4 y2 before
       // the gate, out of the drawdown to the crest (a weir's head is gauged 4-5 H upstream, ISO 1438;
-      // at 2 y2, in session 5's trials, the gauge read 0.03 m below the jump's tailwater).
+      // at 2 y2, in the toe-control trials, the gauge read 0.03 m below the jump's tailwater).
       tg_gauge_x_ = tg.depth_gauge_x              ? *tg.depth_gauge_x
                     : std::isfinite(tg_y_ff_) ? std::min(tg.x - tg_y_ff_, std::max(tg_target_ + 6.0 * tg_y_ff_, tg.x - 4.0 * tg_y_ff_))
                                               : 0.5 * (tg_target_ + tg.x);
@@ -127,10 +130,28 @@ std::vector<std::string> JumpMonitor::columns() const {
   return c;
 }
 
+d::SurfaceSpec JumpMonitor::surface_spec(const Simulation& sim) const {
+  // The obstacles standing in the water bridge the surface's column (diagnostics/jump.hpp): the wall
+  // particles of the porous array, the block, the weir and the tailgate, where they are now (gathered
+  // once a step: a sample asks for the profile and the gauges at the same positions).
+  if (solids_step_ != sim.steps() || solids_.empty()) {
+    solids_.clear();
+    const auto& w = sim.engine().walls();
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (w.body[k] >= 0 && static_cast<std::size_t>(w.body[k]) < bridging_.size() &&
+          bridging_[static_cast<std::size_t>(w.body[k])])
+        solids_.push_back(w.x[k]);
+    solids_step_ = sim.steps();
+  }
+  d::SurfaceSpec s{dx_, bed_};
+  s.solids = solids_;
+  return s;
+}
+
 d::SurfaceProfile JumpMonitor::profile(const Simulation& sim) const {
   const auto& f = sim.engine().fluid();
   const auto mask = free_fluid_mask(f);
-  return d::surface_profile(f.x, f.v, bins_, d::SurfaceSpec{dx_, bed_}, mask);
+  return d::surface_profile(f.x, f.v, bins_, surface_spec(sim), mask);
 }
 
 std::vector<std::vector<double>> JumpMonitor::surface_rows(const Simulation& sim) const {
@@ -166,7 +187,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   std::vector<double> row = {a.x_toe, a.y1, a.y2, a.F1};
   const auto& f = sim.engine().fluid();
   const auto mask = free_fluid_mask(f);
-  for (double x : spec_.gauges) row.push_back(d::depth_gauge(f.x, f.v, x, d::SurfaceSpec{dx_, bed_}, mask).depth);
+  for (double x : spec_.gauges) row.push_back(d::depth_gauge(f.x, f.v, x, surface_spec(sim), mask).depth);
   for (double x : spec_.discharge_sections) row.push_back(d::discharge(f.x, f.v, f.mass, f.rho, x, dx_));
   std::vector<Vec2> forces;
   if (!bodies_.empty() || average) forces = sim.engine().wall_forces();
@@ -183,9 +204,9 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   if (tg_toe_) row.push_back(tg_y_star_);
   last_toe_ = a.x_toe;
   if (std::isfinite(a.y1)) last_y1_ = a.y1;
-  if (tg_depth_ || tg_toe_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, d::SurfaceSpec{dx_, bed_}, mask).depth;
+  if (tg_depth_ || tg_toe_) tg_h_ = d::depth_gauge(f.x, f.v, tg_gauge_x_, surface_spec(sim), mask).depth;
   if ((tg_depth_ || tg_toe_) && q_inlet_ <= 0.0) tg_q_ = d::discharge(f.x, f.v, f.mass, f.rho, tg_gauge_x_, dx_);
-  if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, d::SurfaceSpec{dx_, bed_}, mask).depth;
+  if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, surface_spec(sim), mask).depth;
 
   if (average) {
     if (samples_ == 0) {
@@ -304,11 +325,11 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 // gauge and filtered over tau), and the trim integrates the depth error, d(trim)/dt = -(y - y_t)/tau,
 // y the gauge's depth filtered over 0.25 s; the gate follows its setting within 0.5 s, its speed capped
 // at 0.1 sqrt(g y_t). (The critical-flow relation fits froude's 3 dx plate within 0.002-0.004 m of P in
-// both tailgate cases; Rehbock's sharp-crested equation was 0.034 m off at H/P = 2.5, session 6.) The
+// both tailgate cases; Rehbock's sharp-crested equation was 0.034 m off at H/P = 2.5.) The
 // basin answers a move of the gate with the filling time T_f = L_b H/(1.5 q) (storage over the weir's
 // dq/dy), so the depth follows a change of y_t within T_f without overshoot (the weir law carries it),
 // and the trim removes the weir law's error with T_f e'' + e' + e/tau = 0, damping 0.5 sqrt(tau/T_f).
-// Until session 5 the gate was moved by the integral alone, which at T_f ~ tau rang with a period of
+// An earlier controller moved the gate by the integral alone, which at T_f ~ tau rang with a period of
 // 2 pi sqrt(T_f tau) (about 20 s for the toe case, docs/validation-jump.md).
 // Holding the toe: a cascade onto that depth loop.
 // The depth target is the tailwater the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau

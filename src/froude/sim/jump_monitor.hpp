@@ -41,6 +41,7 @@ class JumpMonitor {
 
  private:
   diagnostics::SurfaceProfile profile(const Simulation& sim) const;
+  diagnostics::SurfaceSpec surface_spec(const Simulation& sim) const;  // with the obstacles that bridge the column
   diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q) const;
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
 
@@ -50,6 +51,9 @@ class JumpMonitor {
   diagnostics::Bins bins_;
   diagnostics::JumpOptions options_;      // g, rho, the case's sections (jump_options)
   diagnostics::Bed bed_;
+  std::vector<char> bridging_;            // per body: an obstacle in the water (bridges the surface's column)
+  mutable std::vector<Vec2> solids_;      // their wall particles' positions at step solids_step_
+  mutable std::int64_t solids_step_ = -1;
   std::vector<std::string> bodies_;       // named bodies other than the channel, for force columns
   std::vector<int> body_index_;
   // Averages.

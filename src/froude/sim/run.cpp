@@ -44,6 +44,9 @@ std::string resolved_case_toml(const CaseSpec& spec, const DerivedValues& d) {
   s += fmt::format("wall_mass = {:.10g}  # kg/m\n", d.wall_mass);
   s += fmt::format("dt_acoustic_bound = {:.10g}  # s, cfl h / c0 (advisory)\n", d.dt_acoustic_bound);
   s += fmt::format("dt_initial = {:.10g}  # s, first time step\n", d.dt_initial);
+  if (d.flume && d.flume->outlet)
+    s += fmt::format("outlet_depth = {:.10g}  # m, the tailwater built: flume.outlet.depth (0: Belanger's conjugate of "
+                     "the inflow) rounded to whole dx\n", d.flume->out_depth);
   if (spec.flume && spec.flume->inlet) {
     const auto& in = *spec.flume->inlet;
     s += fmt::format("inlet_froude = {:.10g}  # F1 of the inlet as built, V1 / sqrt(g y1)\n", in.velocity / std::sqrt(d.g * in.depth));

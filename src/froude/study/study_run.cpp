@@ -46,10 +46,11 @@ std::string duration(double s) {
   return fmt::format("{:.1f} h", s / 3600);
 }
 
-// A case's plan: built once here (the same build as the run's) for its counts and the fluid it starts with.
-CasePlan plan_case(const StudySpec& study, const StudyCase& c) {
+}  // namespace
+
+CasePlan plan_case(const CaseSpec& spec) {
   CasePlan p;
-  p.spec = case_spec(study, c);
+  p.spec = spec;
   Simulation sim(p.spec);
   const DerivedValues& d = sim.derived();
   p.n_fluid = d.n_fluid;
@@ -84,8 +85,8 @@ CasePlan plan_case(const StudySpec& study, const StudyCase& c) {
   return p;
 }
 
-// Throughput on this machine: steps of the smallest case at `threads` threads, timed (>= 5 steps and
-// >= 1 s, at most 400 steps), in particle-steps per second of wall time (fluid + wall particles).
+std::string format_duration(double s) { return duration(s); }
+
 double measure_throughput(const CaseSpec& spec, int threads, std::string& how) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
@@ -106,6 +107,8 @@ double measure_throughput(const CaseSpec& spec, int threads, std::string& how) {
                     steps, spec.name, n, threads, rate);
   return rate;
 }
+
+namespace {
 
 struct Running {
   std::size_t index;
@@ -155,7 +158,7 @@ int run_study(const StudySpec& study, const StudyOptions& opt) {
 
   // Plan: every case built once (counts, steps), the throughput measured on the smallest.
   std::vector<CasePlan> plans;
-  for (const auto& c : study.cases) plans.push_back(plan_case(study, c));
+  for (const auto& c : study.cases) plans.push_back(plan_case(case_spec(study, c)));
   std::size_t smallest = 0;
   for (std::size_t i = 0; i < plans.size(); ++i)
     if (plans[i].n_fluid + plans[i].n_wall < plans[smallest].n_fluid + plans[smallest].n_wall) smallest = i;

@@ -28,6 +28,14 @@ struct CaseRecord {
   bool resumed = false;                // complete from an earlier run of the study
 };
 
+// A case's plan: built once (the same build as the run's) for its counts, its first time step and the
+// fluid it starts with in the array's region; estimate_s is left for the caller.
+CasePlan plan_case(const CaseSpec& spec);
+// Throughput on this machine: steps of the case at `threads` threads, timed (at least 5 steps and 1 s,
+// at most 400 steps), in particle-steps per second of wall time (fluid + wall particles); `how` says so.
+double measure_throughput(const CaseSpec& spec, int threads, std::string& how);
+std::string format_duration(double seconds);  // "45 s", "12 min", "3.5 h"
+
 // One case's row: the column names of study_columns() in order, numbers or text.
 io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& plan, const CaseRecord& rec,
                   const std::filesystem::path& case_dir);
