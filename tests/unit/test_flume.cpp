@@ -661,3 +661,26 @@ TEST(Flume, OutletBedWallsKeepTheirDensity) {
     }
   EXPECT_LT(worst, 0.02) << "wall particle at x = " << x_worst << " m";
 }
+
+// flume.inlet.gate: a wall over the inlet's buffer from the stream's surface up (a sluice gate's lip),
+// its downstream face at x = 0. Reference: the geometry asked for, every particle of body "inlet_gate"
+// over the buffer and above y1 (a dynamic wall's layers lie inside the box), and none without the key.
+TEST(Flume, InletGateLipOverTheInflow) {
+  const std::string path = std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_quick.toml";
+  auto gate_particles = [&](bool on) {
+    Simulation sim(parse_case_file(path, {std::string("flume.inlet.gate=") + (on ? "true" : "false")}));
+    const auto& d = sim.derived();
+    const auto& w = sim.engine().walls();
+    int n = 0;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (d.bodies[static_cast<std::size_t>(w.body[k])] != "inlet_gate") continue;
+      ++n;
+      EXPECT_LE(w.x[k][0], 0.0) << k;
+      EXPECT_GE(w.x[k][0], d.flume->in_x_lo - 1e-9) << k;
+      EXPECT_GE(w.x[k][1], 0.1) << k;  // y1 = 0.1 m
+    }
+    return n;
+  };
+  EXPECT_GT(gate_particles(true), 0);
+  EXPECT_EQ(gate_particles(false), 0);
+}

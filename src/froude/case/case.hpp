@@ -92,6 +92,8 @@ struct Inlet {                         // prescribed supercritical inflow: depth
   double length = 0.0;                 // m, buffer length upstream of x = 0; 0 = 2h + dx
   std::optional<double> hold_toe_at;   // m: V1 is adjusted to keep the jump toe here (the tailwater stays as held)
   double toe_response_time = 1.5;      // s, time scale of that control
+  bool gate = false;                   // a sluice gate's lip above the inflow: a wall over the buffer from
+                                       // z = y1 up, so that a roller pushed upstream cannot spill back over it
 };
 struct Outlet {                        // downstream end: the flow leaves through a buffer moving at q / y_t
   double depth = 0.0;                  // m, tailwater depth y_t held; 0 = Belanger's conjugate of the inlet

@@ -251,6 +251,7 @@ std::string case_to_toml(const CaseSpec& s) {
       w.num("length", f.inlet->length);
       w.num("hold_toe_at", f.inlet->hold_toe_at);
       w.num("toe_response_time", f.inlet->toe_response_time);
+      w.boolean("gate", f.inlet->gate);
     }
     if (f.outlet) {
       w.table("flume.outlet");

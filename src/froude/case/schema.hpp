@@ -76,7 +76,7 @@ inline constexpr KeyDef kObstacleKeys[] = {{"x"}, {"thickness"}, {"height"}};
 inline constexpr KeyDef kPorousKeys[] = {{"x"},    {"length"},   {"height"},            {"diameter"},
                                   {"rows"}, {"porosity"}, {"porosity_tolerance"}, {"layout"}};
 inline constexpr KeyDef kInletKeys[] = {{"depth"},  {"velocity"},    {"froude"},           {"discharge"},
-                                        {"length"}, {"hold_toe_at"}, {"toe_response_time"}};
+                                        {"length"}, {"hold_toe_at"}, {"toe_response_time"}, {"gate"}};
 inline constexpr KeyDef kOutletKeys[] = {{"depth"}, {"length"}, {"hold_toe_at"}, {"toe_response_time"}};
 inline constexpr KeyDef kJumpKeys[] = {{"x_range"},           {"bin"},
                                 {"y1_section"},        {"y2_section"},

@@ -151,6 +151,18 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
   }
   L.walls.push_back(ch);
 
+  if (f.inlet && f.inlet->gate) {
+    // The inflow under a sluice gate's lip (flume.inlet.gate): a wall over the inlet's buffer from the
+    // stream's surface y1 up to the wall height, its downstream face at x = 0, so that water pushed
+    // upstream by the roller meets a gate, as in the seed's flumes, instead of leaving over the inflow.
+    WallBlock gw;
+    gw.shape = ShapeKind::box;
+    gw.fluid_side = FluidSide::outside;
+    gw.body = "inlet_gate";
+    gw.min = {x_left, bed_z(f, x_left) + f.inlet->depth};
+    gw.max = {0.0, bed_z(f, 0.0) + top};
+    L.walls.push_back(gw);
+  }
   if (f.sluice_gate) {
     WallBlock gw;
     gw.shape = ShapeKind::box;

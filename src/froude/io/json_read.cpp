@@ -1,6 +1,7 @@
 #include "froude/io/json_read.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -200,6 +201,14 @@ class Parser {
 }  // namespace
 
 Json parse_json(std::string_view text) { return Parser(text).document(); }
+
+double number_at(const Json* j, std::initializer_list<const char*> path) {
+  for (const char* k : path) {
+    if (!j) return std::nan("");
+    j = j->find(k);
+  }
+  return j && j->kind() == Json::Kind::Number ? j->as_number() : std::nan("");
+}
 
 Json read_json_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

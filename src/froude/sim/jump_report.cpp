@@ -4,16 +4,12 @@
 
 #include <initializer_list>
 
+#include "froude/io/json_read.hpp"
+
 namespace froude {
 namespace {
 
-double num(const io::Json* j, std::initializer_list<const char*> path) {
-  for (const char* k : path) {
-    if (!j) return std::nan("");
-    j = j->find(k);
-  }
-  return j && j->kind() == io::Json::Kind::Number ? j->as_number() : std::nan("");
-}
+double num(const io::Json* j, std::initializer_list<const char*> path) { return io::number_at(j, path); }
 
 std::string f3(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "n/a"; }
 std::string f4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "n/a"; }

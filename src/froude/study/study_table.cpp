@@ -18,13 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double num(const io::Json* j, std::initializer_list<const char*> path) {
-  for (const char* k : path) {
-    if (!j) return std::nan("");
-    j = j->find(k);
-  }
-  return j && j->kind() == io::Json::Kind::Number ? j->as_number() : std::nan("");
-}
+double num(const io::Json* j, std::initializer_list<const char*> path) { return io::number_at(j, path); }
 
 std::string fmt_num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
 
