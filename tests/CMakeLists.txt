@@ -46,4 +46,6 @@ set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 300)
 # `froude study` end to end on a tiny study (label "study").
 add_test(NAME study_plots COMMAND ${FROUDE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/study/test_plots.py)
 add_test(NAME study_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/test_study_cli.sh $<TARGET_FILE:froude>)
+add_test(NAME study_shipped COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/test_shipped.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR})
 set_tests_properties(study_plots study_cli PROPERTIES LABELS study TIMEOUT 300)
+set_tests_properties(study_shipped PROPERTIES LABELS study TIMEOUT 600)
