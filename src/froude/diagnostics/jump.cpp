@@ -323,7 +323,9 @@ JumpAnalysis analyse_jump(std::span<const double> x, std::span<const double> dep
     r.y2_section = *o.y2_section;
     r.y2 = section_mean(x, depth, r.y2_section);
   } else if (r.toe_found && std::isfinite(r.y1)) {
-    const double xe = jump_end(r.y1, r.y2_ref);  // provisional end, with y2_ref for y2
+    double xe = jump_end(r.y1, r.y2_ref);  // provisional end, with y2_ref for y2
+    for (const Range& ob : o.obstacles)     // past an obstacle that the section would start on or reach
+      if (std::isfinite(xe) && ob.hi > xe && ob.lo < xe + o.y2_length * r.y2_ref) xe = ob.hi;
     if (std::isfinite(xe)) {
       r.y2_section = {xe, std::min(range.hi, xe + o.y2_length * r.y2_ref)};
       r.y2 = section_mean(x, depth, r.y2_section);

@@ -196,6 +196,9 @@ struct JumpOptions {
   double y2_length = 3.0;                // units of y2_ref
   double roller_margin = 0.5;            // units of Lj
   std::optional<Range> y1_section, y2_section;
+  // Obstacles standing on the bed (x extents): the automatic y2 section starts downstream of any that
+  // its start falls on or before within the section's length (over a block the flow is its jet).
+  std::vector<Range> obstacles;
 };
 
 struct JumpAnalysis {

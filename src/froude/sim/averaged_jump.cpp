@@ -26,6 +26,9 @@ d::JumpOptions jump_options(const CaseSpec& spec, double g) {
   o.rho = spec.rho0;
   if (spec.jump && spec.jump->y1_section) o.y1_section = d::Range{(*spec.jump->y1_section)[0], (*spec.jump->y1_section)[1]};
   if (spec.jump && spec.jump->y2_section) o.y2_section = d::Range{(*spec.jump->y2_section)[0], (*spec.jump->y2_section)[1]};
+  if (spec.flume && spec.flume->obstacle) o.obstacles.push_back({spec.flume->obstacle->x, spec.flume->obstacle->x + spec.flume->obstacle->thickness});
+  if (spec.flume && spec.flume->porous && spec.flume->porous->porosity < 1.0)
+    o.obstacles.push_back({spec.flume->porous->x, spec.flume->porous->x + spec.flume->porous->length});
   return o;
 }
 
