@@ -197,6 +197,14 @@ TEST(RunOutput, WallParticlesAreInTheInstabilityCheck) {
   EXPECT_TRUE(has(*d, "density 1600 kg/m^3") && has(*d, "wall particle id " + std::to_string(w.id[7])) &&
               has(*d, "(body \"tank\")") && has(*d, "(x, z) = "))
       << *d;
+  // A wall particle that only open-boundary buffer particles meet (x outside the felt range) is
+  // reported, not a stop.
+  const double x7 = w.x[7][0];
+  BufferWalls note;
+  EXPECT_FALSE(find_unstable_particle(f, w, rho0, {"", "tank"}, x7 + 0.01, 1e9, &note).has_value());
+  EXPECT_NEAR(note.deviation, 0.6, 1e-12);
+  EXPECT_TRUE(has(note.where, "wall particle id " + std::to_string(w.id[7]))) << note.where;
+  EXPECT_TRUE(find_unstable_particle(f, w, rho0, {"", "tank"}, x7 - 0.01, 1e9, &note).has_value());
   w.x[3][1] = std::numeric_limits<double>::quiet_NaN();
   const auto n = find_unstable_particle(f, w, rho0);
   ASSERT_TRUE(n.has_value());

@@ -247,6 +247,10 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   if (last_row_time < sim.time()) write_row();
   if (surface && last_surface_time < sim.time()) write_surface();
 
+  if (const auto w = sim.buffer_wall_warning()) {  // a run's own named warning
+    js["warnings"].push_back(*w);  // the head's list (summary_head)
+    if (opt.on_warning) opt.on_warning(*w);
+  }
   const double wall = std::chrono::duration<double>(clock::now() - t_start).count();
   res.t = sim.time();
   res.steps = sim.steps();

@@ -23,7 +23,8 @@ struct RunOptions {
   // A previous run in out_dir: replaced (its files deleted first) or refused (UsageError, nothing
   // touched; the command line without --overwrite).
   ExistingRun existing = ExistingRun::replace;
-  // Called with each named warning of the set-up ("key: text") before the run starts.
+  // Called with each named warning ("key: text"): the set-up's before the run starts, the run's own
+  // (wall particles only the buffers meet, out of bounds) after it.
   std::function<void(const std::string&)> on_warning;
 };
 

@@ -199,6 +199,12 @@ Simulation::Simulation(const CaseSpec& in) {
   EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every, spec.density_filter,
                     spec.filter_every, spec.volume_correction_every};
   engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
+  // Wall particles a kernel support or more inside the inlet buffer (x < in_x_hi) or the outlet
+  // buffer (x > out_x_start) meet only buffer particles (sim/state_check.hpp). Less a quarter
+  // spacing: wall particles on the lattice exactly one support in must not depend on round-off.
+  const double reach = d.support - 0.25 * spec.dx;
+  if (d.flume && d.flume->inlet) felt_x_lo_ = d.flume->in_x_hi - reach;
+  if (d.flume && d.flume->outlet && d.flume->out_x_start < 1e299) felt_x_hi_ = d.flume->out_x_start + reach;
   mass0_ = total_mass();
   engine_->initial_sweep();
   dt_ = engine_->dt_estimate();
@@ -249,9 +255,12 @@ void Simulation::set_body_velocity(const std::string& name, double w) {
   throw std::invalid_argument("no controlled moving body named " + name);
 }
 
-void Simulation::check_state() const {
-  if (const auto bad = find_unstable_particle(engine_->fluid(), engine_->walls(), spec_.rho0, derived_.bodies))
+void Simulation::check_state() {
+  const double worst_before = buffer_walls_.deviation;
+  if (const auto bad = find_unstable_particle(engine_->fluid(), engine_->walls(), spec_.rho0, derived_.bodies,
+                                              felt_x_lo_, felt_x_hi_, &buffer_walls_))
     throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: {}", t_, steps_, *bad));
+  if (buffer_walls_.deviation > worst_before) buffer_walls_time_ = t_;
   // Fluid that left the domain box (not through an outlet, which is accounted as mass out).
   const double lost = fluid_loss_fraction();
   if (lost > spec_.max_fluid_loss) {
@@ -272,6 +281,17 @@ void Simulation::check_state() const {
         "acceleration {:.4g} m/s^2, largest sound speed {:.4g} m/s, viscous rate {:.4g} 1/s)",
         t_, steps_, dt_, spec_.dt_min, st.max_acc, st.max_c, st.max_mu));
   }
+}
+
+std::optional<std::string> Simulation::buffer_wall_warning() const {
+  if (!(buffer_walls_.deviation > max_density_deviation)) return std::nullopt;
+  return fmt::format("{}: wall particles that only the open-boundary buffers meet (deeper inside a buffer "
+                     "than the kernel support, x outside [{:.4g}, {:.4g}] m) left the density bounds {:.2g}-{:.2g} rho0, "
+                     "at worst {} at t = {:.6g} s; the buffers move kinematically, so the computed flow does not "
+                     "feel them",
+                     buffer_walls_.x < felt_x_lo_ ? "flume.inlet" : "flume.outlet", felt_x_lo_, felt_x_hi_,
+                     1.0 - max_density_deviation, 1.0 + max_density_deviation,
+                     buffer_walls_.where, buffer_walls_time_);
 }
 
 double Simulation::fluid_loss_fraction() const {

@@ -3,6 +3,7 @@
 // instability, and evaluates diagnostics (energies, mass, probes). Output lives in sim/run.hpp.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "froude/case/case.hpp"
 #include "froude/geometry/flume.hpp"
 #include "froude/sim/engine.hpp"
+#include "froude/sim/state_check.hpp"
 
 namespace froude {
 
@@ -59,6 +61,9 @@ class Simulation {
   double fluid_loss_fraction() const;
   // The mass that left the domain by side, "x min 0.12 kg/m (40 particles), z min ..." ("none").
   std::string domain_loss_text() const;
+  // A named warning when wall particles that only the open-boundary buffers meet (deeper inside a
+  // buffer than the kernel support; the flow does not feel them) left the density bounds.
+  std::optional<std::string> buffer_wall_warning() const;
   std::vector<double> probe_values();  // in spec().probes order
 
   // Bodies that move vertically as rigid bodies (a sluice gate on a schedule, an adjusted tailgate):
@@ -75,13 +80,17 @@ class Simulation {
   void set_body_velocity(const std::string& name, double w);
 
  private:
-  void check_state() const;
+  void check_state();
   void move_bodies(double dt);
   CaseSpec spec_;
   DerivedValues derived_;
   std::vector<MovingBody> moving_;
   std::unique_ptr<EngineBase<2>> engine_;
   double t_ = 0.0, dt_ = 0.0, mass0_ = 0.0;
+  // Wall particles with x outside [felt_x_lo_, felt_x_hi_] meet only buffer particles (sim/state_check.hpp).
+  double felt_x_lo_ = -std::numeric_limits<double>::infinity(), felt_x_hi_ = std::numeric_limits<double>::infinity();
+  BufferWalls buffer_walls_;
+  double buffer_walls_time_ = 0.0;  // when their worst density was seen
   std::int64_t steps_ = 0;
 };
 

@@ -11,27 +11,36 @@ namespace {
 
 // One parallel pass over a particle set: the first non-finite particle (`bad`, n when none) and the
 // largest density deviation with its lowest index (`worst`).
+// (the density deviation of particles with x outside [felt_lo, felt_hi] goes to `unfelt_dev` and
+// `unfelt` instead).
 template <class Set>
-void scan(const Set& s, double rho0, std::size_t& bad, double& worst_dev, std::size_t& worst) {
+void scan(const Set& s, double rho0, double felt_lo, double felt_hi, std::size_t& bad, double& worst_dev,
+          std::size_t& worst, double& unfelt_dev, std::size_t& unfelt) {
   const std::size_t n = s.x.size();
-  double dev = -1.0;
+  double dev = -1.0, dev_out = -1.0;
   std::size_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(max : dev) reduction(min : first_bad)
+  auto felt = [&](std::size_t i) { return s.x[i][0] >= felt_lo && s.x[i][0] <= felt_hi; };
+#pragma omp parallel for schedule(static) reduction(max : dev, dev_out) reduction(min : first_bad)
   for (std::size_t i = 0; i < n; ++i) {
     const bool finite = std::isfinite(s.x[i][0]) && std::isfinite(s.x[i][1]) && std::isfinite(s.v[i][0]) &&
                         std::isfinite(s.v[i][1]) && std::isfinite(s.rho[i]);
     if (!finite) first_bad = std::min(first_bad, i);
-    dev = std::max(dev, std::abs(s.rho[i] / rho0 - 1.0));
+    const double d = std::abs(s.rho[i] / rho0 - 1.0);
+    if (felt(i))
+      dev = std::max(dev, d);
+    else
+      dev_out = std::max(dev_out, d);
   }
   bad = first_bad;
   worst_dev = dev;
-  worst = n;
-  if (dev > max_density_deviation)
+  unfelt_dev = dev_out;
+  auto first_with = [&](double value, bool want_felt) {
     for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(s.rho[i] / rho0 - 1.0) == dev) {
-        worst = i;
-        break;
-      }
+      if (felt(i) == want_felt && std::abs(s.rho[i] / rho0 - 1.0) == value) return i;
+    return n;
+  };
+  worst = dev > max_density_deviation ? first_with(dev, true) : n;
+  unfelt = dev_out > max_density_deviation ? first_with(dev_out, false) : n;
 }
 
 std::string where_fluid(const FluidSet<2>& f, std::size_t i) {
@@ -53,11 +62,19 @@ std::string density_text(double rho, double rho0, const std::string& where) {
 }  // namespace
 
 std::optional<std::string> find_unstable_particle(const FluidSet<2>& f, const WallSet<2>& w, double rho0,
-                                                  const std::vector<std::string>& bodies) {
-  std::size_t fbad = 0, fworst = 0, wbad = 0, wworst = 0;
-  double fdev = 0.0, wdev = 0.0;
-  scan(f, rho0, fbad, fdev, fworst);
-  scan(w, rho0, wbad, wdev, wworst);
+                                                  const std::vector<std::string>& bodies, double felt_x_lo,
+                                                  double felt_x_hi, BufferWalls* buffer_walls) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::size_t fbad = 0, fworst = 0, wbad = 0, wworst = 0, none = 0, wunfelt = 0;
+  double fdev = 0.0, wdev = 0.0, unused = 0.0, wunfelt_dev = 0.0;
+  scan(f, rho0, -inf, inf, fbad, fdev, fworst, unused, none);
+  scan(w, rho0, felt_x_lo, felt_x_hi, wbad, wdev, wworst, wunfelt_dev, wunfelt);
+  if (buffer_walls && wunfelt < w.size() && wunfelt_dev > buffer_walls->deviation) {
+    buffer_walls->deviation = wunfelt_dev;
+    buffer_walls->x = w.x[wunfelt][0];
+    buffer_walls->where = fmt::format("density {:.5g} kg/m^3 ({:.3g} rho0) of {}", w.rho[wunfelt], w.rho[wunfelt] / rho0,
+                                      where_wall(w, wunfelt, bodies));
+  }
   const std::string nonfinite = "non-finite position, velocity or density of ";
   if (fbad < f.size()) return nonfinite + where_fluid(f, fbad);
   if (wbad < w.size()) return nonfinite + where_wall(w, wbad, bodies);
