@@ -214,3 +214,14 @@ TEST(RunOutput, WallParticlesAreInTheInstabilityCheck) {
   w.x[3][1] = 0.0;
   EXPECT_TRUE(has(*find_unstable_particle(f, w, rho0), "fluid particle id"));
 }
+
+// velocity = [1e300, 0] stopped as "dt fell below dt_min" with no particle (issue 18): the
+// diagnosis now names the particle with the largest acceleration and where it is.
+TEST(RunOutput, TimeStepCollapseNamesAParticle) {
+  const fs::path dir = fresh_dir("dtmin");
+  const RunResult r = run_case(parse_case_string(kTank, {"fluid[0].velocity=[1e300,0]"}), quiet(dir));
+  ASSERT_EQ(r.status, RunStatus::unstable);
+  EXPECT_TRUE(has(r.message, "numerics.dt_min") && has(r.message, "fluid particle id") && has(r.message, "(x, z) = "))
+      << r.message;
+  fs::remove_all(dir);
+}

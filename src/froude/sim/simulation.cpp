@@ -276,10 +276,25 @@ void Simulation::check_state() {
   }
   if (dt_ < spec_.dt_min && t_ < spec_.t_end) {
     const auto& st = engine_->last_stats();
+    // The particle that drives the step down: the largest acceleration (overflowed ones count as
+    // infinite), the lowest index among equals.
+    const auto& f = engine_->fluid();
+    std::size_t k = f.size();
+    double worst = -1.0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double a = std::hypot(f.acc[i][0], f.acc[i][1]);
+      const double key = std::isnan(a) ? std::numeric_limits<double>::infinity() : a;
+      if (key > worst) worst = key, k = i;
+    }
+    const std::string who =
+        k < f.size() ? fmt::format("; the largest at fluid particle id {} at (x, z) = ({:.4g}, {:.4g}) m, velocity "
+                                   "({:.4g}, {:.4g}) m/s, acceleration {:.4g} m/s^2",
+                                   f.id[k], f.x[k][0], f.x[k][1], f.v[k][0], f.v[k][1], worst)
+                     : std::string();
     throw SimulationError(fmt::format(
         "unstable at t = {:.6g} s, step {}: time step {:.3g} s fell below numerics.dt_min = {:.3g} s (largest "
-        "acceleration {:.4g} m/s^2, largest sound speed {:.4g} m/s, viscous rate {:.4g} 1/s)",
-        t_, steps_, dt_, spec_.dt_min, st.max_acc, st.max_c, st.max_mu));
+        "acceleration {:.4g} m/s^2, largest sound speed {:.4g} m/s, viscous rate {:.4g} 1/s{})",
+        t_, steps_, dt_, spec_.dt_min, st.max_acc, st.max_c, st.max_mu, who));
   }
 }
 
