@@ -29,6 +29,7 @@ if [ "${1:-}" != "--fast" ]; then
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "verification|flume|validation|study"
   # The whole-flume runs (label "flume") take minutes in the developer build; here they are left out,
   # and so are the two longest verification runs (the Buchner dam break at H/dx = 60 and the still tank
-  # at h = 1.3 dx, 1-2 minutes each in the developer build), whose code paths the others cover.
-  ctest --test-dir build-asan --output-on-failure -j1 -L verification -E "Buchner|SeedSmoothingLength"
+  # at h = 1.3 dx, 1-2 minutes each in the developer build) and the verlet scheme's repeats of the
+  # verification runs, whose code paths the others and the unit tests cover.
+  ctest --test-dir build-asan --output-on-failure -j1 -L verification -E "Buchner|SeedSmoothingLength|Verlet"
 fi

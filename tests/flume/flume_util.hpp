@@ -9,8 +9,10 @@
 #include <initializer_list>
 #include <string>
 
+#include "froude/diagnostics/jump.hpp"
 #include "froude/io/json.hpp"
 #include "froude/sim/run.hpp"
+#include "../verification/verification_util.hpp"
 
 namespace froude::test {
 
@@ -55,6 +57,33 @@ inline const io::Json& obj(const io::Json& j, const char* key) {
 // "measured: <test>: <what> = <value> (<reference>)".
 inline void measured(const char* test, const char* what, double value, const char* reference) {
   std::printf("measured: %s: %s = %.4g (%s)\n", test, what, value, reference);
+}
+
+
+// The volume-corrected free jump at dx = 1/30 m with the given integrator, against the references of
+// tests/flume (HydraulicJump.VolumeCorrectionKeepsTheTailwaterCompact, where they are stated).
+inline void volume_corrected_free_jump(const std::string& integrator) {
+  const CaseSpec spec = load_case("free_jump_inlet.toml", {"numerics.dx=0.0333333333333",
+                                                                 "numerics.volume_correction=\"summation\"",
+                                                                 "numerics.integrator=" + integrator});
+  const io::Json s = run(spec, "free_vc_" + integrator);
+  const io::Json& j = obj(s, "jump");
+  EXPECT_NEAR(num(j, {"surface_over_mass_y2"}), 1.0, 0.02);
+  EXPECT_NEAR(num(j, {"surface_over_mass_y1"}), 1.0, 0.05);
+  const io::Json& mb = obj(j, "momentum_balance");
+  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
+      << "+- " << num(mb, {"planes_residual_stderr"});
+  const io::Json& m = obj(j, "mass_balance");
+  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
+  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
+  const double F1 = num(j, {"F1"});
+  measured(("VolumeCorrectedFreeJump/" + integrator).c_str(), "y2/y1 / Belanger - 1",
+                 num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, "0 +- 0.05");
+  EXPECT_NEAR(num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, 0.0, 0.05);
+  // The correction's own account: it reached the tailwater (most of the fluid) and left a small gap.
+  const io::Json& vc = obj(s, "volume_correction");
+  EXPECT_GT(num(vc, {"mean_corrected"}), 0.5 * num(s, {"fluid_particles"}));
+  EXPECT_LT(std::abs(num(vc, {"mean_gap"})), 0.02);
 }
 
 }  // namespace froude::test

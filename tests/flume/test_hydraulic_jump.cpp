@@ -34,26 +34,8 @@ using test::run;
 //  - the correction conserves momentum: the method-of-planes residual P1 - P2 - F/rho within 1 % of S1;
 //  - and mass: held = initial + in - out - lost to round-off, outflow/inflow over the window within 3 %;
 //  - Belanger's y2/y1 within 5 % (the target; measured -3.5 %, +3.5 % without the correction).
-TEST(HydraulicJump, VolumeCorrectionKeepsTheTailwaterCompact) {
-  const CaseSpec spec = test::load_case(
-      "free_jump_inlet.toml", {"numerics.dx=0.0333333333333", "numerics.volume_correction=\"summation\""});
-  const io::Json s = run(spec, "free_vc");
-  const io::Json& j = obj(s, "jump");
-  EXPECT_NEAR(num(j, {"surface_over_mass_y2"}), 1.0, 0.02);
-  EXPECT_NEAR(num(j, {"surface_over_mass_y1"}), 1.0, 0.05);
-  const io::Json& mb = obj(j, "momentum_balance");
-  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
-      << "+- " << num(mb, {"planes_residual_stderr"});
-  const io::Json& m = obj(j, "mass_balance");
-  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
-  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
-  const double F1 = num(j, {"F1"});
-  EXPECT_NEAR(num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, 0.0, 0.05);
-  // The correction's own account: it reached the tailwater (most of the fluid) and left a small gap.
-  const io::Json& vc = obj(s, "volume_correction");
-  EXPECT_GT(num(vc, {"mean_corrected"}), 0.5 * num(s, {"fluid_particles"}));
-  EXPECT_LT(std::abs(num(vc, {"mean_gap"})), 0.02);
-}
+
+TEST(HydraulicJump, VolumeCorrectionKeepsTheTailwaterCompact) { test::volume_corrected_free_jump("symplectic"); }
 
 // Sluice gate: the time-averaged depth just downstream of the gate reaches its minimum, the vena
 // contracta, at y1 = Cc a with Cc = pi/(pi + 2) = 0.611 (Kirchhoff); tolerance 10 % (the issue's).

@@ -5,7 +5,8 @@
 // The observed order p = log2(err(N) / err(2N)) at T = 1, dt = T/N, N = 50..400 is asserted against the
 // theory of the header of integrators.hpp and shared/docs/seed-methods.md section 1.3:
 //   symplectic (position Verlet) 2, predictor_corrector (midpoint) 2, beeman/textbook >= 2 in position,
-//   beeman/sphysics 1 in position (the corrector moves x with V*). Tolerance +-0.3 (">= 1.7" for ">= 2").
+//   beeman/sphysics 1 in position (the corrector moves x with V*), verlet without its first-order steps 2,
+//   verlet with a first-order step every 40 steps at least 1. Tolerance +-0.3 (">= 1.7" for ">= 2").
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -114,10 +115,10 @@ struct Errors {
   double x, v, rho;
 };
 
-Errors run(IntegratorKind kind, BeemanPosition pos, BeemanStart start, int N) {
+Errors run(IntegratorKind kind, BeemanPosition pos, BeemanStart start, int N, int euler_every) {
   const SingleThread one;
   Oscillators sys;
-  TimeIntegrator ti(kind, pos, start);
+  TimeIntegrator ti(kind, pos, start, euler_every);
   const double T = 1.0, dt = T / N;
   std::int64_t steps = 0;
   if (ti.wants_priming_step()) {
@@ -125,8 +126,9 @@ Errors run(IntegratorKind kind, BeemanPosition pos, BeemanStart start, int N) {
     ++steps;
   }
   for (int n = 0; n < N; ++n, ++steps) ti.step(sys, dt);
-  // Header: "All schemes make two force sweeps per step".
-  EXPECT_EQ(sys.sweeps(), 2 * steps);
+  // Header: verlet makes one force sweep per step, the others two.
+  EXPECT_EQ(sys.sweeps(), (kind == IntegratorKind::verlet ? 1 : 2) * steps);
+  EXPECT_EQ(ti.sweeps_per_step(), kind == IntegratorKind::verlet ? 1 : 2);
   return {sys.x_error(T), sys.v_error(T), sys.rho_error(T)};
 }
 
@@ -135,11 +137,11 @@ struct Orders {
 };
 
 Orders measure(IntegratorKind kind, BeemanPosition pos = BeemanPosition::sphysics,
-               BeemanStart start = BeemanStart::copy_rates) {
+               BeemanStart start = BeemanStart::copy_rates, int euler_every = 40) {
   Orders o;
-  Errors prev = run(kind, pos, start, 50);
+  Errors prev = run(kind, pos, start, 50, euler_every);
   for (int N = 100; N <= 400; N *= 2) {
-    const Errors e = run(kind, pos, start, N);
+    const Errors e = run(kind, pos, start, N, euler_every);
     o.x.push_back(std::log2(prev.x / e.x));
     o.v.push_back(std::log2(prev.v / e.v));
     o.rho.push_back(std::log2(prev.rho / e.rho));
@@ -184,6 +186,47 @@ TEST(Integrator, BeemanSphysicsFirstOrderInPosition) {
   expect_order_near(o.x, 1.0, "position");
   // The density corrector does not involve V*: Adams-Bashforth-Moulton, second order or higher.
   expect_order_at_least(o.rho, 1.7, "density");
+}
+
+TEST(Integrator, VerletSecondOrderBetweenFirstOrderSteps) {
+  // Without its periodic first-order steps (only the first step is one), Verlet's leapfrog is second
+  // order in position, velocity and density (Monaghan 1989; Crespo et al. 2015 eqs. 29-31).
+  const Orders o = measure(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 100000);
+  expect_order_near(o.x, 2.0, "position");
+  expect_order_near(o.v, 2.0, "velocity");
+  expect_order_near(o.rho, 2.0, "density");
+}
+
+TEST(Integrator, VerletWithFirstOrderStepsConverges) {
+  // A first-order step every 40 steps adds N/40 local errors O(dt^2): globally at least first order. Where
+  // the first-order steps fall in the oscillation changes with N, so the order is taken over the whole
+  // range N = 50 -> 400 (8x), not pairwise.
+  const Errors c = run(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 50, 40);
+  const Errors f = run(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 400, 40);
+  const double px = std::log2(c.x / f.x) / 3.0, pv = std::log2(c.v / f.v) / 3.0, pr = std::log2(c.rho / f.rho) / 3.0;
+  std::printf("    N=50->400  p_x %.3f  p_v %.3f  p_rho %.3f\n", px, pv, pr);
+  EXPECT_GE(px, 1.0);
+  EXPECT_GE(pv, 1.0);
+  EXPECT_GE(pr, 1.0);
+}
+
+TEST(Integrator, VerletRestartMakesAFirstOrderStep) {
+  // restart_leapfrog() (after a density filter) makes the next step v^{n+1} = v^n + dt F^n: from the same
+  // state, it equals the step of a fresh integrator, bit for bit.
+  const SingleThread one;
+  Oscillators a, b;
+  TimeIntegrator ta(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 100000);
+  const double dt = 1.0 / 37.0;
+  for (int n = 0; n < 5; ++n) ta.step(a, dt);
+  b.fluid() = a.fluid();
+  TimeIntegrator tb(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 100000);
+  ta.restart_leapfrog();
+  ta.step(a, dt);
+  tb.step(b, dt);
+  for (std::size_t i = 0; i < a.fluid().size(); ++i) {
+    EXPECT_EQ(a.fluid().v[i], b.fluid().v[i]) << i;
+    EXPECT_EQ(a.fluid().rho[i], b.fluid().rho[i]) << i;
+  }
 }
 
 TEST(Integrator, BeemanPrimingStepEqualsCopyRates) {

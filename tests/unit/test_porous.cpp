@@ -111,13 +111,13 @@ TEST(PorousCylinderArray, SeedPorositiesWithinTolerance) {
 }
 
 TEST(PorousCylinderArray, Porosity068WithSixRowsIsRefusedWithRange) {
-  // 6 rows at dx = 0.02: only n <= 3 keeps the bed gap >= 0.06 m, so N in {3, 9, 15} and the
-  // achievable range is [eq18(15), eq18(3)] = [0.925, 0.985]; no n reaches 0.68 at any dx (n = 6, the
-  // densest, gives 0.834).
+  // 6 rows at dx = 0.02: only n <= 3 keeps the bed gap >= 0.06 m, and a staggered array needs n >= 2,
+  // so N in {9, 15} and the achievable range is [eq18(15), eq18(9)] = [0.925, 0.955]; no n reaches 0.68
+  // at any dx (n = 6, the densest, gives 0.834).
   std::string key;
   const std::string msg = error_of(seed(0.68, 6), 0.02, &key);
   EXPECT_EQ(key, "flume.porous.porosity");
-  EXPECT_NE(msg.find("[0.925, 0.985]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[0.925, 0.955]"), std::string::npos) << msg;
   EXPECT_NE(msg.find("at any dx"), std::string::npos) << msg;
   EXPECT_NE(msg.find("rows = 0"), std::string::npos) << msg;
 }
@@ -258,4 +258,33 @@ TEST(PorousCylinderArray, EvenGapsResolvesTheSeedsPorosity068) {
   EXPECT_NEAR(kH - z.back() - 0.5 * kD, g, 1e-12);
   // The tube bank cannot resolve it at this dx.
   EXPECT_NE(error_of(seed(0.68, 0), dx).find("cannot be reached"), std::string::npos);
+}
+
+// A staggered array has at least two rows and two cylinders in an even row: with one per even row the
+// odd rows are empty and the cylinders stand in one line (a quick-start array of 0.1 m cylinders in a
+// 1.0 x 0.2 m region once became "5 rows of 1/0 cylinders"). Every designed array is staggered, and a
+// region that only fits one line is refused with the key to change.
+TEST(PorousCylinderArray, EveryArrayIsStaggered) {
+  for (double phi : {0.68, 0.78, 0.85, 0.95}) {
+    const CylinderArray a = design_cylinder_array(seed(phi, 0), 0.005, kPrefix);
+    EXPECT_GE(a.rows, 2) << phi;
+    EXPECT_GE(a.per_row, 2) << phi;
+    std::map<double, int> by_x;
+    for (const Vec2& c : a.centres) ++by_x[c[0]];
+    for (const auto& [x, n] : by_x) EXPECT_GE(n, 1) << "row at x = " << x << " is empty";
+    EXPECT_EQ(by_x.size(), static_cast<std::size_t>(a.rows));
+  }
+  // 0.1 m cylinders in a 0.2 m high region: two in a column would touch (S_T = 0.1 m = D), so only a
+  // line of single cylinders fits.
+  CylinderArraySpec line = seed(0.9, 0);
+  line.length = 1.0;
+  line.height = 0.2;
+  line.diameter = 0.1;
+  std::string key;
+  const std::string msg = error_of(line, 0.005, &key);
+  EXPECT_EQ(key, "flume.porous.porosity");
+  EXPECT_NE(msg.find("staggered"), std::string::npos) << msg;
+  // rows = 1 is not a staggered array.
+  error_of(seed(0.85, 1), 0.005, &key);
+  EXPECT_EQ(key, "flume.porous.rows");
 }

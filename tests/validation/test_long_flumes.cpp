@@ -145,3 +145,7 @@ TEST(HydraulicJump, TailgateHoldsToe) {
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
 }
+
+// The one-sweep verlet scheme (integrators/integrators.hpp) on the volume-corrected free jump of
+// tests/flume, against the same references (measured: y2/y1 -3.7 % from Belanger; -3.5 % symplectic).
+TEST(HydraulicJump, VolumeCorrectedFreeJumpVerlet) { test::volume_corrected_free_jump("verlet"); }

@@ -61,8 +61,9 @@ struct FlowRun {
 };
 
 template <class Exact>
-FlowRun run_flow(const std::string& case_name, double dx, const std::vector<double>& times, Exact&& exact) {
-  CaseSpec spec = test::load_case(case_name, {"numerics.dx=" + std::to_string(dx)});
+FlowRun run_flow(const std::string& case_name, double dx, const std::vector<double>& times, Exact&& exact,
+                 const std::string& integrator = "symplectic") {
+  CaseSpec spec = test::load_case(case_name, {"numerics.dx=" + std::to_string(dx), "numerics.integrator=" + integrator});
   spec.t_end = times.back();
   Simulation sim(spec);
   const double L = spec.fluid[0].max[1] - spec.fluid[0].min[1];
@@ -87,6 +88,22 @@ TEST(ChannelFlow, PoiseuilleAgainstSeriesSolution) {
   for (std::size_t k = 0; k < times.size(); ++k) EXPECT_LT(fine.errors[k], 0.02) << "t = " << times[k];
   EXPECT_LT(fine.errors.back(), 0.02);                  // issue: L2 error below 2 % at steady state
   EXPECT_LT(fine.errors.back(), coarse.errors.back());  // and it falls when dx halves
+}
+
+// The one-sweep Verlet scheme (integrators.hpp) on the same flow, through the transient (to t = 0.2 s:
+// here the viscous limit binds, and the verlet scheme's is 0.027 of the symplectic one's, so the steady
+// state would cost 37 times the steps): within the issue's 2 % at every time, and within 0.5 point of the
+// symplectic scheme's error (measured: equal to 4 digits).
+TEST(ChannelFlow, PoiseuilleVerletMatchesSymplectic) {
+  const double F = 2e-4, nu = 1e-6, L = 1e-3;
+  auto exact = [&](double z, double t) { return poiseuille(z, t, F, nu, L); };
+  const std::vector<double> times = {0.05, 0.1, 0.2};
+  const FlowRun sym = run_flow("poiseuille_2d.toml", L / 20, times, exact);
+  const FlowRun ver = run_flow("poiseuille_2d.toml", L / 20, times, exact, "verlet");
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    EXPECT_LT(ver.errors[k], 0.02) << "t = " << times[k];
+    EXPECT_NEAR(ver.errors[k], sym.errors[k], 0.005) << "t = " << times[k];
+  }
 }
 
 // Wall shear stress at steady state against the momentum balance of the channel: each wall carries

@@ -75,6 +75,14 @@ TEST(DamBreak, FrontAgainstMartinMoyceDynamicWalls) {
   EXPECT_LT(e.max_late, 0.15);
 }
 
+// The one-sweep Verlet scheme (integrators.hpp) within the same envelope as the symplectic scheme.
+TEST(DamBreak, FrontAgainstMartinMoyceVerlet) {
+  const FrontErrors e = front_errors({"numerics.integrator=verlet"}, "dynamic, verlet");
+  EXPECT_GT(e.min, -0.05);
+  EXPECT_LT(e.max, 0.22);
+  EXPECT_LT(e.max_late, 0.15);
+}
+
 // The seed's wall and time-stepping options, reported (see the issue note); bounded loosely.
 TEST(DamBreak, FrontMonaghanKosAndBeemanVariants) {
   const FrontErrors mk = front_errors({"numerics.walls=monaghan_kos"}, "monaghan_kos, symplectic");

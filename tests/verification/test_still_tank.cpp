@@ -102,6 +102,9 @@ void still_tank(const std::vector<std::string>& overrides, double tol, double fl
 // The shipped case (h = 2 dx): the bound, 2 % of rho g (H - z) in the bulk.
 TEST(StillTank, HydrostaticPressureKineticEnergyAndMass) { still_tank({}, 0.02, 0.03); }
 
+// The one-sweep Verlet scheme (integrators.hpp): the same bounds as the symplectic scheme.
+TEST(StillTank, HydrostaticPressureVerlet) { still_tank({"numerics.integrator=verlet"}, 0.02, 0.03); }
+
 // The seed's h = 1.3 dx: the Wendland kernel's first moment on the lattice is ~2 % from the identity,
 // and the equilibrium bulk pressure carries that bias (measured +2.0 % in the lowest band, not
 // reduced by halving dx). Bound 3 %.

@@ -10,7 +10,7 @@
 namespace froude {
 
 enum class KernelKind { wendland_c2, cubic_spline };           // "wendland_c2" (alias "quintic"), "cubic_spline"
-enum class IntegratorKind { symplectic, predictor_corrector, beeman };
+enum class IntegratorKind { symplectic, predictor_corrector, beeman, verlet };
 enum class BeemanPosition { sphysics, textbook };                // corrector uses V* (SPHysics) or V^n (textbook)
 enum class BeemanStart { priming_step, copy_rates };             // zero-length first step, or F^{-1} := F^0
 enum class WallKind { dynamic, monaghan_kos };
@@ -169,6 +169,7 @@ struct CaseSpec {
   std::optional<double> dt_max;      // s, upper bound on dt (default: none)
   double dt_min = 1e-9;              // s, a step below this stops the run as unstable
   int sort_every = 20;               // steps between re-sorting particles by cell, [1, 100000]
+  int verlet_euler_every = 40;       // verlet: every N-th step is a first-order step (Monaghan 1989), [1, 100000]
   int wall_layers = 0;               // dynamic walls: layers (0 = enough to cover the kernel support)
   DensityFilterKind density_filter = DensityFilterKind::none;  // Shepard / MLS every filter_every steps
   int filter_every = 30;             // steps, [1, 100000] (the seed: 30)

@@ -132,6 +132,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("dt_max", s.dt_max);
   w.num("dt_min", s.dt_min);
   w.integer("sort_every", s.sort_every);
+  w.integer("verlet_euler_every", s.verlet_euler_every);
   w.integer("wall_layers", s.wall_layers);
   w.str("density_filter", to_string(s.density_filter));
   w.integer("filter_every", s.filter_every);

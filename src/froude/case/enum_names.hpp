@@ -24,10 +24,11 @@ inline constexpr std::array<EnumName<KernelKind>, 3> kernel{{
     {"quintic", KernelKind::wendland_c2},  // alias: the Wendland C2 kernel is a quintic
     {"cubic_spline", KernelKind::cubic_spline},
 }};
-inline constexpr std::array<EnumName<IntegratorKind>, 3> integrator{{
+inline constexpr std::array<EnumName<IntegratorKind>, 4> integrator{{
     {"symplectic", IntegratorKind::symplectic},
     {"predictor_corrector", IntegratorKind::predictor_corrector},
     {"beeman", IntegratorKind::beeman},
+    {"verlet", IntegratorKind::verlet},
 }};
 inline constexpr std::array<EnumName<BeemanPosition>, 2> beeman_position{{
     {"sphysics", BeemanPosition::sphysics},

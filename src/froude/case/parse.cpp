@@ -192,6 +192,7 @@ void read_numerics(const Reader& top, CaseSpec& s) {
   r.read("dt_max", s.dt_max);
   r.read("dt_min", s.dt_min);
   r.read("sort_every", s.sort_every, case_limits::sort_every);
+  r.read("verlet_euler_every", s.verlet_euler_every, case_limits::verlet_euler_every);
   r.read("wall_layers", s.wall_layers, case_limits::wall_layers);
   r.read_enum("density_filter", s.density_filter);
   r.read("filter_every", s.filter_every, case_limits::filter_every);

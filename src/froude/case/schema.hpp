@@ -50,7 +50,7 @@ inline constexpr KeyDef kPhysicsKeys[] = {{"gravity"},      {"rho0"},
 inline constexpr KeyDef kMonaghanKosKeys[] = {{"wall_viscosity"}, {"bed_level"}};
 inline constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"kernel"},         {"integrator"},
                                     {"walls"},      {"cfl"},         {"dt_max"},         {"dt_min"},
-                                    {"sort_every"}, {"wall_layers"}, {"density_filter"}, {"filter_every"},
+                                    {"sort_every"}, {"verlet_euler_every"}, {"wall_layers"}, {"density_filter"}, {"filter_every"},
                                     {"volume_correction"}, {"volume_correction_every"}, {"volume_correction_blend"},
                                     {"max_fluid_loss"}, {"max_particles"}, {"beeman", kBeeman}};
 inline constexpr KeyDef kBeemanKeys[] = {{"position"}, {"start"}};

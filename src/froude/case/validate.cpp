@@ -274,6 +274,7 @@ void check_numerics_rest(const CaseSpec& s) {
   check_range("numerics.max_fluid_loss", s.max_fluid_loss, lim::max_fluid_loss);
   check_range("numerics.max_particles", s.max_particles, lim::max_particles);
   check_range("numerics.sort_every", s.sort_every, lim::sort_every);
+  check_range("numerics.verlet_euler_every", s.verlet_euler_every, lim::verlet_euler_every);
   check_range("numerics.wall_layers", s.wall_layers, lim::wall_layers);
   // Enums built in code from out-of-range integers.
   if (to_string(s.kernel) == "<invalid>") throw CaseError("numerics.kernel", "invalid enum value");

@@ -45,13 +45,15 @@ Layout evaluate(const CylinderArraySpec& s, int rows, int n) {
   return c;
 }
 
-// Every non-overlapping layout (smallest clearance > 0) with the given rows (or 1..kMaxAutoRows).
+// Every non-overlapping staggered layout (smallest clearance > 0) with the given rows (or
+// 2..kMaxAutoRows). A staggered array has at least two rows and two cylinders in an even row (one less
+// in an odd row): with one, the odd rows are empty and the "array" is a single line of cylinders.
 std::vector<Layout> candidates(const CylinderArraySpec& s) {
   std::vector<Layout> out;
-  const int r_lo = s.rows > 0 ? s.rows : 1, r_hi = s.rows > 0 ? s.rows : kMaxAutoRows;
+  const int r_lo = s.rows > 0 ? s.rows : 2, r_hi = s.rows > 0 ? s.rows : kMaxAutoRows;
   const int n_hi = static_cast<int>(std::floor(s.height / s.diameter)) + 1;
-  for (int rows = r_lo; rows <= r_hi; ++rows)
-    for (int n = 1; n <= n_hi; ++n)
+  for (int rows = std::max(r_lo, 2); rows <= r_hi; ++rows)
+    for (int n = 2; n <= n_hi; ++n)
       if (Layout c = evaluate(s, rows, n); c.min_gap > 0.0) out.push_back(c);
   return out;
 }
@@ -97,7 +99,9 @@ CylinderArray design_cylinder_array(const CylinderArraySpec& s, double dx, const
   if (s.diameter >= std::min(s.length, s.height))
     throw CaseError(key("diameter"), fmt::format("diameter {:.4g} m does not fit in the {:.4g} m x {:.4g} m region",
                                                  s.diameter, s.length, s.height));
-  if (s.rows < 0) throw CaseError(key("rows"), fmt::format("rows must be >= 0 (0 = choose); got {}", s.rows));
+  if (s.rows < 0 || s.rows == 1)
+    throw CaseError(key("rows"),
+                    fmt::format("rows must be 0 (choose) or >= 2 (a staggered array has at least two rows); got {}", s.rows));
   if (!(s.porosity > 0.0 && s.porosity <= 1.0))
     throw CaseError(key("porosity"), fmt::format("porosity {} must be in (0, 1] for a cylinder array (the flume builds "
                                                  "porosity 0 as a solid block of the array's outline)",
@@ -123,10 +127,10 @@ CylinderArray design_cylinder_array(const CylinderArraySpec& s, double dx, const
 
   if (!best || !reaches(*best)) {
     const std::string rows_str =
-        s.rows > 0 ? fmt::format("{} rows", s.rows) : fmt::format("1 to {} rows", kMaxAutoRows);
+        s.rows > 0 ? fmt::format("{} rows", s.rows) : fmt::format("2 to {} rows", kMaxAutoRows);
     std::string msg = fmt::format(
-        "porosity {:.4g} (+/- {:.3g}) cannot be reached with {} of D = {:.4g} m cylinders in a {:.4g} m x {:.4g} m "
-        "region: ",
+        "porosity {:.4g} (+/- {:.3g}) cannot be reached by a staggered array ({} of at least 2 cylinders, one less "
+        "in odd rows) of D = {:.4g} m cylinders in a {:.4g} m x {:.4g} m region: ",
         target, s.porosity_tolerance, rows_str, s.diameter, s.length, s.height);
     double lo = 1.0, hi = 0.0;
     for (const Layout& c : all)

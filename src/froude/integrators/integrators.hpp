@@ -3,8 +3,8 @@
 //   walls()  -> WallSet (rho, drho) when integrate_wall_density() is true,
 //   sweep()  -> evaluates all rates at the current state,
 //   after_density_update() -> post-update corrections (dynamic walls: rho >= rho0).
-// So the SPH system and the harmonic-oscillator test system share the same code. All schemes make
-// two force sweeps per step.
+// So the SPH system and the harmonic-oscillator test system share the same code. symplectic,
+// predictor_corrector and beeman make two force sweeps per step; verlet makes one.
 //
 // symplectic: position Verlet in two half steps (Leimkuhler et al. 1996; the DualSPHysics form,
 //   Crespo et al. 2015): x^{1/2} = x^n + dt/2 V^n, v^{1/2} = v^n + dt/2 F^n, rho^{1/2} = rho^n + dt/2 D^n;
@@ -23,8 +23,17 @@
 //   "copy_rates" sets F^{-1} := F^0 in the first step; "priming_step" takes one zero-length step
 //   first, as SPHysics does (finding 1): it leaves the state unchanged and sets the same history, so
 //   both starts give identical states; the priming step costs two sweeps and is counted as a step.
+// verlet: the leapfrog Verlet scheme of Verlet (1967) in the form used for WCSPH by Monaghan (1989)
+//   and DualSPHysics (Crespo et al. 2015, eqs. 29-31): one sweep at n, then
+//   x^{n+1} = x^n + dt V^n + dt^2/2 F^n,  v^{n+1} = v^{n-1} + 2 dt F^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n.
+//   Every euler_every-th step, the first step, and the step after a density filter or a volume
+//   correction (restart_leapfrog()) are first-order steps v^{n+1} = v^n + dt F^n, rho^{n+1} = rho^n +
+//   dt D^n, which couple the leapfrog's odd and even solutions again. (v, rho)^{n-1} are kept in
+//   v_n, rho_n between steps. With a variable dt the leap is 2 dt of the current step, as in
+//   DualSPHysics. Second order between the first-order steps.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 
 #include "froude/case/case.hpp"
 
@@ -33,8 +42,8 @@ namespace froude {
 class TimeIntegrator {
  public:
   TimeIntegrator(IntegratorKind kind, BeemanPosition pos = BeemanPosition::sphysics,
-                 BeemanStart start = BeemanStart::copy_rates)
-      : kind_(kind), pos_(pos), start_(start) {}
+                 BeemanStart start = BeemanStart::copy_rates, int verlet_euler_every = 40)
+      : kind_(kind), pos_(pos), start_(start), euler_every_(verlet_euler_every < 1 ? 1 : verlet_euler_every) {}
 
   IntegratorKind kind() const { return kind_; }
   // True when the scheme wants a zero-length priming step before the first real one.
@@ -43,7 +52,14 @@ class TimeIntegrator {
   }
   // Forget the rate history (after particles are added or removed, the history is still valid per
   // particle since every array is compacted together, so this is only for restarts).
-  void reset() { primed_ = false; }
+  void reset() {
+    primed_ = false;
+    leap_ready_ = false;
+  }
+  // verlet: the state was changed outside the scheme (density filter, volume correction), so
+  // (v, rho)^{n-1} no longer belong to it: the next step is a first-order one.
+  void restart_leapfrog() { leap_ready_ = false; }
+  int sweeps_per_step() const { return kind_ == IntegratorKind::verlet ? 1 : 2; }
 
   template <class Sys>
   void step(Sys& sys, double dt) {
@@ -51,6 +67,7 @@ class TimeIntegrator {
       case IntegratorKind::symplectic: symplectic(sys, dt); break;
       case IntegratorKind::predictor_corrector: predictor_corrector(sys, dt); break;
       case IntegratorKind::beeman: beeman(sys, dt); break;
+      case IntegratorKind::verlet: verlet(sys, dt); break;
     }
   }
 
@@ -180,9 +197,47 @@ class TimeIntegrator {
     sys.after_density_update();
   }
 
+  template <class Sys>
+  void verlet(Sys& sys, double dt) {
+    auto& f = sys.fluid();
+    auto& w = sys.walls();
+    const bool wd = sys.integrate_wall_density();
+    sys.sweep();
+    ++verlet_steps_;
+    const bool euler = !leap_ready_ || verlet_steps_ % euler_every_ == 0;
+    leap_ready_ = true;
+    const double hdt2 = 0.5 * dt * dt, dt2 = 2.0 * dt;
+    const std::size_t n = f.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto v_old = f.v[i];
+      const double rho_old = f.rho[i];
+      f.x[i] += dt * f.vmove[i] + hdt2 * f.acc[i];
+      if (euler) {
+        f.v[i] = v_old + dt * f.acc[i];
+        f.rho[i] = rho_old + dt * f.drho[i];
+      } else {
+        f.v[i] = f.v_n[i] + dt2 * f.acc[i];
+        f.rho[i] = f.rho_n[i] + dt2 * f.drho[i];
+      }
+      f.v_n[i] = v_old;
+      f.rho_n[i] = rho_old;
+    }
+    if (wd)
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const double rho_old = w.rho[k];
+        w.rho[k] = euler ? rho_old + dt * w.drho[k] : w.rho_n[k] + dt2 * w.drho[k];
+        w.rho_n[k] = rho_old;
+      }
+    sys.after_density_update();
+  }
+
   IntegratorKind kind_;
   BeemanPosition pos_;
   BeemanStart start_;
+  int euler_every_ = 40;
+  std::int64_t verlet_steps_ = 0;
+  bool leap_ready_ = false;  // verlet: (v, rho)^{n-1} are in v_n, rho_n
   bool primed_ = false;
 };
 

@@ -16,7 +16,7 @@ class Engine final : public EngineBase<Dim> {
  public:
   Engine(const SphParams<Dim>& params, const EngineOptions& opt, FluidSet<Dim> fluid, WallSet<Dim> walls)
       : sys_(params, std::move(fluid), std::move(walls)),
-        integ_(opt.integrator, opt.beeman_position, opt.beeman_start),
+        integ_(opt.integrator, opt.beeman_position, opt.beeman_start, opt.verlet_euler_every),
         sort_every_(opt.sort_every),
         filter_(opt.density_filter),
         filter_every_(opt.filter_every),
@@ -39,10 +39,14 @@ class Engine final : public EngineBase<Dim> {
     removed_last_ = sys_.remove_outside(mass_lost_, loss_);
     removed_ += removed_last_;
     // Density filter between steps, every N steps (seed-methods 1.2 item 8); it leaves the rate history alone.
-    if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) filter_singular_ += sys_.filter_density(filter_);
+    if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) {
+      filter_singular_ += sys_.filter_density(filter_);
+      integ_.restart_leapfrog();  // verlet: rho^{n-1} is not the filtered density's predecessor
+    }
     // Volume correction, likewise between steps (filters/volume_correction.hpp).
     if (sys_.params().volume_correction && steps_ % volume_every_ == 0) {
       const VolumeCorrectionStats st = sys_.correct_volume();
+      integ_.restart_leapfrog();
       ++volume_.applications;
       volume_.corrected += static_cast<double>(st.corrected);
       volume_.gap_sum += st.mean_gap * static_cast<double>(st.corrected);
@@ -105,7 +109,7 @@ class Engine final : public EngineBase<Dim> {
   void set_buffer_velocity(std::int8_t zone, double u) {
     auto& f = sys_.fluid();
     for (std::size_t i = 0; i < f.size(); ++i)
-      if (f.zone[i] == zone) f.v[i][0] = f.vmove[i][0] = u;
+      if (f.zone[i] == zone) f.v[i][0] = f.v_n[i][0] = f.vmove[i][0] = u;  // v_n: verlet's v^{n-1}
   }
   // Zone of every particle from its position: the inlet buffer [in_x_lo, in_x_hi) and the outlet buffer
   // [out_x_start, ...). Used once at the start; afterwards particles only move inlet -> fluid -> outlet.
@@ -118,7 +122,7 @@ class Engine final : public EngineBase<Dim> {
         f.zone[i] = kZoneInlet;
         f.v[i] = V{};
         f.v[i][0] = ob.in_velocity;
-        f.vmove[i] = f.v[i];
+        f.vmove[i] = f.v_n[i] = f.v[i];
       } else if (ob.outlet && f.x[i][0] >= ob.out_x_start) {
         enter_outlet(i);
       }
@@ -129,7 +133,7 @@ class Engine final : public EngineBase<Dim> {
     f.zone[i] = kZoneOutlet;
     f.v[i] = V{};
     f.v[i][0] = sys_.params().open.out_velocity;
-    f.vmove[i] = f.v[i];
+    f.vmove[i] = f.v_n[i] = f.v[i];  // v_n: verlet's v^{n-1} (kinematic from now on)
   }
   // After each step: release inlet particles that crossed x_hi, capture fluid entering the outlet
   // buffer, remove what passed the outlet's end (mass out), and insert a new inlet column whenever

@@ -69,6 +69,7 @@ struct EngineOptions {
   BeemanPosition beeman_position = BeemanPosition::sphysics;
   BeemanStart beeman_start = BeemanStart::copy_rates;
   int sort_every = 20;
+  int verlet_euler_every = 40;  // verlet: every N-th step first order
   DensityFilterKind density_filter = DensityFilterKind::none;
   int filter_every = 30;
   int volume_correction_every = 10;  // steps; used when SphParams::volume_correction

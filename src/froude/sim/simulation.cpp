@@ -16,6 +16,29 @@ namespace froude {
 
 namespace {
 
+// The verlet scheme's leap v^{n+1} = v^{n-1} + 2 dt F^n is unstable for diffusion (dv/dt = -lambda v):
+// its parasitic root grows by (1 + lambda dt) a step. The first-order step every N steps
+// (numerics.verlet_euler_every) resets that mode to a fraction ~lambda dt of itself, so over a cycle it is
+// amplified by about x (1 + x)^N, x = lambda dt. Morris et al.'s (1997) limit dt = 0.125 h^2 / nu is
+// x = 2 (forward Euler's bound) for the stiffest viscous mode, lambda_max = 16 nu / h^2; the verlet scheme
+// takes the x that keeps the cycle's amplification at 1/2, as a fraction x / 2 of that limit (N = 40:
+// x = 0.055, a factor 0.027). Laminar viscosity only: in a flume (nu = 1e-6 m^2/s) the viscous limit is
+// orders of magnitude above the acoustic one and this factor does not bind.
+double verlet_viscous_dt_factor(const CaseSpec& spec) {
+  if (spec.integrator != IntegratorKind::verlet || spec.verlet_euler_every < 2) return 1.0;
+  const int N = spec.verlet_euler_every;
+  double lo = 0.0, hi = 2.0;
+  for (int it = 0; it < 60; ++it) {
+    const double x = 0.5 * (lo + hi);
+    (x * std::pow(1.0 + x, N) > 0.5 ? hi : lo) = x;
+  }
+  return 0.5 * lo;
+}
+
+}  // namespace
+
+namespace {
+
 // A flume expands into walls, fluid blocks and (when not given) the domain: its extent with a
 // margin of two kernel supports, and room above the walls for splashes.
 CaseSpec with_flume(const CaseSpec& in, DerivedValues& d) {
@@ -143,6 +166,7 @@ Simulation::Simulation(const CaseSpec& in) {
   p.mk.g = d.g;
   p.mk.nu_wall = spec.mk_wall_viscosity;
   p.cfl = spec.cfl;
+  p.viscous_dt_factor = verlet_viscous_dt_factor(spec);
   p.dt_max = spec.dt_max;
   p.domain_lo = Vec2{{spec.domain_min[0], spec.domain_min[1]}};
   p.domain_hi = Vec2{{spec.domain_max[0], spec.domain_max[1]}};
@@ -196,8 +220,8 @@ Simulation::Simulation(const CaseSpec& in) {
                         "needs one lattice (square or staggered) for every fluid block: its reference density "
                         "is the kernel's sum on the start lattice");
   }
-  EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every, spec.density_filter,
-                    spec.filter_every, spec.volume_correction_every};
+  EngineOptions opt{spec.integrator,         spec.beeman_position, spec.beeman_start, spec.sort_every,
+                    spec.verlet_euler_every, spec.density_filter,  spec.filter_every, spec.volume_correction_every};
   engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
   // Wall particles a kernel support or more inside the inlet buffer (x < in_x_hi) or the outlet
   // buffer (x > out_x_start) meet only buffer particles (sim/state_check.hpp). Less a quarter

@@ -288,8 +288,9 @@ void SphSystem<Dim, Kernel>::sweep() {
   const double dt_f = stats_.max_acc > 0.0 ? std::sqrt(h / stats_.max_acc) : 1e300;
   const double dt_cv = h / (stats_.max_c + h * stats_.max_mu);
   double dt = p_.cfl * std::min(dt_f, dt_cv);
-  // Viscous diffusion limit (Morris, Fox & Zhu 1997): dt <= 0.125 h^2 / nu.
-  if (p_.nu > 0.0) dt = std::min(dt, 0.125 * h * h / p_.nu);
+  // Viscous diffusion limit (Morris, Fox & Zhu 1997): dt <= 0.125 h^2 / nu, tightened for the verlet
+  // scheme (viscous_dt_factor, sim/simulation.cpp).
+  if (p_.nu > 0.0) dt = std::min(dt, p_.viscous_dt_factor * 0.125 * h * h / p_.nu);
   if (p_.dt_max) dt = std::min(dt, *p_.dt_max);
   if (!(dt == dt)) dt = 0.0;  // NaN: reported as unstable by the caller
   dt_est_ = std::min(dt_est_, dt);

@@ -53,6 +53,7 @@ struct SphParams {
   WallKind walls = WallKind::dynamic;
   MonaghanKosWall<Dim> mk;  // used when walls == monaghan_kos
   double cfl = 0.2;
+  double viscous_dt_factor = 1.0;  // the viscous limit is viscous_dt_factor * 0.125 h^2 / nu (verlet: < 1)
   std::optional<double> dt_max;
   V grid_lo{}, grid_hi{};      // neighbour grid (covers walls and domain)
   V domain_lo{}, domain_hi{};  // fluid particles leaving this box are removed (open axes)
