@@ -415,6 +415,26 @@ TEST(JumpDiagnostics, BedShearBinning) {
   for (std::size_t b = 20; b < 24; ++b) EXPECT_TRUE(std::isnan(tau[b])) << b;
 }
 
+TEST(JumpDiagnostics, NearBedStressOfTheFirstLayer) {
+  // A sloping bed z = 0.1 x and a log-law-like shear flow u = u* / kappa ln(z / z0): an SPS stress
+  // tau = rho (C_s dl)^2 (du/dz)^2 falling with height. Particles on a lattice of spacing dx above the
+  // bed; the mean over the band [0, dx) is the first layer's value alone (centre dx/2), the other layers
+  // (1.5 dx and up) are left out; bins past the water hold none (NaN).
+  const Bed bed{0.0, 0.1};
+  const double rho = 1000.0, cs_dl2 = 1e-6, ustar_k = 0.1;
+  auto tau = [&](double above) { return rho * cs_dl2 * (ustar_k / above) * (ustar_k / above); };
+  std::vector<NearBedRow> rows;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const double x = (i + 0.5) * kDx, above = (j + 0.5) * kDx;
+      rows.push_back({x, bed.z(x) + above, tau(above)});
+    }
+  const std::vector<double> t = near_bed_stress_profile(rows, Bins::cover(0.0, 1.2, 0.05), bed, kDx);
+  ASSERT_EQ(t.size(), 24u);
+  for (std::size_t b = 0; b < 20; ++b) EXPECT_NEAR(t[b], tau(0.5 * kDx), 1e-9 * tau(0.5 * kDx)) << b;
+  for (std::size_t b = 20; b < 24; ++b) EXPECT_TRUE(std::isnan(t[b])) << b;
+}
+
 // The surface over a submerged obstacle. Reference: the lattice's own surface, 0.5 m of water (top
 // particles at 0.5 - dx/2, depth 0.5 within dx/2) with a cylinder of D = 0.2 m centred 0.2 m above the
 // bed cut out of it. Without the cylinder's wall particles the connected column stops at the

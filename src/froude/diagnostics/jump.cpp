@@ -456,4 +456,19 @@ std::vector<double> bed_shear_profile(std::span<const WallForceRow> rows, const 
   return sum;
 }
 
+std::vector<double> near_bed_stress_profile(std::span<const NearBedRow> rows, const Bins& bins, const Bed& bed,
+                                            double layer) {
+  std::vector<double> sum(bins.n, 0.0), n(bins.n, 0.0);
+  for (const NearBedRow& row : rows) {
+    const double above = row.z - bed.z(row.x);
+    if (above < 0.0 || above >= layer) continue;
+    if (const auto b = bins.index(row.x)) {
+      sum[*b] += row.tau;
+      n[*b] += 1.0;
+    }
+  }
+  for (std::size_t b = 0; b < bins.n; ++b) sum[b] = n[b] > 0.0 ? sum[b] / n[b] : kNaN;
+  return sum;
+}
+
 }  // namespace froude::diagnostics

@@ -256,5 +256,14 @@ struct WallForceRow {
   double f_t;  // tangential (streamwise) force per unit width on it, N/m
 };
 std::vector<double> bed_shear_profile(std::span<const WallForceRow> rows, const Bins& bins);
+// The modelled turbulent shear stress next to the bed, as the seed reads it from the SPS model (seed
+// section 4.3.3, eqs. 12-13): per bin, the mean of rho_i (tau_xz/rho)_i over the fluid particles within
+// `layer` above the bed, in Pa; NaN where a bin holds none.
+struct NearBedRow {
+  double x, z;  // particle position
+  double tau;   // its shear stress tau_xz, Pa
+};
+std::vector<double> near_bed_stress_profile(std::span<const NearBedRow> rows, const Bins& bins, const Bed& bed,
+                                            double layer);
 
 }  // namespace froude::diagnostics

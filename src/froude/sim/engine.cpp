@@ -74,6 +74,10 @@ class Engine final : public EngineBase<Dim> {
     cells_step_ = -1;  // the fluid cell list is rebuilt
     return sys_.wall_viscous_forces();
   }
+  std::vector<Vec<Dim>> wall_av_forces() override {
+    cells_step_ = -1;
+    return sys_.wall_av_forces();
+  }
   std::vector<Vec<Dim>> wall_forces() override {
     cells_step_ = -1;
     return sys_.wall_forces();

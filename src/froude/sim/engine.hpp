@@ -31,6 +31,8 @@ class EngineBase {
   virtual double pressure_at(const Vec<Dim>& x) = 0;
   // Viscous force of the fluid on each wall particle (SphSystem::wall_viscous_forces).
   virtual std::vector<Vec<Dim>> wall_viscous_forces() = 0;
+  // The artificial viscosity's force of the fluid on each wall particle (SphSystem::wall_av_forces).
+  virtual std::vector<Vec<Dim>> wall_av_forces() = 0;
   // Total force of the fluid on each wall particle (SphSystem::wall_forces).
   virtual std::vector<Vec<Dim>> wall_forces() = 0;
   // Streamwise pair force across vertical planes (SphSystem::plane_stress_x).

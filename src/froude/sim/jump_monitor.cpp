@@ -285,6 +285,20 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
       if (w.normal[k][1] > 0.7 && is_channel(sim, w.body[k]))
         bed.push_back({w.x[k][0], visc[k][0]});
     shear_avg_.add(d::bed_shear_profile(bed, shear_bins_));
+    // Numerical: the artificial viscosity's share of the bed particles' streamwise force (seed eq. 6).
+    bed.clear();
+    const auto av = sim.engine().wall_av_forces();
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (w.normal[k][1] > 0.7 && is_channel(sim, w.body[k])) bed.push_back({w.x[k][0], av[k][0]});
+    shear_av_avg_.add(d::bed_shear_profile(bed, shear_bins_));
+    // Modelled turbulent stress: the SPS shear stress of the fluid's first layer above the bed (its
+    // particles stand dx/2 above the bed's surface; the band is [0, dx)).
+    if (sim.spec().turbulence == Turbulence::sps) {
+      std::vector<d::NearBedRow> near;
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.zone[i] == kZoneFluid) near.push_back({f.x[i][0], f.x[i][1], f.rho[i] * f.tau[i][2]});
+      shear_sps_avg_.add(d::near_bed_stress_profile(near, shear_bins_, bed_, dx_));
+    }
     const double height = sim.spec().flume->wall_height;
     for (std::size_t k = 0; k < spec_.velocity_stations.size(); ++k) {
       d::VelocityProfileSpec vs;
@@ -520,9 +534,19 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
              ap.S_planes[i], ap.volume_depth[i], ap.mass_depth[i], ap.S_advective[i], static_cast<double>(cnt[i])});
   }
   {
-    io::CsvSeries c(dir / "bed_shear.csv", {"x", "tau_b_mean", "tau_b_std"});
-    const auto mean = shear_avg_.mean(), sd = shear_avg_.stddev();
-    for (std::size_t i = 0; i < shear_bins_.n; ++i) c.row({shear_bins_.centre(i), mean[i], sd[i]});
+    // tau_b: laminar viscosity (or Monaghan-Kos friction) on the bed's particles; tau_sps: the SPS stress of
+    // the first fluid layer (0 when turbulence is off); the modelled bed shear is their sum, also in the
+    // seed's kinematic units tau/rho0; tau_av: what the artificial viscosity transmits (numerical).
+    io::CsvSeries c(dir / "bed_shear.csv", {"x", "tau_b_mean", "tau_b_std", "tau_sps_mean", "tau_model_mean",
+                                            "tau_model_kinematic_mean", "tau_av_mean"});
+    const auto mean = shear_avg_.mean(), sd = shear_avg_.stddev(), av = shear_av_avg_.mean();
+    const bool sps = shear_sps_avg_.samples() > 0;
+    const auto sps_mean = sps ? shear_sps_avg_.mean() : std::vector<double>(shear_bins_.n, 0.0);
+    const double rho0 = sim.spec().rho0;
+    for (std::size_t i = 0; i < shear_bins_.n; ++i) {
+      const double model = mean[i] + (std::isfinite(sps_mean[i]) ? sps_mean[i] : 0.0);
+      c.row({shear_bins_.centre(i), mean[i], sd[i], sps_mean[i], model, model / rho0, av[i]});
+    }
   }
   if (!spec_.velocity_stations.empty()) {
     io::CsvSeries c(dir / "velocity_profiles.csv", {"x", "z", "u_mean", "u_std", "w_mean", "samples"});

@@ -58,7 +58,7 @@ class JumpMonitor {
   std::vector<int> body_index_;
   // Averages.
   std::size_t samples_ = 0;
-  diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_, P_avg_, vol_avg_, mass_avg_, adv_avg_;
+  diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, shear_sps_avg_, shear_av_avg_, q_avg_, S_avg_, P_avg_, vol_avg_, mass_avg_, adv_avg_;
   std::vector<Vec2> force_sum_;          // per wall particle
   // Batch means (the sampling uncertainty of the flux-form residuals): the window [average_from, end] cut
   // into kBatches equal spans, each with its own averages of S, the planes' flux and the wall forces.

@@ -134,6 +134,9 @@ class SphSystem {
   // (dynamic walls, with the no-slip extrapolation) or of the Monaghan-Kos friction. Summed along a
   // wall and divided by its length it is the wall shear stress tau_w = rho nu du_t/dn.
   std::vector<V> wall_viscous_forces();
+  // The artificial viscosity's force (seed eq. 6) of the fluid on each wall particle (dynamic walls with
+  // physics.wall_artificial_viscosity; zero otherwise): numerical, not a modelled stress.
+  std::vector<V> wall_av_forces();
   // Total force of the fluid on each wall particle (N/m in 2D): the reaction of every fluid-wall pair
   // term (dynamic walls: pressure, artificial and laminar viscosity; Monaghan-Kos: repulsion and friction).
   std::vector<V> wall_forces();
