@@ -1,6 +1,7 @@
 // froude: the command-line program. `froude run CASE.toml` runs a case; `froude check CASE.toml`
 // validates it and prints the resolved case without running; `froude analyse RUN_DIR` analyses a
-// finished flume run's averages again, with other y1 / y2 sections if asked.
+// finished flume run's averages again, with other y1 / y2 sections if asked; `froude keys [TABLE]`
+// prints the case keys (type, default, unit, allowed values, meaning).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "froude/case/key_reference.hpp"
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
 #include "froude/core/version.hpp"
@@ -30,7 +32,7 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 int main(int argc, char** argv) {
   CLI::App app{
       "froude: weakly compressible SPH for hydraulic jumps (2D).\n"
-      "Case files are TOML in SI units; see README.md, section 'Case format'."};
+      "Case files are TOML in SI units; `froude keys` lists every key (docs/case-reference.md)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("froude ") + froude::version_string());
 
@@ -97,6 +99,13 @@ int main(int argc, char** argv) {
                                           "RUN_DIR/figures, or a study's figures and report.html.");
   plot->add_option("dir", plot_dir, "a run's or a study's output folder")->required()->check(CLI::ExistingDirectory);
 
+  std::string keys_table;
+  bool markdown = false;
+  auto* keys = app.add_subcommand("keys", "Print the case keys: type, default, unit, allowed values and meaning, "
+                                          "for one table (e.g. physics, flume.inlet, fluid) and its sub-tables, or all.");
+  keys->add_option("table", keys_table, "a table of the case (default: all)");
+  keys->add_flag("--markdown", markdown, "print every table as Markdown (docs/case-reference.md)");
+
   // Usage errors (an unknown flag, a missing argument) exit with 2, like a case error; --help and
   // --version exit with 0.
   try {
@@ -106,6 +115,24 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
+  if (keys->parsed()) {
+    if (markdown) {
+      if (!keys_table.empty()) {
+        std::fprintf(stderr, "error: --markdown prints every table; give no TABLE\n");
+        return 2;
+      }
+      std::cout << froude::key_reference_markdown();
+      return 0;
+    }
+    if (const auto text = froude::key_reference_text(keys_table)) {
+      std::cout << *text;
+      return 0;
+    }
+    std::string allowed;
+    for (const std::string& t : froude::case_tables()) allowed += (allowed.empty() ? "" : ", ") + t;
+    std::fprintf(stderr, "error: unknown table \"%s\"; allowed tables: %s\n", keys_table.c_str(), allowed.c_str());
+    return 2;
+  }
   if (plot->parsed()) {
     const bool is_study = std::filesystem::exists(std::filesystem::path(plot_dir) / "study.csv");
     return froude::study::draw_figures(is_study ? "study" : "run", plot_dir) ? 0 : 1;

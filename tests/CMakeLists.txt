@@ -30,7 +30,7 @@ if(flume_sources)
 endif()
 
 # Long validation runs (label "validation", 4-20 minutes each): not in the test suite; scripts/validate.sh
-# runs them and writes their numbers to docs/validation-results.md.
+# runs them and writes their numbers to docs/validation.md.
 file(GLOB validation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
 if(validation_sources)
   add_executable(froude_validation ${validation_sources})
@@ -41,6 +41,9 @@ endif()
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 300)
+# docs/case-reference.md against the schema (`froude keys --markdown`), and `froude keys TABLE`.
+add_test(NAME case_reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_keys.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR})
+set_tests_properties(case_reference PROPERTIES LABELS cli TIMEOUT 60)
 
 # The study layer: the plotting script and report on a synthetic study (python3 with matplotlib), and
 # `froude study` end to end on a tiny study (label "study").

@@ -1,6 +1,6 @@
 // The resolved case: plain data produced by the case layer (parse + validate + resolve) and read by
 // the simulation. The time loop never sees TOML. Every option is a named enum parsed from a string.
-// Defaults here are the documented defaults of the case format (README "Case format").
+// Defaults here are the documented defaults of the case format (schema.hpp, docs/case-reference.md).
 #pragma once
 #include <array>
 #include <optional>

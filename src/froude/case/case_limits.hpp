@@ -1,12 +1,19 @@
-// Allowed ranges of the case-format values (README "Case format"), shared by the parser and
-// validate_case. Keys without an entry here only need to be finite.
+// Allowed ranges of the case-format values, shared by the parser, validate_case and the key
+// reference (schema.hpp points each key at its range here; `froude keys`, docs/case-reference.md).
+// Ranges that depend on other keys (e.g. [0, flume.wall_height]) are in validate.cpp, and the
+// schema says them in words. Keys without a range only need to be finite.
 #pragma once
+#include <limits>
+
 #include "froude/case/toml_reader.hpp"
 
 namespace froude::case_limits {
 using case_detail::closed;
 using case_detail::positive;
 using case_detail::Range;
+
+inline constexpr Range positive_value = positive();                                    // (0, inf)
+inline constexpr Range non_negative = closed(0.0, std::numeric_limits<double>::infinity());  // [0, inf)
 
 inline constexpr Range rho0 = closed(1.0, 1e5);
 inline constexpr Range gamma = closed(1.0, 10.0);
@@ -31,7 +38,9 @@ inline constexpr Range volume_correction_blend = {0.0, 1.0, true, false};  // (0
 inline constexpr Range max_fluid_loss = closed(0.0, 1.0);   // fraction of the initial + inflow mass
 inline constexpr Range max_particles = closed(1.0, 1e10);  // fluid + wall particles (estimated)
 
+inline constexpr Range bed_slope = closed(-1.0, 1.0);
 inline constexpr Range porous_rows = closed(0, 200);
+inline constexpr Range porosity_tolerance = {0.0, 0.5, true, false};  // (0, 0.5]
 inline constexpr Range inlet_froude = {1.0, 20.0, true, false};  // supercritical inflow
 inline constexpr Range porosity = {0.0, 1.0, false, false};    // 0 solid block, 1 no obstacle
 

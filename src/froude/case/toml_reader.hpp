@@ -52,11 +52,19 @@ void check_range(const std::string& key, double value, const Range& range);
 void check_finite(const std::string& key, double value);
 void check_finite(const std::string& key, const Point2& p);
 
-// One key of a schema table: a value, a sub-table (`child` >= 0), or an array of tables.
+// One key of a schema table: a value, a sub-table (`child` >= 0), or an array of tables; with its
+// documentation (`froude keys`, docs/case-reference.md). How to add a key: schema.hpp.
 struct KeyDef {
   std::string_view name;
   int child = -1;            // schema section of a sub-table / array-of-tables element
   bool table_array = false;  // [[name]]
+  std::string_view type = {};     // "float", "integer", "bool", "string", "[x, z]", ... (empty for a table)
+  std::string_view def = {};      // default as written in a case ("1.3", "\"symplectic\""), or "required", "none", ...
+  std::string_view unit = {};     // SI unit ("m", "m²/s"); empty: dimensionless
+  const Range* range = nullptr;      // allowed interval: the one the parser / validate_case check
+  std::string (*choices)() = nullptr;  // allowed names: enum_tables' (names_of<enum_tables::kernel>)
+  std::string_view allowed = {};  // allowed values in words, where range and choices do not say it all
+  std::string_view meaning = {};  // one line
 };
 std::string key_list(std::span<const KeyDef> keys);  // "dx, h_over_dx, ..."
 const KeyDef* find_key(std::span<const KeyDef> keys, std::string_view name);

@@ -128,11 +128,11 @@ void check_section(const std::string& key, const Point2& p) {
 
 void check_flume(const CaseSpec& s) {
   const Flume& f = *s.flume;
-  const Range pos = case_detail::positive();
-  const Range nonneg = case_detail::closed(0.0, std::numeric_limits<double>::infinity());
+  const Range pos = lim::positive_value;
+  const Range nonneg = lim::non_negative;
   check_range("flume.length", f.length, pos);
   check_range("flume.wall_height", f.wall_height, pos);
-  check_range("flume.bed_slope", f.bed_slope, case_detail::closed(-1.0, 1.0));
+  check_range("flume.bed_slope", f.bed_slope, lim::bed_slope);
   if (to_string(f.end) == "<invalid>") throw CaseError("flume.end", "invalid enum value");
   if (f.outlet && f.end == FlumeEnd::open)
     throw CaseError("flume.end", "\"open\" and [flume.outlet] both end the flume; choose one");
@@ -203,7 +203,7 @@ void check_flume(const CaseSpec& s) {
     check_range("flume.porous.diameter", f.porous->diameter, pos);
     check_range("flume.porous.rows", f.porous->rows, lim::porous_rows);
     check_range("flume.porous.porosity", f.porous->porosity, case_limits::porosity);
-    check_range("flume.porous.porosity_tolerance", f.porous->porosity_tolerance, case_detail::Range{0.0, 0.5, true, false});
+    check_range("flume.porous.porosity_tolerance", f.porous->porosity_tolerance, lim::porosity_tolerance);
   }
   if (f.inlet) {
     check_range("flume.inlet.depth", f.inlet->depth, case_detail::Range{0.0, f.wall_height, true, false});
