@@ -51,7 +51,7 @@ inline const io::Json& obj(const io::Json& j, const char* key) {
 }
 
 
-// One line the validation script (scripts/validate.sh) collects into docs/validation-results.md:
+// One line the validation script (scripts/validate.sh) collects into docs/validation.md:
 // "measured: <test>: <what> = <value> (<reference>)".
 inline void measured(const char* test, const char* what, double value, const char* reference) {
   std::printf("measured: %s: %s = %.4g (%s)\n", test, what, value, reference);

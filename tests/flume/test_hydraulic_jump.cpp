@@ -23,7 +23,7 @@ using test::run;
 
 // The same free jump with numerics.volume_correction = "summation" (filters/volume_correction.hpp), at
 // dx = 1/30 m (y1/dx = 3), where the tailwater's volume error is largest without it: there the
-// surface depth stands 12 % above the water's mass depth at y2 (docs/validation-jump.md).
+// surface depth stands 12 % above the water's mass depth at y2 (docs/validation.md).
 // References and tolerances:
 //  - mass conservation as incompressible water: the mass depth y_m = sum m/(rho0 w) (the depth the
 //    section's water has at the reference density; the start's hydrostatic compression is 0.2 % at

@@ -529,7 +529,7 @@ TEST(Flume, GateOpensOnItsSchedule) {
   // Free flow under the opened gate, 0.7-1.2 s: the discharge through x = 0.25 m against the
   // Torricelli / contraction estimate q = Cc a sqrt(2 g (H - Cc a)), Cc = 0.61 (validation-references
   // 1.7), H the reservoir's mean depth (its volume over its length). Measured: -15.6 % at a/dx = 5
-  // (the fixed-gate case at a/dx = 10 gives -7 %, docs/validation-jump.md): the dynamic boundary's
+  // (the fixed-gate case at a/dx = 10 gives -7 %, docs/validation.md): the dynamic boundary's
   // particles stand about dx/2 off the gate's edge and off the bed, so the effective opening is about
   // a - dx. The guard is 20 %; the deficit is reported in the validation document.
   double q_sum = 0.0, H_sum = 0.0;

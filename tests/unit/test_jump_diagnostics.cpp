@@ -293,7 +293,7 @@ TEST(JumpDiagnostics, ExplicitSectionsOverrideAutomaticOnes) {
 }
 
 TEST(JumpDiagnostics, Y1SectionEndsWhereTheAveragedProfileLeavesItsPlateau) {
-  // Reference: the time-averaged profile of a wandering toe (the tailgate toe run, docs/validation-jump.md): a stream of exactly
+  // Reference: the time-averaged profile of a wandering toe (the tailgate toe run, docs/validation.md): a stream of exactly
   // y1 = 0.1 up to x = 0.8, then a linear rise of 0.03 per 0.5 m (the toe's excursions) into the tanh step at
   // xc = 1.5. The toe (10 % of the rise) is on the step; the old section [toe - 6 y1, toe - y1] reached into
   // the ramp (its mean is > 5 % above 0.1). The plateau's end is where the ramp crosses the 3 %-of-the-rise

@@ -1,5 +1,5 @@
 // Long validation runs (label "validation": 4-20 minutes each on 2 cores, not in the test suite; run by
-// scripts/validate.sh, which writes their numbers to docs/validation-results.md with the commit): the
+// scripts/validate.sh, which writes their numbers to docs/validation.md with the commit): the
 // free jump at y1/dx = 5 against Belanger, the seed's obstacle case's momentum balance and the tailgate
 // holding the toe. References: shared/docs/validation-references.md (Belanger 1.2, the momentum balance
 // of a forced jump 1.8), mass conservation of the open boundaries.
@@ -27,11 +27,11 @@ using test::run;
 // balance holds; averages over 12-24 s, after the basin has drained to its steady state.
 // References and tolerances:
 //  - Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 with the F1 measured at the toe: within 5 % (the
-//    issue's target; measured -1.6 %, docs/validation-jump.md);
+//    issue's target; measured -1.6 %, docs/validation.md);
 //  - E_L/E1 = (Y-1)^3/(4Y(1+F1^2/2)): within 5 points (the target; measured +0.9);
 //  - Belanger with the sections' measured Boussinesq coefficients (momentum conservation with the run's
 //    velocity profiles and hydrostatic pressure, Chow 1959, section 3-7; the tailwater's beta2 is 1.18):
-//    within 5 % (measured +0.3 %; docs/validation-jump.md);
+//    within 5 % (measured +0.3 %; docs/validation.md);
 //  - momentum conservation in flux form (validation-references 1.8 without its uniform-velocity and
 //    hydrostatic assumptions): S1 - S2 = F/rho with S = sum V (p/rho + u^2) per unit width at the y1
 //    and y2 sections and F the bed force between them, within 5 % of S1;
@@ -42,7 +42,7 @@ using test::run;
 //    surface depth, of the supercritical stream (y1) within 3 % (an incompressible column has y_V = y).
 //    Measured 0.945 and 0.984: downstream of the roller the particles stand wider apart than their
 //    continuity densities say, an error first order in dx (y_V/y at y2 0.889, 0.927, 0.945 for
-//    dx = 0.033, 0.025, 0.02; docs/validation-jump.md); the bound guards against it growing;
+//    dx = 0.033, 0.025, 0.02; docs/validation.md); the bound guards against it growing;
 //  - a jump that stands still: over the window the outflow equals the inflow within 3 % and the toe
 //    drifts less than 0.05 m/s (a drift c shifts Belanger's ratio by about c / sqrt(g y1), 5 %);
 //  - mass: held = initial + in - out - lost to round-off, and the discharge measured in the
@@ -95,7 +95,7 @@ TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
 // the surface depths; measured -4.7 % of F/rho with beta1 = 1.99, beta2 = 1.70: the block's jet and the
 // wandering roller). The depth form with beta = 1, g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), is printed; it
 // misses here (closure -79 %: residual -100 against F/rho = 127 m^3/s^2) because the sections' velocity
-// profiles are far from uniform (docs/validation-jump.md).
+// profiles are far from uniform (docs/validation.md).
 TEST(HydraulicJump, ObstacleMomentumBalance) {
   const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
   const io::Json s = run(spec, "obstacle");
@@ -122,7 +122,7 @@ TEST(HydraulicJump, ObstacleMomentumBalance) {
 //    automatic sections: the y1 section ends where the averaged profile leaves its upstream plateau
 //    (3 % of the rise, here at 0.99 m), upstream of where the toe's excursions raise the mean depth
 //    (0.114 m at 1.0 m, 0.131 m at 1.2 m; with the section ending 2 sigma_toe before the mean toe,
-//    at 1.26 m, y1 was 0.116 m and y2/y1 +6.3 % off Belanger; docs/validation-jump.md);
+//    at 1.26 m, y1 was 0.116 m and y2/y1 +6.3 % off Belanger; docs/validation.md);
 //  - that section measures the inlet's stream: y1 within 5 % of the inlet's 0.1 m (the stream
 //    thickens a little by the bed's drag before the toe);
 //  - steady state: outflow / inflow over the window within 3 % of 1; mass identity to round-off.

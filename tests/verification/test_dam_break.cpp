@@ -66,7 +66,7 @@ FrontErrors front_errors(const std::vector<std::string>& overrides, const char* 
 // +6 % at T = 2.95 to +20 % at T = 1.21, always ahead of the experiment, as WCSPH fronts are
 // (validation-references 3.1: 5-10 % ahead for T >~ 1.5; SPHysics 2D: -5..+10 % with alpha = 0.3,
 // +13..+26 % with the seed's options, seed-methods 8.2). The 10 % band is NOT met for T < 2.9 (see
-// docs/validation-engine.md). This test guards the measured envelope: error in [-5 %, +22 %] over
+// docs/validation.md). This test guards the measured envelope: error in [-5 %, +22 %] over
 // 0.8 <= T <= 3 and |error| < 15 % for T >= 1.5.
 TEST(DamBreak, FrontAgainstMartinMoyceDynamicWalls) {
   const FrontErrors e = front_errors({}, "dynamic, symplectic");
@@ -91,7 +91,7 @@ TEST(DamBreak, FrontMonaghanKosAndBeemanVariants) {
 // front SPHysics itself computes (seed-methods 8.2: Z = largest fluid x / 1 m at T = t sqrt(2g/a)).
 // froude's walls integrate their density every step where SPHysics does so every 15th step and
 // starts them at rho0 (not options of froude): measured 1.3 % (T = 0.85) to 4.3 % (T = 2.72) ahead,
-// and 0.3 % with those two treatments switched in by hand (docs/validation-engine.md). Tolerance 6 %.
+// and 0.3 % with those two treatments switched in by hand (docs/validation.md). Tolerance 6 %.
 TEST(DamBreak, SphysicsCase1CodeToCode) {
   CaseSpec spec = test::load_case("dam_break_sphysics_case1_2d.toml");
   Simulation sim(spec);

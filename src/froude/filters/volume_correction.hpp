@@ -1,6 +1,6 @@
 // Volume correction: relaxes the continuity density of fully supported fluid particles towards the
 // density their spacing gives, so that the water's volume sum_i m_i / rho_i stays the volume the
-// particles fill (numerics.volume_correction = "summation"; docs/models.md, docs/validation-jump.md
+// particles fill (numerics.volume_correction = "summation"; docs/models.md, docs/validation.md
 // "Where the volume error comes from").
 //
 // Why. With drho_i/dt = sum_j m_j v_ij . grad_i W_ij (seed eq. 4) the continuity density follows

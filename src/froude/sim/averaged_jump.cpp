@@ -170,7 +170,7 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   // B 28:191; Wood 1991, Air entrainment in free-surface flows): an integral of the column that a rough,
   // wavy or splashing surface does not lift, where the surface depth (the top particle + dx/2, a maximum
   // over the bin) does. Against the surface depth it also shows SPH's volume error: downstream of a
-  // roller the particles stand wider apart than their continuity densities say (docs/validation-jump.md:
+  // roller the particles stand wider apart than their continuity densities say (docs/validation.md:
   // y_V/y 0.945 in the free jump's tailwater at y1/dx = 5).
   const double y1v = r.y1_volume, y2v = r.y2_volume;
   const bool volume = std::isfinite(y1v) && std::isfinite(y2v);
@@ -226,7 +226,7 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
   // The mass depth y_m = sum m_i / (rho0 w): the depth of the section's water at the reference density (its
   // weight per unit bed area over rho0 g). Against the surface depth it is the column's volume error that
   // the particles' own volumes cannot show (they are what is in error): y/y_m - 1 is the fraction of
-  // the column the water does not fill (docs/validation-jump.md; numerics.volume_correction).
+  // the column the water does not fill (docs/validation.md; numerics.volume_correction).
   const bool mass = std::isfinite(r.y1_mass) && std::isfinite(r.y2_mass);
   if (mass) {
     js["mass_y1"] = r.y1_mass;

@@ -330,7 +330,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 // dq/dy), so the depth follows a change of y_t within T_f without overshoot (the weir law carries it),
 // and the trim removes the weir law's error with T_f e'' + e' + e/tau = 0, damping 0.5 sqrt(tau/T_f).
 // An earlier controller moved the gate by the integral alone, which at T_f ~ tau rang with a period of
-// 2 pi sqrt(T_f tau) (about 20 s for the toe case, docs/validation-jump.md).
+// 2 pi sqrt(T_f tau) (about 20 s for the toe case, docs/validation.md).
 // Holding the toe: a cascade onto that depth loop.
 // The depth target is the tailwater the jump needs, y* = y_ff + sqrt(2 y1/g) ((e + (1/T_i) int e dt)/tau
 // + c), e = x_toe - x_target (filtered over tau/2), c the toe's speed (the filtered toe's rate, filtered

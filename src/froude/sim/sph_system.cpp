@@ -249,7 +249,7 @@ void SphSystem<Dim, Kernel>::sweep() {
   // Fourtakas et al. 2019's hydrostatic part; physics.wall_density_diffusion). Without it the wall's
   // density integrates the fluid's fluctuations, and the floor rho >= rho0 (after_density_update)
   // rectifies them: under a turbulent roller the bed's pressure drifts to several times hydrostatic
-  // (docs/validation-jump.md, the obstacle case). The term is one-sided: the fluid's continuity is unchanged.
+  // (docs/validation.md, the obstacle case). The term is one-sided: the fluid's continuity is unchanged.
   if (dyn) {
     const std::size_t nw = walls_.size();
     const bool wall_diffuse = diffuse && p_.wall_diffusion;
