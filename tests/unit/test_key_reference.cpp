@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -96,6 +95,28 @@ crest = 0.3
 [flume.tailgate]
 x = 8.0
 height = 0.5
+)",
+    R"(
+[numerics]
+dx = 0.02
+[time]
+end = 1.0
+[flume]
+length = 6.0
+[flume.inlet]
+discharge = 0.35
+froude = 3.5
+)",
+    R"(
+[numerics]
+dx = 0.02
+[time]
+end = 1.0
+[flume]
+length = 6.0
+[flume.inlet]
+depth = 0.1
+velocity = 3.5
 )"};
 
 bool same_value(const toml::node& a, const toml::node& b) {
@@ -172,34 +193,53 @@ TEST(KeyReference, DocumentedDefaultsAreTheParsersDefaults) {
 // beyond it where closed) is an error naming the key: the parser and the validator check the range
 // the reference prints (they read the same case_limits constant).
 TEST(KeyReference, DocumentedRangesAreEnforced) {
-  // Exclusive with flume.inlet.froude, which the inlet case gives; the parser reads them the same way.
-  const std::set<std::string> skip = {"flume.inlet.velocity", "flume.inlet.discharge"};
   int tested = 0;
   for (const Key& k : all_keys()) {
     const case_detail::Range* r = k.def->range;
-    if (!r || skip.count(k.path)) continue;
-    const std::string* base = &kCases[0];  // [physics], [numerics], [time]: every case has them
+    if (!r) continue;
+    // The first case that sets the key itself, else the first that holds its table ([physics],
+    // [numerics], [time]: every case has them).
+    const std::string* base = nullptr;
     for (const std::string& text : kCases)
-      if (toml::parse(text).at_path(k.table)) {
-        base = &text;
-        break;
-      }
+      if (!base && toml::parse(text).at_path(k.path)) base = &text;
+    for (const std::string& text : kCases)
+      if (!base && toml::parse(text).at_path(k.table)) base = &text;
+    if (!base) base = &kCases[0];
     const bool integer = k.def->type == "integer";
-    std::vector<double> outside;
-    if (std::isfinite(r->lo))
+    const auto as_set = [&](double v) {
+      const std::string value =
+          integer ? std::to_string(static_cast<long long>(v)) : case_detail::format_number(v);
+      return k.path + "=" + (integer || value.find_first_of(".en") != std::string::npos ? value : value + ".0");
+    };
+    std::vector<double> outside, inside;
+    if (std::isfinite(r->lo)) {
       outside.push_back(r->lo_open ? r->lo : integer ? r->lo - 1 : std::nextafter(r->lo, -INFINITY));
-    if (std::isfinite(r->hi))
+      inside.push_back(!r->lo_open ? r->lo : integer ? r->lo + 1 : std::nextafter(r->lo, INFINITY));
+    }
+    if (std::isfinite(r->hi)) {
       outside.push_back(r->hi_open ? r->hi : integer ? r->hi + 1 : std::nextafter(r->hi, INFINITY));
+      inside.push_back(!r->hi_open ? r->hi : integer ? r->hi - 1 : std::nextafter(r->hi, -INFINITY));
+    }
     for (const double v : outside) {
-      const std::string value = integer ? std::to_string(static_cast<long long>(v)) : case_detail::format_number(v);
-      const std::string set = k.path + "=" + (integer || value.find_first_of(".en") != std::string::npos
-                                                  ? value
-                                                  : value + ".0");
+      const std::string set = as_set(v);
       try {
         parse_case_string(*base, {set});
         ADD_FAILURE() << "--set " << set << " is accepted; documented allowed " << r->str();
       } catch (const CaseError& e) {
         EXPECT_EQ(e.key, k.path) << "--set " << set << ": " << e.what();
+      }
+      ++tested;
+    }
+    // Just inside is not refused for this key (a cross check may still name another key), unless the
+    // reference says in words that more than the range applies (`allowed`).
+    if (!k.def->allowed.empty()) continue;
+    for (const double v : inside) {
+      const std::string set = as_set(v);
+      try {
+        parse_case_string(*base, {set});
+      } catch (const CaseError& e) {
+        EXPECT_NE(e.key, k.path) << "--set " << set << " is refused; documented allowed " << r->str() << ": "
+                                 << e.what();
       }
       ++tested;
     }

@@ -72,7 +72,8 @@ void text_table(const Table& t, std::string& out) {
     if (!k.unit.empty()) detail += ", " + std::string(k.unit);
     const std::string allowed = allowed_text(k);
     if (!allowed.empty()) detail += ", allowed " + allowed;
-    out += fmt::format("  {} = {}  ({})\n      {}\n", case_detail::join_key(t.path, k.name), k.def, detail, k.meaning);
+    out += fmt::format("  {} = {}  ({})\n      {}\n", case_detail::join_key(t.path, k.name), k.def, detail,
+                       k.meaning);
   }
 }
 
@@ -109,14 +110,15 @@ kernel support 2h thick, which `thickness = 0` gives (2h rounded up to whole dx)
 
 void markdown_table(const Table& t, std::string& out) {
   std::string intro(t.def->meaning);
-  if (!intro.empty() && intro[0] >= 'a' && intro[0] <= 'z') intro[0] = static_cast<char>(intro[0] - 'a' + 'A');
+  if (!intro.empty() && intro[0] >= 'a' && intro[0] <= 'z')
+    intro[0] = static_cast<char>(intro[0] - 'a' + 'A');
   out += fmt::format("\n## `{}`\n\n{}.\n\n", header(t), intro);
   out += "| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
   for (const KeyDef& k : case_detail::section_keys(t.section)) {
     if (!is_value(k)) continue;
     const std::string def = is_literal(k.def) ? fmt::format("`{}`", k.def) : std::string(k.def);
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", case_detail::join_key(t.path, k.name), cell(k.type),
-                       cell(def), cell(k.unit), cell(allowed_text(k)), cell(k.meaning));
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", case_detail::join_key(t.path, k.name),
+                       cell(k.type), cell(def), cell(k.unit), cell(allowed_text(k)), cell(k.meaning));
   }
 }
 
@@ -132,8 +134,9 @@ std::optional<std::string> key_reference_text(std::string_view table) {
   std::string out;
   bool found = table.empty();
   for (const Table& t : all_tables()) {
-    const bool inside = table.empty() || t.path == table ||
-                        (t.path.size() > table.size() && t.path.starts_with(table) && t.path[table.size()] == '.');
+    const bool inside =
+        table.empty() || t.path == table ||
+        (t.path.size() > table.size() && t.path.starts_with(table) && t.path[table.size()] == '.');
     if (!inside) continue;
     found = true;
     if (!out.empty()) out += '\n';

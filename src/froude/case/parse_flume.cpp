@@ -111,7 +111,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
       double q = 0.0, F = 0.0;
       t.read("discharge", q);
       t.read("froude", F);
-      check_range(t.key("discharge"), q, positive());
+      check_range(t.key("discharge"), q, case_limits::positive_value);
       check_range(t.key("froude"), F, case_limits::inlet_froude);
       v.depth = std::pow(q / (F * std::sqrt(g)), 2.0 / 3.0);
       // The inlet's columns hold whole particles: y1 is taken to the nearest multiple of dx (at least
@@ -133,7 +133,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
     if (t.has("discharge")) {
       double q = 0.0;
       t.read("discharge", q);
-      check_range(t.key("discharge"), q, positive());
+      check_range(t.key("discharge"), q, case_limits::positive_value);
       v.velocity = q / v.depth;
     }
   });
