@@ -42,10 +42,15 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run",
                                  "Run a case. Writes resolved.toml, frames/*.vtp + frames.pvd (open in ParaView), "
                                  "series.csv and summary.json to the output folder.\n"
-                                 "Ctrl-C stops after writing the current state (exit code 130).");
+                                 "Ctrl-C stops after writing the current state and a checkpoint (exit code 130); "
+                                 "--resume RUN_DIR continues it.");
   // A case file that cannot be read is a case error (exit 2, from parse_case_file), so no
   // CLI::ExistingFile check here.
-  run->add_option("case", case_file, "case file (TOML)")->required();
+  std::string resume_dir;
+  run->add_option("case", case_file, "case file (TOML); not with --resume");
+  run->add_option("--resume", resume_dir,
+                  "continue the run in this folder from its checkpoint.bin (the case is its resolved.toml; "
+                  "the result is the uninterrupted run's, bit for bit, with the same --threads)");
   run->add_option("--out,-o", out_dir, "output folder (default: runs/<case name>)");
   run->add_option("--threads,-t", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_option("--set,-s", overrides,
@@ -148,8 +153,21 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (run->parsed() && resume_dir.empty() == case_file.empty()) {
+    std::fprintf(stderr, "error: froude run needs a case file, or --resume RUN_DIR (not both)\n");
+    return 2;
+  }
+  if (run->parsed() && !resume_dir.empty() && (!overrides.empty() || !out_dir.empty() || no_frames || overwrite)) {
+    std::fprintf(stderr, "error: --resume continues the run as it was set up: no --set, --out, --no-frames or "
+                         "--overwrite\n");
+    return 2;
+  }
   try {
-    const froude::CaseSpec spec = froude::parse_case_file(case_file, overrides);
+    const bool resume = run->parsed() && !resume_dir.empty();
+    const froude::CaseSpec spec =
+        froude::parse_case_file(resume ? (std::filesystem::path(resume_dir) / "resolved.toml").string() : case_file,
+                                overrides);
+    if (resume) case_file = (std::filesystem::path(resume_dir) / "resolved.toml").string();
     if (check->parsed()) {
       froude::Simulation sim(spec);
       for (const auto& w : sim.derived().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -181,7 +199,8 @@ int main(int argc, char** argv) {
                 spec.name.c_str(), omp_get_max_threads(), opt.out_dir.string().c_str());
     std::fflush(stdout);
     opt.on_warning = [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); };
-    const froude::RunResult r = froude::run_case(spec, opt);
+    if (resume) opt.out_dir = resume_dir;
+    const froude::RunResult r = resume ? froude::resume_run(resume_dir, opt) : froude::run_case(spec, opt);
     std::printf("\n%s: t = %.4g s in %lld steps, %.1f s wall, %zu fluid + %zu wall particles, %.3g particle-steps/s\n",
                 r.status == froude::RunStatus::completed     ? "completed"
                 : r.status == froude::RunStatus::interrupted ? "interrupted"

@@ -187,6 +187,8 @@ struct CaseSpec {
   double series_interval = 0.01;     // s between rows of series.csv
   double progress_interval = 2.0;    // s of wall time between progress lines
   double average_from = 0.0;         // s, start of the time-averaging window (wall shear), [0, end]
+  double checkpoint_interval = 0.0;  // s of simulated time between checkpoints (sim/checkpoint.hpp); 0 = none
+  double checkpoint_wall_interval = 600.0;  // s of wall time between checkpoints; 0 = none
 
   std::vector<FluidBlock> fluid;     // [[fluid]]
   std::vector<WallBlock> walls_geom; // [[wall]]

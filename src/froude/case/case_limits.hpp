@@ -38,6 +38,8 @@ inline constexpr Range porosity = {0.0, 1.0, false, false};    // 0 solid block,
 inline constexpr Range t_end = positive();
 inline constexpr Range series_interval = positive();
 inline constexpr Range progress_interval = positive();
+inline constexpr Range checkpoint_wall_interval = closed(0.0, 1e7);  // s of wall time; 0 = none
+// checkpoint_interval: 0 or [floor, t_end], like output_interval
 // output_interval: [0, t_end]
 // Intervals (time.output_interval when > 0, time.series_interval, the control response times) must
 // be at least the time step's floor max(numerics.dt_min, interval_floor_of_end * time.end): a smaller

@@ -150,6 +150,8 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("series_interval", s.series_interval);
   w.num("progress_interval", s.progress_interval);
   w.num("average_from", s.average_from);
+  w.num("checkpoint_interval", s.checkpoint_interval);
+  w.num("checkpoint_wall_interval", s.checkpoint_wall_interval);
 
   for (const FluidBlock& f : s.fluid) {
     w.array_table("fluid");

@@ -303,6 +303,8 @@ CaseSpec convert(const toml::table& root) {
   t.read("series_interval", s.series_interval);
   t.read("progress_interval", s.progress_interval);
   t.read("average_from", s.average_from);
+  t.read("checkpoint_interval", s.checkpoint_interval);
+  t.read("checkpoint_wall_interval", s.checkpoint_wall_interval);
 
   read_flume(top, s);
   read_jump(top, s);

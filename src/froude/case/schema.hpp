@@ -55,7 +55,8 @@ inline constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"ke
                                     {"max_fluid_loss"}, {"max_particles"}, {"beeman", kBeeman}};
 inline constexpr KeyDef kBeemanKeys[] = {{"position"}, {"start"}};
 inline constexpr KeyDef kTimeKeys[] = {{"end"},               {"output_interval"}, {"series_interval"},
-                                {"progress_interval"}, {"average_from"}};
+                                {"progress_interval"}, {"average_from"}, {"checkpoint_interval"},
+                                {"checkpoint_wall_interval"}};
 inline constexpr KeyDef kFluidKeys[] = {{"shape"},   {"min"},     {"max"},     {"vertices"},
                                  {"lattice"}, {"surface"}, {"velocity"}};
 inline constexpr KeyDef kWallKeys[] = {{"shape"},  {"min"},        {"max"},     {"open_top"},

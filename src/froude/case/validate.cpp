@@ -383,6 +383,9 @@ void validate_case(const CaseSpec& s) {
   if (s.output_interval > 0.0) check_interval(s, "time.output_interval", s.output_interval);
   check_interval(s, "time.series_interval", s.series_interval);
   check_range("time.progress_interval", s.progress_interval, lim::progress_interval);
+  check_range("time.checkpoint_interval", s.checkpoint_interval, case_detail::closed(0.0, s.t_end));
+  if (s.checkpoint_interval > 0.0) check_interval(s, "time.checkpoint_interval", s.checkpoint_interval);
+  check_range("time.checkpoint_wall_interval", s.checkpoint_wall_interval, lim::checkpoint_wall_interval);
   if (!(s.average_from >= 0.0 && s.average_from <= s.t_end))
     throw CaseError("time.average_from",
                     fmt::format("value {} is out of range; allowed [0, {}] (time.end)", s.average_from, s.t_end));

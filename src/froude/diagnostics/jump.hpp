@@ -125,6 +125,10 @@ class ProfileAverager {
   std::vector<double> mean() const;
   std::vector<double> stddev() const;
   std::vector<std::size_t> count() const;  // non-NaN samples per bin
+  template <class Ar>
+  void checkpoint_state(Ar& ar) {  // checkpoints (io/binary_archive.hpp)
+    ar(bins_, samples_);
+  }
 
  private:
   std::vector<RunningStats> bins_;

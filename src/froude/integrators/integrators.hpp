@@ -44,6 +44,12 @@ class TimeIntegrator {
   // Forget the rate history (after particles are added or removed, the history is still valid per
   // particle since every array is compacted together, so this is only for restarts).
   void reset() { primed_ = false; }
+  // The integrator's own state between steps, for checkpoints (io/binary_archive.hpp): every member
+  // that changes during a run must be listed here (the rate history lives in the particle arrays).
+  template <class Ar>
+  void checkpoint_state(Ar& ar) {
+    ar(primed_);
+  }
 
   template <class Sys>
   void step(Sys& sys, double dt) {

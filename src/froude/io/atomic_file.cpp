@@ -1,5 +1,6 @@
 #include "froude/io/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,7 +21,7 @@ namespace {
 
 }  // namespace
 
-void write_file_atomic(const std::filesystem::path& file, std::string_view content) {
+void write_file_atomic(const std::filesystem::path& file, std::string_view content, bool durable) {
   std::filesystem::path tmp = file;
   tmp += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
 
@@ -30,6 +31,10 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view conte
   bool ok = content.empty() || std::fwrite(content.data(), 1, content.size(), f) == content.size();
   int err = ok ? 0 : errno;
   if (ok && std::fflush(f) != 0) {
+    ok = false;
+    err = errno;
+  }
+  if (ok && durable && ::fsync(::fileno(f)) != 0) {
     ok = false;
     err = errno;
   }
@@ -47,6 +52,14 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view conte
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     fail("cannot rename '" + tmp.string() + "' to", file, err);
+  }
+  if (durable) {  // the rename itself on disk: fsync the folder (best effort; not every file system allows it)
+    const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd >= 0) {
+      (void)::fsync(fd);
+      ::close(fd);
+    }
   }
 }
 

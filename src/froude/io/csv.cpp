@@ -3,6 +3,7 @@
 #include <sys/types.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
@@ -58,13 +59,11 @@ void CsvSeries::Closer::operator()(std::FILE* f) const {
   if (f != nullptr) std::fclose(f);
 }
 
-CsvSeries::CsvSeries(const std::filesystem::path& file, std::vector<std::string> columns)
-    : file_(file), columns_(std::move(columns)) {
-  const std::string where = "CSV '" + file_.string() + "': ";
-  if (columns_.empty()) throw Error(where + "no columns");
+std::string CsvSeries::header_line(const std::string& where, const std::vector<std::string>& columns) {
+  if (columns.empty()) throw Error(where + "no columns");
   std::string header;
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    const std::string& c = columns_[i];
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const std::string& c = columns[i];
     if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos) {
       throw Error(where + "invalid column name '" + c +
                   "' (empty, or contains a comma, quote or line break)");
@@ -73,6 +72,38 @@ CsvSeries::CsvSeries(const std::filesystem::path& file, std::vector<std::string>
     header += c;
   }
   header += '\n';
+  return header;
+}
+
+CsvSeries::CsvSeries(const std::filesystem::path& file, std::vector<std::string> columns, long long keep_bytes)
+    : file_(file), columns_(std::move(columns)) {
+  const std::string where = "CSV '" + file_.string() + "': ";
+  const std::string header = header_line(where, columns_);
+  std::string kept;
+  {
+    std::ifstream in(file_, std::ios::binary);
+    if (!in) throw Error(where + "cannot open the file to continue it");
+    kept.resize(static_cast<std::size_t>(std::max(0LL, keep_bytes)));
+    in.read(kept.data(), static_cast<std::streamsize>(kept.size()));
+    if (in.gcount() != static_cast<std::streamsize>(kept.size()))
+      throw Error(where + "holds fewer than the " + std::to_string(keep_bytes) + " bytes the checkpoint recorded");
+  }
+  if (kept.compare(0, header.size(), header) != 0 || (!kept.empty() && kept.back() != '\n'))
+    throw Error(where + "its header or its last kept row differs from the checkpoint's");
+  out_.reset(std::fopen(file_.c_str(), "r+b"));
+  if (!out_) throw Error(where + "cannot open: " + std::strerror(errno));
+  std::setvbuf(out_.get(), nullptr, _IONBF, 0);
+  const int fd = ::fileno(out_.get());
+  if (::ftruncate(fd, static_cast<off_t>(keep_bytes)) != 0 || std::fseek(out_.get(), 0, SEEK_END) != 0)
+    throw Error(where + "cannot cut it back to the checkpoint: " + std::strerror(errno));
+  committed_ = keep_bytes;
+  rows_ = static_cast<std::size_t>(std::count(kept.begin(), kept.end(), '\n')) - 1;
+}
+
+CsvSeries::CsvSeries(const std::filesystem::path& file, std::vector<std::string> columns)
+    : file_(file), columns_(std::move(columns)) {
+  const std::string where = "CSV '" + file_.string() + "': ";
+  const std::string header = header_line(where, columns_);
   out_.reset(std::fopen(file_.c_str(), "wb"));
   if (!out_) throw Error(where + "cannot create: " + std::strerror(errno));
   // Unbuffered: each fwrite goes to the file at once, so that nothing of a failed row stays in a

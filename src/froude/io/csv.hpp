@@ -19,6 +19,10 @@ class CsvSeries {
   // free of commas, quotes and line breaks; at least one column. Throws froude::Error otherwise
   // or when the file cannot be opened.
   CsvSeries(const std::filesystem::path& file, std::vector<std::string> columns);
+  // Continues an existing file (a resumed run): its header must be these columns and it must hold at
+  // least `keep_bytes` bytes; it is cut back to them (the rows written after a checkpoint go) and
+  // rows are appended from there. Throws froude::Error otherwise.
+  CsvSeries(const std::filesystem::path& file, std::vector<std::string> columns, long long keep_bytes);
 
   // Appends one row, numbers printed with 10 significant digits ("%.10g"), and flushes it. The row
   // is built in a buffer and written with one unbuffered fwrite: on a short write (a full disk, a
@@ -27,11 +31,13 @@ class CsvSeries {
   // columns().size(). After a failed write every later row() throws.
   void row(const std::vector<double>& values);
   std::size_t rows() const { return rows_; }  // complete rows on disk
+  long long bytes() const { return committed_; }  // bytes on disk in complete lines (header and rows)
 
   const std::vector<std::string>& columns() const { return columns_; }
   const std::filesystem::path& file() const { return file_; }
 
  private:
+  static std::string header_line(const std::string& where, const std::vector<std::string>& columns);
   struct Closer {
     void operator()(std::FILE* f) const;
   };

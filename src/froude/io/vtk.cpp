@@ -249,6 +249,11 @@ void write_vtp(const std::filesystem::path& file, const std::vector<double>& poi
 
 PvdCollection::PvdCollection(std::filesystem::path pvd_file) : pvd_file_(std::move(pvd_file)) { write(); }
 
+PvdCollection::PvdCollection(std::filesystem::path pvd_file, std::vector<Entry> entries)
+    : pvd_file_(std::move(pvd_file)), entries_(std::move(entries)) {
+  write();
+}
+
 void PvdCollection::add(double time, const std::string& relative_vtp_file) {
   entries_.push_back({time, relative_vtp_file});
   try {

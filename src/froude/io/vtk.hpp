@@ -56,6 +56,8 @@ class PvdCollection {
   };
 
   explicit PvdCollection(std::filesystem::path pvd_file);
+  // A collection continued from these entries (a resumed run); the file is rewritten with them.
+  PvdCollection(std::filesystem::path pvd_file, std::vector<Entry> entries);
 
   void add(double time, const std::string& relative_vtp_file);
 

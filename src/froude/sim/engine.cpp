@@ -99,8 +99,21 @@ class Engine final : public EngineBase<Dim> {
   double sweep_seconds() const override { return sys_.sweep_seconds(); }
   std::size_t removed_total() const override { return removed_; }
   std::size_t removed_last_step() const override { return removed_last_; }
+  void save_state(io::BinaryWriter& out) override { checkpoint_state(out); }
+  void load_state(io::BinaryReader& in) override {
+    checkpoint_state(in);
+    sys_.restored();
+    cells_step_ = -1;  // the cell-list cache of pressure_at
+  }
 
  private:
+  template <class Ar>
+  void checkpoint_state(Ar& ar) {
+    sys_.checkpoint_state(ar);
+    integ_.checkpoint_state(ar);
+    ar(filter_singular_, volume_, steps_, removed_, removed_last_, next_id_, phase_, mass_in_, mass_out_, mass_lost_,
+       loss_);
+  }
   // The particles of a kinematic buffer (inlet or outlet zone) move at u along x from now on.
   void set_buffer_velocity(std::int8_t zone, double u) {
     auto& f = sys_.fluid();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "froude/case/case.hpp"
+#include "froude/io/binary_archive.hpp"
 #include "froude/particles/particle_set.hpp"
 #include "froude/sim/sph_system.hpp"
 
@@ -62,6 +63,10 @@ class EngineBase {
     double corrected = 0.0, gap_sum = 0.0;
   };
   virtual VolumeTotals volume_totals() const = 0;
+  // Checkpoints: the whole state between two steps (particles in their storage order, integrator,
+  // counters, open-boundary and moving-body state), written and read back bit for bit.
+  virtual void save_state(io::BinaryWriter& out) = 0;
+  virtual void load_state(io::BinaryReader& in) = 0;
 };
 
 struct EngineOptions {

@@ -411,6 +411,25 @@ void JumpMonitor::control(Simulation& sim) {
   sim.engine().set_outlet_velocity(q_inlet_ / yt_ * std::pow(r, 4.0));
 }
 
+template <class Ar>
+void JumpMonitor::checkpoint_state(Ar& ar) {
+  ar(samples_, depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_, P_avg_, vol_avg_, mass_avg_, adv_avg_, force_sum_,
+     batches_, vel_u_, vel_w_);
+  ar(toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, Lr_, V1_, E1_, E2_, q_, toe_trend_, body_force_);
+  ar(mass_held_first_, mass_in_first_, mass_out_first_, t_first_, mass_held_last_, mass_in_last_, mass_out_last_,
+     t_last_);
+  ar(last_toe_, toe_filtered_, last_time_, yt_, h_out_, h_filtered_, q_inlet_, in_toe_filtered_, in_last_time_, v_in_);
+  ar(tailgate_h_, tailgate_depth_, tailgate_target_, tg_h_, tg_h_filtered_, tg_toe_filtered_, tg_last_time_, last_y1_,
+     tg_integral_, tg_y_ff_, tg_y_star_, tg_toe_speed_, tg_trim_, tg_q_, tg_q_filtered_);
+}
+
+void JumpMonitor::save_state(io::BinaryWriter& out) { checkpoint_state(out); }
+
+void JumpMonitor::load_state(io::BinaryReader& in) {
+  checkpoint_state(in);
+  solids_step_ = -1;  // the obstacles' positions are gathered again
+}
+
 io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, std::string& report) {
   io::Json js = io::Json::object();
   js["samples"] = static_cast<long long>(samples_);

@@ -14,6 +14,7 @@
 
 #include "froude/diagnostics/jump.hpp"
 #include "froude/sim/averaged_jump.hpp"
+#include "froude/io/binary_archive.hpp"
 #include "froude/io/json.hpp"
 #include "froude/sim/simulation.hpp"
 
@@ -39,7 +40,14 @@ class JumpMonitor {
   // lines the command line prints.
   io::Json finish(Simulation& sim, const std::filesystem::path& dir, std::string& report);
 
+  // Checkpoints: every average, sample count and controller state, bit for bit (a monitor built from
+  // the same case reads them back).
+  void save_state(io::BinaryWriter& out);
+  void load_state(io::BinaryReader& in);
+
  private:
+  template <class Ar>
+  void checkpoint_state(Ar& ar);
   diagnostics::SurfaceProfile profile(const Simulation& sim) const;
   diagnostics::SurfaceSpec surface_spec(const Simulation& sim) const;  // with the obstacles that bridge the column
   diagnostics::JumpAnalysis analyse(const std::vector<double>& depth, const std::vector<double>& u_s, double q) const;
@@ -66,6 +74,10 @@ class JumpMonitor {
     diagnostics::ProfileAverager S, P;
     std::vector<Vec2> force_sum;  // by wall id
     std::size_t samples = 0;
+    template <class Ar>
+    void checkpoint_state(Ar& ar) {
+      ar(S, P, force_sum, samples);
+    }
   };
   static constexpr std::size_t kBatches = 10;
   std::vector<Batch> batches_;

@@ -17,7 +17,8 @@ enum class ExistingRun { replace, refuse };
 // added here (tests/unit/test_output_folder.cpp checks a flume run's folder against this list).
 inline constexpr std::string_view kRunFiles[] = {
     "resolved.toml",    "summary.json",    "series.csv",            "frames.pvd",           "wall_shear.csv",
-    "jump_profile.csv", "bed_shear.csv",   "velocity_profiles.csv", "surface_profiles.csv", "wall_forces_mean.csv"};
+    "jump_profile.csv", "bed_shear.csv",   "velocity_profiles.csv", "surface_profiles.csv", "wall_forces_mean.csv",
+    "checkpoint.bin"};
 
 // True when `dir` holds a file of kRunFiles or a frame (frames/frame_*.vtp).
 bool holds_run(const std::filesystem::path& dir);

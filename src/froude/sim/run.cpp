@@ -15,6 +15,7 @@
 #include "froude/io/csv.hpp"
 #include "froude/io/json.hpp"
 #include "froude/io/vtk.hpp"
+#include "froude/sim/checkpoint.hpp"
 #include "froude/sim/jump_monitor.hpp"
 #include "froude/sim/output_folder.hpp"
 #include "froude/sim/run_summary.hpp"
@@ -112,27 +113,50 @@ void advance_schedule(double& next, double interval, double t, const char* key) 
   } while (next <= t);
 }
 
-// The time loop and the outputs of run_case, after the folder is prepared; `js` is the summary so far.
-RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js);
+// The time loop and the outputs of run_case, after the folder is prepared; `js` is the summary so far,
+// `cp` the checkpoint to continue from (null: from the start), `hash` the case's (case_hash).
+RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js, const Checkpoint* cp,
+                   std::uint64_t hash);
+
+// A resumed run: the frames from index `first` on are rewritten, so older ones there go.
+void remove_frames_from(const fs::path& frames_dir, int first) {
+  std::error_code ec;
+  if (!fs::is_directory(frames_dir, ec)) return;
+  std::vector<fs::path> doomed;
+  for (fs::directory_iterator it(frames_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    int k = -1;
+    if (n.size() == 15 && n.starts_with("frame_") && n.ends_with(".vtp") && std::sscanf(n.c_str(), "frame_%5d.vtp", &k) == 1 &&
+        k >= first)
+      doomed.push_back(it->path());
+  }
+  for (const auto& f : doomed) fs::remove(f, ec);
+}
 
 }  // namespace
 
 RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
-  check_output_folder(opt.out_dir, opt.existing);  // UsageError before anything is built or written
+  if (!opt.resume) check_output_folder(opt.out_dir, opt.existing);  // UsageError before anything is built or written
   Simulation sim(spec);  // CaseError propagates before anything is written
   const DerivedValues& d = sim.derived();
   const fs::path dir = opt.out_dir;
-  if (opt.existing == ExistingRun::replace) clear_run_files(dir);  // no file of an older run survives
-  remove_run_temporaries(dir);                                     // left by a killed run
+  const std::string resolved = resolved_case_toml(spec, d);
+  const std::uint64_t hash = case_hash(resolved);
+  std::optional<Checkpoint> cp;
+  if (opt.resume)
+    cp = read_checkpoint(dir, hash);  // UsageError before anything is written
+  else if (opt.existing == ExistingRun::replace)
+    clear_run_files(dir);  // no file of an older run survives
+  remove_run_temporaries(dir);  // left by a killed run
   fs::create_directories(dir / "frames");
   if (opt.on_warning)
     for (const auto& w : d.warnings) opt.on_warning(w);
-  io::write_file_atomic(dir / "resolved.toml", resolved_case_toml(spec, d));
+  if (!cp) io::write_file_atomic(dir / "resolved.toml", resolved);
   // summary.json at once, "running": a run killed from now on leaves no stale summary of another run.
   io::Json js = summary_head(sim, omp_get_max_threads());
   io::write_json_file(dir / "summary.json", js);
   try {
-    return run_loop(spec, sim, opt, js);
+    return run_loop(spec, sim, opt, js, cp ? &*cp : nullptr, hash);
   } catch (const std::exception& e) {
     // An error during the run (a full disk, ...): the summary says so, if it can still be written.
     js["status"] = "failed";
@@ -145,12 +169,28 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   }
 }
 
+RunResult resume_run(const fs::path& run_dir, RunOptions opt) {
+  const fs::path resolved = run_dir / "resolved.toml";
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec))
+    throw UsageError(fmt::format("'{}' holds no run to resume (no resolved.toml)", run_dir.string()));
+  if (!fs::is_regular_file(run_dir / kCheckpointFile, ec)) read_checkpoint(run_dir, 0);  // the "no checkpoint" message
+  const CaseSpec spec = parse_case_file(resolved.string(), {});
+  opt.out_dir = run_dir;
+  opt.resume = true;
+  return run_case(spec, opt);
+}
+
 namespace {
 
-RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js) {
+RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js, const Checkpoint* cp,
+                   std::uint64_t hash) {
   using clock = std::chrono::steady_clock;
   const DerivedValues& d = sim.derived();
   const fs::path dir = opt.out_dir;
+  RunProgress pg;  // the schedules, frame counter and averages of this driver (saved in checkpoints)
+  pg.frames = opt.frames;
+  pg.next_checkpoint = spec.checkpoint_interval > 0.0 ? spec.checkpoint_interval : 1e300;
 
   std::vector<std::string> cols = {"time", "steps", "dt", "fluid_particles", "mass", "kinetic_energy",
                                    "potential_energy", "mechanical_energy"};
@@ -160,35 +200,45 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     jump.emplace(sim);
     for (const auto& c : jump->columns()) cols.push_back(c);
   }
-  io::CsvSeries series(dir / "series.csv", cols);
-  // Flumes: the instantaneous free-surface profile at every output time (time.output_interval),
-  // frames or not; one row per bin.
-  std::optional<io::CsvSeries> surface;
-  if (jump) surface.emplace(dir / "surface_profiles.csv", std::vector<std::string>{"time", "x", "eta", "depth", "u_surface"});
-  double next_surface = 0.0, last_surface_time = -1.0;
-  auto write_surface = [&] {
-    last_surface_time = sim.time();
-    for (const auto& r : jump->surface_rows(sim)) surface->row(r);
-  };
-  io::PvdCollection pvd(dir / "frames.pvd");
-
-  RunResult res;
-  res.out_dir = dir;
-  int frame = 0;
-  double next_frame = 0.0, next_row = 0.0, last_row_time = -1.0;
   // Wall shear: the viscous force of the fluid on each wall particle, time-averaged from
   // time.average_from, written to wall_shear.csv at the end (when there is wall friction).
   const bool shear = sim.engine().walls().size() > 0 &&
                      (spec.laminar_viscosity > 0.0 || spec.walls == WallKind::monaghan_kos);
-  std::vector<Vec2> shear_sum(shear ? sim.engine().walls().size() : 0);
-  long shear_samples = 0;
+  pg.shear_sum.assign(shear ? sim.engine().walls().size() : 0, Vec2{});
+  std::vector<io::PvdCollection::Entry> frames_so_far;
+  if (cp) {  // the state, schedules and averages at the checkpoint; the files cut back to it
+    restore_checkpoint(*cp, sim, jump ? &*jump : nullptr, pg);
+    for (std::size_t k = 0; k < pg.frame_times.size(); ++k) frames_so_far.push_back({pg.frame_times[k], pg.frame_files[k]});
+    remove_frames_from(dir / "frames", pg.frame);
+  }
+  const bool frames = pg.frames;
+  auto& next_frame = pg.next_frame;
+  auto& next_row = pg.next_row;
+  auto& next_surface = pg.next_surface;
+  io::CsvSeries series = cp ? io::CsvSeries(dir / "series.csv", cols, pg.series_bytes) : io::CsvSeries(dir / "series.csv", cols);
+  // Flumes: the instantaneous free-surface profile at every output time (time.output_interval),
+  // frames or not; one row per bin.
+  std::optional<io::CsvSeries> surface;
+  const std::vector<std::string> surface_cols = {"time", "x", "eta", "depth", "u_surface"};
+  if (jump && cp)
+    surface.emplace(dir / "surface_profiles.csv", surface_cols, pg.surface_bytes);
+  else if (jump)
+    surface.emplace(dir / "surface_profiles.csv", surface_cols);
+  auto write_surface = [&] {
+    pg.last_surface_time = sim.time();
+    for (const auto& r : jump->surface_rows(sim)) surface->row(r);
+  };
+  io::PvdCollection pvd = cp ? io::PvdCollection(dir / "frames.pvd", frames_so_far) : io::PvdCollection(dir / "frames.pvd");
+
+  RunResult res;
+  res.out_dir = dir;
   auto write_row = [&] {
-    last_row_time = sim.time();
+    pg.last_row_time = sim.time();
     if (shear && sim.time() >= spec.average_from) {
       const auto f = sim.engine().wall_viscous_forces();
       const auto& ids = sim.engine().walls().id;  // by wall id: moving gates re-sort the wall storage
-      for (std::size_t k = 0; k < f.size(); ++k) shear_sum[static_cast<std::size_t>(ids[k])] += f[k];
-      ++shear_samples;
+      for (std::size_t k = 0; k < f.size(); ++k) pg.shear_sum[static_cast<std::size_t>(ids[k])] += f[k];
+      ++pg.shear_samples;
     }
     const double ek = sim.kinetic_energy(), ep = sim.potential_energy();
     std::vector<double> row = {sim.time(), static_cast<double>(sim.steps()), sim.dt(),
@@ -208,8 +258,8 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
       else
         next_surface = 1e300;
     }
-    if (opt.frames && (force || sim.time() >= next_frame - 1e-12)) {
-      write_frame(sim, dir, pvd, frame++);
+    if (frames && (force || sim.time() >= next_frame - 1e-12)) {
+      write_frame(sim, dir, pvd, pg.frame++);
       if (spec.output_interval > 0.0)
         advance_schedule(next_frame, spec.output_interval, sim.time(), "time.output_interval");
       else
@@ -222,17 +272,50 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   };
 
   const auto t_start = clock::now();
-  auto last_progress = t_start;
-  outputs_due(true);
+  auto last_progress = t_start, last_checkpoint = t_start;
+  const double wall_before = pg.wall_seconds;  // this run's wall time before the checkpoint it resumed from
+  // A checkpoint between two steps: the state, the driver's schedules and the files' lengths now;
+  // then summary.json, still "running", with the time reached.
+  auto checkpoint = [&](clock::time_point now) {
+    pg.frame_times.clear();
+    pg.frame_files.clear();
+    for (const auto& e : pvd.entries()) {
+      pg.frame_times.push_back(e.time);
+      pg.frame_files.push_back(e.file);
+    }
+    pg.series_bytes = series.bytes();
+    pg.surface_bytes = surface ? surface->bytes() : 0;
+    pg.wall_seconds = wall_before + std::chrono::duration<double>(now - t_start).count();
+    write_checkpoint(dir, hash, omp_get_max_threads(), sim, jump ? &*jump : nullptr, pg);
+    last_checkpoint = now;
+    io::Json running = js;
+    running["time"] = sim.time();
+    running["steps"] = static_cast<long long>(sim.steps());
+    io::Json c = io::Json::object();
+    c["file"] = std::string(kCheckpointFile);
+    c["time"] = sim.time();
+    c["steps"] = static_cast<long long>(sim.steps());
+    running["checkpoint"] = c;
+    io::write_json_file(dir / "summary.json", running);
+  };
+  if (!cp) outputs_due(true);
   try {
     while (sim.time() < spec.t_end) {
       if (opt.stop && opt.stop->load()) {
         res.status = RunStatus::interrupted;
+        checkpoint(clock::now());  // before the final outputs below: the state as the last step left it
         break;
       }
       sim.step();
       outputs_due(false);
       const auto now = clock::now();
+      if (sim.time() < spec.t_end) {
+        const bool sim_due = sim.time() >= pg.next_checkpoint - 1e-12;
+        if (sim_due) advance_schedule(pg.next_checkpoint, spec.checkpoint_interval, sim.time(), "time.checkpoint_interval");
+        if (sim_due || (spec.checkpoint_wall_interval > 0.0 &&
+                        std::chrono::duration<double>(now - last_checkpoint).count() >= spec.checkpoint_wall_interval))
+          checkpoint(now);
+      }
       if (opt.progress && std::chrono::duration<double>(now - last_progress).count() >= spec.progress_interval) {
         last_progress = now;
         const double el = std::chrono::duration<double>(now - t_start).count();
@@ -249,17 +332,17 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     res.message = e.what();
   }
   // Final state (also on interruption or instability: the state at the stop, as a diagnosis aid).
-  if (opt.frames && (res.status != RunStatus::completed || pvd.entries().empty() ||
-                     pvd.entries().back().time < sim.time()))
-    write_frame(sim, dir, pvd, frame++);
-  if (last_row_time < sim.time()) write_row();
-  if (surface && last_surface_time < sim.time()) write_surface();
+  if (frames && (res.status != RunStatus::completed || pvd.entries().empty() ||
+                 pvd.entries().back().time < sim.time()))
+    write_frame(sim, dir, pvd, pg.frame++);
+  if (pg.last_row_time < sim.time()) write_row();
+  if (surface && pg.last_surface_time < sim.time()) write_surface();
 
   if (const auto w = sim.buffer_wall_warning()) {  // a run's own named warning
     js["warnings"].push_back(*w);  // the head's list (summary_head)
     if (opt.on_warning) opt.on_warning(*w);
   }
-  const double wall = std::chrono::duration<double>(clock::now() - t_start).count();
+  const double wall = wall_before + std::chrono::duration<double>(clock::now() - t_start).count();
   res.t = sim.time();
   res.steps = sim.steps();
   res.sweeps = sim.engine().sweeps();
@@ -275,7 +358,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   res.mass_left_domain = sim.engine().mass_lost();
   res.left_domain_by = sim.domain_loss_text();
 
-  if (shear && shear_samples > 0) {
+  if (shear && pg.shear_samples > 0) {
     // One row a wall particle: its point on the wall surface, the surface normal, and the mean force
     // (N per metre of wall-particle depth); summed along a wall and divided by its length, the
     // tangential part is the wall shear stress tau_w (Pa).
@@ -284,7 +367,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     for (std::size_t k = 0; k < w.size(); ++k) {
       const Vec2 n = w.normal[k];
       const Vec2 xs = spec.walls == WallKind::dynamic ? w.x[k] + w.db_minus[k] * n : w.x[k];
-      const Vec2 f = shear_sum[static_cast<std::size_t>(w.id[k])] * (1.0 / static_cast<double>(shear_samples));
+      const Vec2 f = pg.shear_sum[static_cast<std::size_t>(w.id[k])] * (1.0 / static_cast<double>(pg.shear_samples));
       ws.row({static_cast<double>(w.id[k]), xs[0], xs[1], n[0], n[1], f[0], f[1], f[0] * n[1] - f[1] * n[0]});
     }
   }
@@ -337,8 +420,8 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   io::Json files = io::Json::object();
   files["resolved_case"] = "resolved.toml";
   files["series"] = "series.csv";
-  if (opt.frames) files["frames"] = "frames.pvd";
-  if (shear && shear_samples > 0) files["wall_shear"] = "wall_shear.csv";
+  if (frames) files["frames"] = "frames.pvd";
+  if (shear && pg.shear_samples > 0) files["wall_shear"] = "wall_shear.csv";
   if (jump) {
     files["jump_profile"] = "jump_profile.csv";
     files["bed_shear"] = "bed_shear.csv";
@@ -348,6 +431,12 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   js["files"] = files;
   js["units"] = summary_units(js, spec);
   io::write_json_file(dir / "summary.json", js);
+  // A completed run needs no checkpoint (and a resume of it would have nothing to do); an interrupted
+  // or unstable run keeps its last one.
+  if (res.status == RunStatus::completed) {
+    std::error_code ec;
+    fs::remove(dir / kCheckpointFile, ec);
+  }
   res.summary = js;
   return res;
 }

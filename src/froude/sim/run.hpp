@@ -1,6 +1,7 @@
 // The run driver: a Simulation plus its output folder. Writes resolved.toml (the case echoed with
 // every default, then the derived values), VTK frames and their .pvd collection, series.csv and
-// summary.json (first with "status": "running", then at the end); prints progress lines; stops
+// summary.json (first with "status": "running", again at every checkpoint, then at the end); writes
+// checkpoints (sim/checkpoint.hpp) and continues from one (resume); prints progress lines; stops
 // cleanly on a stop request (Ctrl-C) or instability, keeping what it wrote. Every file is written
 // atomically or row by row (whole rows only), so nothing is half-written.
 #pragma once
@@ -23,6 +24,9 @@ struct RunOptions {
   // A previous run in out_dir: replaced (its files deleted first) or refused (UsageError, nothing
   // touched; the command line without --overwrite).
   ExistingRun existing = ExistingRun::replace;
+  // Continue the run in out_dir from its checkpoint (sim/checkpoint.hpp) instead of starting: `spec`
+  // must be the folder's resolved.toml (resume_run reads it); frames as the checkpoint says.
+  bool resume = false;
   // Called with each named warning ("key: text"): the set-up's before the run starts, the run's own
   // (wall particles only the buffers meet, out of bounds) after it.
   std::function<void(const std::string&)> on_warning;
@@ -52,6 +56,11 @@ struct RunResult {
 // with a diagnosis when the run blows up (output so far kept). Leftover temporaries of a killed run
 // in the folder are deleted at the start.
 RunResult run_case(const CaseSpec& spec, const RunOptions& options);
+
+// `froude run --resume RUN_DIR`: the case from RUN_DIR/resolved.toml, run_case with options.resume
+// and options.out_dir = run_dir. Throws UsageError when the folder holds no resolved.toml or no
+// checkpoint, or when the checkpoint does not belong to this case or build.
+RunResult resume_run(const std::filesystem::path& run_dir, RunOptions options);
 
 // The resolved case as TOML: case_to_toml(spec) then a [derived] table (ignored when read back).
 std::string resolved_case_toml(const CaseSpec& spec, const struct DerivedValues& derived);

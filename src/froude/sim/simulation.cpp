@@ -246,6 +246,24 @@ void Simulation::move_bodies(double dt) {
   }
 }
 
+void Simulation::save_state(io::BinaryWriter& out) {
+  const std::uint64_t n_bodies = moving_.size();
+  out(t_, dt_, mass0_, steps_, n_bodies);
+  for (auto& b : moving_) out(b.offset, b.velocity);
+  out(buffer_walls_.deviation, buffer_walls_.where, buffer_walls_.x, buffer_walls_time_);
+  engine_->save_state(out);
+}
+
+void Simulation::load_state(io::BinaryReader& in) {
+  std::uint64_t n_bodies = 0;
+  in(t_, dt_, mass0_, steps_, n_bodies);
+  if (n_bodies != moving_.size())
+    throw Error(fmt::format("checkpoint: {} moving bodies, the case has {}", n_bodies, moving_.size()));
+  for (auto& b : moving_) in(b.offset, b.velocity);
+  in(buffer_walls_.deviation, buffer_walls_.where, buffer_walls_.x, buffer_walls_time_);
+  engine_->load_state(in);
+}
+
 void Simulation::set_body_velocity(const std::string& name, double w) {
   for (auto& b : moving_)
     if (b.name == name && b.motion.controlled) {

@@ -79,6 +79,11 @@ class Simulation {
   // its range. Throws std::invalid_argument for a body that is not controlled.
   void set_body_velocity(const std::string& name, double w);
 
+  // Checkpoints (sim/checkpoint.hpp): the state between two steps, written and read back bit for bit
+  // into a Simulation built from the same case. load_state throws froude::Error when it does not fit.
+  void save_state(io::BinaryWriter& out);
+  void load_state(io::BinaryReader& in);
+
  private:
   void check_state();
   void move_bodies(double dt);

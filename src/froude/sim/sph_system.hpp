@@ -157,6 +157,21 @@ class SphSystem {
   // Pressure and sound speed from the current densities (EoS); sweep() calls it first.
   void update_eos();
 
+  // Checkpoints (io/binary_archive.hpp): every particle array in its current order, the open
+  // boundaries' velocities, the moving bodies, the last sweep's maxima and the counters. After a
+  // load, restored() rebuilds what derives from them (cell lists, EoS).
+  template <class Ar>
+  void checkpoint_state(Ar& ar) {
+    fluid_.for_each_field([&](auto& a) { ar(a); });
+    walls_.for_each_field([&](auto& a) { ar(a); });
+    ar(p_.open.in_velocity, p_.open.out_velocity, body_v_, moving_, stats_, dt_est_, sweeps_, t_neigh_, t_sweep_);
+  }
+  void restored() {
+    wall_cells_.build(walls_.x);
+    cells_.build(fluid_.x);
+    update_eos();
+  }
+
  private:
   // The EoS, the fluid cell list and the packed neighbour records at the current state (sweep's first step).
   void pack();

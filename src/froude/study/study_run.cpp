@@ -21,6 +21,7 @@
 #include "froude/core/error.hpp"
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/json_read.hpp"
+#include "froude/sim/checkpoint.hpp"
 #include "froude/sim/simulation.hpp"
 #include "froude/study/study.hpp"
 #include "froude/study/study_table.hpp"
@@ -186,6 +187,8 @@ int run_study(const StudySpec& study, const StudyOptions& opt) {
   io::write_file_atomic(out / "study.toml", read_text(study.file));
   std::vector<CaseRecord> rec(study.cases.size());
   std::vector<std::size_t> todo;
+  // Cases interrupted with a checkpoint of the same case continue from it (`froude run --resume`).
+  std::vector<char> resume(study.cases.size(), 0);
   for (std::size_t i = 0; i < study.cases.size(); ++i) {
     const fs::path file = out / "cases" / (study.cases[i].id + ".toml");
     const fs::path dir = out / "cases" / study.cases[i].id;
@@ -199,6 +202,8 @@ int run_study(const StudySpec& study, const StudyOptions& opt) {
       } catch (const Error&) {
       }
     }
+    if (!done && read_text(file) == text && fs::exists(dir / kCheckpointFile) && fs::exists(dir / "resolved.toml"))
+      resume[i] = 1;
     if (!done) io::write_file_atomic(file, text);
     rec[i].status = done ? "completed" : "pending";
     rec[i].resumed = done;
@@ -226,9 +231,14 @@ int run_study(const StudySpec& study, const StudyOptions& opt) {
     while (!stopping && next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const std::size_t i = todo[next++];
       const fs::path dir = out / "cases" / study.cases[i].id;
-      fs::remove_all(dir);  // an interrupted or failed earlier attempt
-      const std::vector<std::string> args = {"run", (out / "cases" / (study.cases[i].id + ".toml")).string(), "--out",
-                                             dir.string(), "--threads", std::to_string(threads), "--quiet"};
+      std::vector<std::string> args = {"run", "--resume", dir.string(), "--threads", std::to_string(threads), "--quiet"};
+      if (!resume[i]) {
+        fs::remove_all(dir);  // an interrupted or failed earlier attempt
+        args = {"run", (out / "cases" / (study.cases[i].id + ".toml")).string(), "--out",
+                dir.string(), "--threads", std::to_string(threads), "--quiet"};
+      } else {
+        std::printf("study: case %s continues from its checkpoint\n", study.cases[i].id.c_str());
+      }
       running.push_back({i, spawn(opt.froude_exe, args, out / "cases" / (study.cases[i].id + ".log")), Clock::now()});
       rec[i].status = "running";
     }
@@ -239,6 +249,14 @@ int run_study(const StudySpec& study, const StudyOptions& opt) {
       if (it != running.end()) {
         const std::size_t i = it->index;
         const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+        if (code == 2 && resume[i] && !stopping) {  // a checkpoint it refused (another build): run the case afresh
+          std::printf("study: case %s: its checkpoint was refused (see its log); running it from the start\n",
+                      study.cases[i].id.c_str());
+          resume[i] = 0;
+          running.erase(it);
+          todo.push_back(i);
+          continue;
+        }
         rec[i].status = code == 0 ? "completed" : code == 3 ? "unstable" : code == 130 ? "interrupted" : "failed";
         rec[i].exit_code = code;
         rec[i].wall_s = std::chrono::duration<double>(Clock::now() - it->start).count();
