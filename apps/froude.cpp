@@ -162,8 +162,12 @@ int main(int argc, char** argv) {
                          "--overwrite\n");
     return 2;
   }
+  const bool resume = run->parsed() && !resume_dir.empty();
+  if (resume && !std::filesystem::is_regular_file(std::filesystem::path(resume_dir) / "resolved.toml")) {
+    std::fprintf(stderr, "error: '%s' holds no run to resume (no resolved.toml)\n", resume_dir.c_str());
+    return 2;
+  }
   try {
-    const bool resume = run->parsed() && !resume_dir.empty();
     const froude::CaseSpec spec =
         froude::parse_case_file(resume ? (std::filesystem::path(resume_dir) / "resolved.toml").string() : case_file,
                                 overrides);

@@ -41,6 +41,9 @@ endif()
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 300)
+# Checkpoint and restart: killed and resumed runs against the uninterrupted ones, bit for bit.
+add_test(NAME cli_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoint.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
+set_tests_properties(cli_checkpoint PROPERTIES LABELS cli TIMEOUT 300)
 
 # The study layer: the plotting script and report on a synthetic study (python3 with matplotlib), and
 # `froude study` end to end on a tiny study (label "study").
