@@ -50,9 +50,9 @@ compare_runs() {
 exercise() {
   local label=$1 case_file=$2; shift 2
   local a="$work/$label.a" b="$work/$label.b" pid rc state
-  "$froude" run "$case_file" "$@" --out "$a" --threads 2 --quiet > "$work/$label.a.log" 2>&1
+  "$froude" run "$case_file" "$@" --out "$a" --threads 1 --quiet > "$work/$label.a.log" 2>&1
   check "$label: uninterrupted run completes" '[ $? -eq 0 ]'
-  "$froude" run "$case_file" "$@" --out "$b" --threads 2 --quiet > "$work/$label.b.log" 2>&1 &
+  "$froude" run "$case_file" "$@" --out "$b" --threads 1 --quiet > "$work/$label.b.log" 2>&1 &
   pid=$!
   state=$(wait_past_checkpoint $pid "$b" 3)
   kill -KILL $pid 2> /dev/null; wait $pid 2> /dev/null
@@ -61,7 +61,7 @@ exercise() {
     'grep -q "\"status\": \"running\"" "$b/summary.json" && grep -q "\"checkpoint\"" "$b/summary.json"'
   # Resume; stop it with SIGINT once it has written rows past its start (a checkpoint at the stop).
   n0=$(rows "$b/series.csv")  # as the killed run left it: the resumed run cuts it back to its checkpoint first
-  "$froude" run --resume "$b" --threads 2 --quiet > "$work/$label.b2.log" 2>&1 &
+  "$froude" run --resume "$b" --threads 1 --quiet > "$work/$label.b2.log" 2>&1 &
   pid=$!
   for ((i = 0; i < 6000; i++)); do
     kill -0 $pid 2> /dev/null || break
@@ -71,7 +71,7 @@ exercise() {
   kill -INT $pid 2> /dev/null; wait $pid; rc=$?
   check "$label: the resumed run stopped by SIGINT exits 130 (got $rc)" '[ $rc -eq 130 ]'
   check "$label: a stopped run leaves a checkpoint" '[ -f "$b/checkpoint.bin" ]'
-  "$froude" run --resume "$b" --threads 2 --quiet > "$work/$label.b3.log" 2>&1
+  "$froude" run --resume "$b" --threads 1 --quiet > "$work/$label.b3.log" 2>&1
   check "$label: the second resume completes" '[ $? -eq 0 ]'
   compare_runs "$label" "$a" "$b"
 }

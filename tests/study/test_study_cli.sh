@@ -6,8 +6,9 @@
 #    folder, figures and report.html (every case named in it);
 #  - porosity 0 builds a solid block (porosity_built 0, no fluid in the region) and porosity 1 no
 #    obstacle (the fluid fills every lattice site of the region at t = 0: fraction 1);
-#  - Ctrl-C stops the running cases (exit 130, their status "interrupted"); the rerun runs only the
-#    cases that are not complete, and a third run none.
+#  - Ctrl-C stops the running cases (exit 130, their status "interrupted", each with a checkpoint);
+#    the rerun runs only the cases that are not complete, the stopped ones from their checkpoints
+#    (`froude run --resume`), and a third run none.
 set -uo pipefail
 froude="$1"; here="$(cd "$(dirname "$0")" && pwd)"; work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 fail=0; pass=0
@@ -37,9 +38,11 @@ for _ in $(seq 1 200); do [ -s "$out/cases/porosity0_froude3.0/series.csv" ] && 
 kill -INT $pid; wait $pid; rc=$?
 check "interrupted study exits 130 (got $rc)" '[ $rc -eq 130 ]'
 check "study.csv marks the stopped cases" 'grep -q "interrupted\|pending" "$out/study.csv"'
+check "the stopped cases left checkpoints" 'ls "$out"/cases/*/checkpoint.bin > /dev/null 2>&1'
 
 "$froude" study "$study" --out "$out" --jobs 2 --threads 1 > "$work/r2" 2>&1; rc=$?
 check "resumed study exits 0 (got $rc)" '[ $rc -eq 0 ]'
+check "the rerun continues the stopped cases from their checkpoints" 'grep -q "continues from its checkpoint" "$work/r2"'
 check "study.csv has a completed row per case" '[ $(grep -c ",completed," "$out/study.csv") -eq 4 ]'
 check "every column has a unit" '[ $(wc -l < "$out/study_columns.csv") -eq $(( $(head -1 "$out/study.csv" | tr "," "\n" | wc -l) + 1 )) ]'
 check "study.json lists the cases" 'grep -q "\"cases\"" "$out/study.json" && grep -q "porosity1.0_froude3.5" "$out/study.json"'

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froude/core/error.hpp"
 #include "froude/integrators/integrators.hpp"
 #include "froude/kernels/cubic_spline.hpp"
 #include "froude/kernels/wendland_c2.hpp"
@@ -101,7 +102,11 @@ class Engine final : public EngineBase<Dim> {
   std::size_t removed_last_step() const override { return removed_last_; }
   void save_state(io::BinaryWriter& out) override { checkpoint_state(out); }
   void load_state(io::BinaryReader& in) override {
+    const std::size_t n_walls = sys_.walls().size();  // wall particles are never added or removed
     checkpoint_state(in);
+    if (sys_.walls().size() != n_walls)
+      throw Error("checkpoint: " + std::to_string(sys_.walls().size()) + " wall particles, the case has " +
+                  std::to_string(n_walls));
     sys_.restored();
     cells_step_ = -1;  // the cell-list cache of pressure_at
   }

@@ -149,8 +149,13 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
     clear_run_files(dir);  // no file of an older run survives
   remove_run_temporaries(dir);  // left by a killed run
   fs::create_directories(dir / "frames");
-  if (opt.on_warning)
+  if (opt.on_warning) {
     for (const auto& w : d.warnings) opt.on_warning(w);
+    if (cp && cp->header.threads != omp_get_max_threads())
+      opt.on_warning(fmt::format("--threads: the checkpoint was written by a run with {} thread(s), this one has {}: "
+                                 "summary.json's \"threads\" differs from an uninterrupted run's",
+                                 cp->header.threads, omp_get_max_threads()));
+  }
   if (!cp) io::write_file_atomic(dir / "resolved.toml", resolved);
   // summary.json at once, "running": a run killed from now on leaves no stale summary of another run.
   io::Json js = summary_head(sim, omp_get_max_threads());
