@@ -198,7 +198,14 @@ inline constexpr KeyDef kTimeKeys[] = {
     {.name = "progress_interval", .type = "float", .def = "2.0", .unit = "s (wall)",
      .range = &lim::progress_interval, .meaning = "wall time between progress lines"},
     {.name = "average_from", .type = "float", .def = "0.0", .unit = "s", .allowed = "[0, time.end]",
-     .meaning = "start of the time-averaging window (wall shear, the jump analysis)"}};
+     .meaning = "start of the time-averaging window (wall shear, the jump analysis)"},
+    {.name = "checkpoint_interval", .type = "float", .def = "0.0", .unit = "s",
+     .allowed = "0 (off) or [the time step's floor, time.end]",
+     .meaning = "simulated time between checkpoints (RUN_DIR/checkpoint.bin, the full state in double precision; "
+                "`froude run --resume RUN_DIR` continues bit for bit)"},
+    {.name = "checkpoint_wall_interval", .type = "float", .def = "600.0", .unit = "s (wall)",
+     .range = &lim::checkpoint_wall_interval,
+     .meaning = "wall-clock time between checkpoints; 0 = off. A stop request (Ctrl-C, SIGTERM) always writes one"}};
 
 inline constexpr KeyDef kFluidKeys[] = {
     {.name = "shape", .type = "string", .def = "\"box\"", .choices = names_of<enum_tables::fluid_shape>,

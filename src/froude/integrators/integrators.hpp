@@ -60,6 +60,14 @@ class TimeIntegrator {
   // (v, rho)^{n-1} no longer belong to it: the next step is a first-order one.
   void restart_leapfrog() { leap_ready_ = false; }
   int sweeps_per_step() const { return kind_ == IntegratorKind::verlet ? 1 : 2; }
+  // The integrator's own state between steps, for checkpoints (io/binary_archive.hpp): every member
+  // that changes during a run must be listed here (the rate history lives in the particle arrays).
+  template <class Ar>
+  void checkpoint_state(Ar& ar) {
+    ar(primed_);
+    ar(leap_ready_);
+    ar(verlet_steps_);
+  }
 
   template <class Sys>
   void step(Sys& sys, double dt) {
