@@ -427,7 +427,7 @@ void JumpMonitor::control(Simulation& sim) {
 
 template <class Ar>
 void JumpMonitor::checkpoint_state(Ar& ar) {
-  ar(samples_, depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_, P_avg_, vol_avg_, mass_avg_, adv_avg_, force_sum_,
+  ar(samples_, depth_avg_, us_avg_, shear_avg_, shear_sps_avg_, shear_av_avg_, q_avg_, S_avg_, P_avg_, vol_avg_, mass_avg_, adv_avg_, force_sum_,
      batches_, vel_u_, vel_w_);
   ar(toe_, y1_, y2_, F1_, ratio_, loss_, Lj_, Lr_, V1_, E1_, E2_, q_, toe_trend_, body_force_);
   ar(mass_held_first_, mass_in_first_, mass_out_first_, t_first_, mass_held_last_, mass_in_last_, mass_out_last_,
