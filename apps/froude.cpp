@@ -14,6 +14,7 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
+#include "froude/core/stop.hpp"
 #include "froude/core/version.hpp"
 #include "froude/io/json.hpp"
 #include "froude/sim/reanalyse.hpp"
@@ -25,6 +26,20 @@
 namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
+
+// Ctrl-C and SIGTERM set the stop flag, which the set-up's loops (core/stop.hpp), the time loop and the
+// study's loop honour.
+void catch_stop_signals() {
+  froude::set_stop_flag(&g_stop);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+// A stop request before the run started: nothing was written.
+int interrupted(const froude::Interrupted& e) {
+  std::fprintf(stderr, "%s: stopped, nothing written\n", e.what());
+  return 130;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -121,9 +136,10 @@ int main(int argc, char** argv) {
       so.plots = !no_plots;
       so.froude_exe = std::filesystem::read_symlink("/proc/self/exe");
       so.stop = &g_stop;
-      std::signal(SIGINT, on_signal);
-      std::signal(SIGTERM, on_signal);
+      catch_stop_signals();
       return froude::study::run_study(spec, so);
+    } catch (const froude::Interrupted& e) {
+      return interrupted(e);
     } catch (const froude::CaseError& e) {
       std::fprintf(stderr, "error in study %s: %s\n", study_file.c_str(), e.what());
       return 2;
@@ -136,11 +152,15 @@ int main(int argc, char** argv) {
   if (analyse->parsed()) {
     try {
       const froude::Reanalysis r = froude::reanalyse_run(run_dir, overrides);
+      for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       std::printf("%s", r.report.c_str());
       if (!json_out.empty()) froude::io::write_json_file(json_out, r.json);
       return 0;
     } catch (const froude::CaseError& e) {
       std::fprintf(stderr, "error in --set: %s\n", e.what());
+      return 2;
+    } catch (const froude::RunFolderError& e) {
+      std::fprintf(stderr, "error in run folder %s: %s\n", run_dir.c_str(), e.what());
       return 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
@@ -149,6 +169,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    catch_stop_signals();
     const froude::CaseSpec spec = froude::parse_case_file(case_file, overrides);
     if (check->parsed()) {
       froude::Simulation sim(spec);
@@ -165,6 +186,8 @@ int main(int argc, char** argv) {
                      "about %s on %d thread(s) (%s)\n", d.n_fluid, d.n_wall, steps, d.dt_initial,
                      froude::study::format_duration(steps * static_cast<double>(d.n_fluid + d.n_wall) / rate).c_str(), t,
                      how.c_str());
+        std::fprintf(stderr, "estimate: memory about %.3g GB (%s; limit numerics.max_memory_gb = %.6g)\n",
+                     d.memory_estimated / 1e9, d.memory_detail.c_str(), spec.max_memory_gb);
       }
       return 0;
     }
@@ -175,8 +198,6 @@ int main(int argc, char** argv) {
     opt.frames = !no_frames;
     opt.stop = &g_stop;
     opt.existing = overwrite ? froude::ExistingRun::replace : froude::ExistingRun::refuse;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     std::printf("froude %s: case '%s', %d thread(s), output in %s\n", froude::version_string().c_str(),
                 spec.name.c_str(), omp_get_max_threads(), opt.out_dir.string().c_str());
     std::fflush(stdout);
@@ -198,6 +219,8 @@ int main(int argc, char** argv) {
       return 3;
     }
     return r.status == froude::RunStatus::interrupted ? 130 : 0;
+  } catch (const froude::Interrupted& e) {
+    return interrupted(e);
   } catch (const froude::CaseError& e) {
     std::fprintf(stderr, "error in case %s: %s\n", case_file.c_str(), e.what());
     return 2;

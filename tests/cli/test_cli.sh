@@ -11,6 +11,7 @@
 #    while the run is in progress;
 #  - a run into a folder that holds a run is refused (exit 2) unless --overwrite; the temporaries of
 #    a killed run are removed at the start;
+#  - Ctrl-C or SIGTERM during a large set-up (run and check) stops within 2 s: exit 130, nothing written;
 #  - help texts exist.
 set -uo pipefail
 froude="$1"; cases="$2"; work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -58,7 +59,25 @@ check "unstable summary kept" 'grep -q "\"status\": \"unstable\"" "$work/unst/su
 # analyse: a folder that is not a run's output is refused, naming the missing file; nothing is written.
 mkdir -p "$work/empty"
 "$froude" analyse "$work/empty" > /dev/null 2> "$work/e6"; rc=$?
-check "analyse of a non-run folder exits 1 naming resolved.toml (got $rc)" '[ $rc -eq 1 ] && grep -q "resolved.toml" "$work/e6" && [ -z "$(ls -A "$work/empty")" ]'
+check "analyse of a non-run folder exits 2 naming resolved.toml (got $rc)" '[ $rc -eq 2 ] && grep -q "resolved.toml" "$work/e6" && [ -z "$(ls -A "$work/empty")" ]'
+
+# Ctrl-C during a large set-up (about 2e6 particles: seconds of building) stops within 2 s, exit 130,
+# nothing written; the same for check.
+big=(--set numerics.dx=0.001 --set numerics.max_memory_gb=4)
+now() { date +%s.%N; }
+"$froude" run "$cases/dam_break_2d.toml" --out "$work/setup" --quiet "${big[@]}" > "$work/o10" 2> "$work/e10" &
+pid=$!
+for _ in $(seq 1 50); do [ -s "$work/o10" ] && break; sleep 0.1; done
+sleep 0.5; t0=$(now); kill -INT $pid; wait $pid; rc=$?; t1=$(now)
+lat=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
+check "Ctrl-C in set-up: exit 130 (got $rc)" '[ $rc -eq 130 ] && grep -q "interrupted during set-up" "$work/e10"'
+check "Ctrl-C in set-up: stopped within 2 s (took $lat s)" 'awk -v l="$lat" "BEGIN { exit !(l < 2) }"'
+check "Ctrl-C in set-up: nothing written" '[ ! -e "$work/setup" ]'
+"$froude" check "$cases/dam_break_2d.toml" "${big[@]}" > "$work/o11" 2> "$work/e11" &
+pid=$!
+sleep 1; t0=$(now); kill -TERM $pid; wait $pid; rc=$?; t1=$(now)
+lat=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
+check "SIGTERM in check's set-up: exit 130 within 2 s (got $rc, $lat s)" '[ $rc -eq 130 ] && awk -v l="$lat" "BEGIN { exit !(l < 2) }" && grep -q "interrupted during set-up" "$work/e11"'
 
 # Usage errors exit 2, like case errors; so does a missing case file (a case error).
 "$froude" run --no-such-flag "$cases/still_tank_2d.toml" > /dev/null 2> "$work/e7"; rc=$?

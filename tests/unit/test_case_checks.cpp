@@ -171,3 +171,34 @@ TEST(CaseChecks, NamedWarnings) {
   ASSERT_EQ(f.size(), 1u);
   EXPECT_TRUE(has(f[0], "fluid[1]: ") && has(f[0], "outside every container")) << f[0];
 }
+
+// The memory estimate (sim/memory_estimate.hpp): the particle counts times the bytes of every array a
+// particle carries, plus the neighbour grids. Above numerics.max_memory_gb the case is refused with the
+// key that drives it: dx for the particles, domain.max for a grid over a huge, nearly empty domain.
+TEST(CaseChecks, MemoryBudgetIsCheckedBeforeBuilding) {
+  const Simulation sim(parse_case_string(kTank));
+  const DerivedValues& d = sim.derived();
+  // The per-particle bytes are at least the FluidSet's own arrays (21 arrays: 9 vectors of 2 doubles,
+  // 8 doubles, an int64, an int8, 3 doubles of SPS stress, a double: 249 B) and the whole is the parts.
+  EXPECT_TRUE(has(d.memory_detail, "fluid particles x ")) << d.memory_detail;
+  EXPECT_GT(d.memory_estimated, d.particles_estimated * 249.0 * 0.5);
+  EXPECT_LT(d.memory_estimated, 0.01e9);
+  const std::string e = case_error(kTank, {"numerics.max_memory_gb=0.0001"});
+  EXPECT_TRUE(has(e, "numerics.dx | ") && has(e, "numerics.max_memory_gb = 0.0001") && has(e, "GB")) << e;
+  // A 2 km square domain at dx = 0.05 m: 2.4e8 cells of one support, 3.8 GB of grid for 400 particles.
+  const std::string g = case_error(kTank, {"domain.max=[2000.0, 2000.0]", "numerics.max_memory_gb=1"});
+  EXPECT_TRUE(has(g, "domain.max | ") && has(g, "grid")) << g;
+  EXPECT_TRUE(has(case_error(kTank, {"numerics.max_memory_gb=0"}), "numerics.max_memory_gb | "));
+}
+
+// Intervals and lengths against the case's own scales: a step bound below the time step's floor, a
+// jump bin narrower than half a particle spacing or longer than the basin.
+TEST(CaseChecks, StepBoundAndBinAgainstTheCaseScales) {
+  const std::string e = case_error(kTank, {"numerics.dt_min=1e-13", "numerics.dt_max=1e-12"});
+  EXPECT_TRUE(has(e, "numerics.dt_max | ") && has(e, "floor")) << e;
+  EXPECT_EQ(case_error(kTank, {"numerics.dt_max=1e-3"}), "");
+  const std::string b = case_error(kGateFlume, {"jump.bin=1e-6"});
+  EXPECT_TRUE(has(b, "jump.bin | ") && has(b, "0.01")) << b;  // allowed from dx / 2 = 0.01 m
+  EXPECT_TRUE(has(case_error(kGateFlume, {"jump.bin=5"}), "jump.bin | "));
+  EXPECT_EQ(case_error(kGateFlume, {"jump.bin=0.04"}), "");
+}

@@ -180,6 +180,9 @@ struct CaseSpec {
   double max_fluid_loss = 0.01;
   // Largest particle count (fluid + walls, estimated from the geometry before anything is built).
   double max_particles = 5e6;
+  // Largest memory the run may need, GB (1e9 bytes), estimated from the particle count, the arrays
+  // each particle carries and the neighbour grid before anything is built (sim/memory_estimate.hpp).
+  double max_memory_gb = 8.0;
 
   // [time]
   double t_end = 1.0;                // s

@@ -30,6 +30,7 @@ inline constexpr Range volume_correction_every = closed(1, 100000);
 inline constexpr Range volume_correction_blend = {0.0, 1.0, true, false};  // (0, 1]
 inline constexpr Range max_fluid_loss = closed(0.0, 1.0);   // fraction of the initial + inflow mass
 inline constexpr Range max_particles = closed(1.0, 1e10);  // fluid + wall particles (estimated)
+inline constexpr Range max_memory_gb = closed(1e-3, 1e6);  // GB, the run's estimated memory
 
 inline constexpr Range porous_rows = closed(0, 200);
 inline constexpr Range inlet_froude = {1.0, 20.0, true, false};  // supercritical inflow
@@ -47,6 +48,8 @@ inline constexpr double interval_floor_of_end = 1e-9;
 // and every depth (reservoir, inlet, outlet, initial water) at least `min_spacings_per_depth`.
 inline constexpr double min_spacings_per_length = 10.0;
 inline constexpr double min_spacings_per_depth = 3.0;
+// jump.bin (when not 0): at least this many particle spacings, at most flume.length.
+inline constexpr double min_bin_over_dx = 0.5;
 
 // numerics.dx against the domain: at least `min_cells_each_way` cells of `cell_over_h` * h along
 // each axis, at most `max_cells` cells in the whole domain.

@@ -140,6 +140,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("volume_correction_blend", s.volume_correction_blend);
   w.num("max_fluid_loss", s.max_fluid_loss);
   w.num("max_particles", s.max_particles);
+  w.num("max_memory_gb", s.max_memory_gb);
   w.table("numerics.beeman");
   w.str("position", to_string(s.beeman_position));
   w.str("start", to_string(s.beeman_start));

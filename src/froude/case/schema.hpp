@@ -52,7 +52,7 @@ inline constexpr KeyDef kNumericsKeys[] = {{"dx"},         {"h_over_dx"},   {"ke
                                     {"walls"},      {"cfl"},         {"dt_max"},         {"dt_min"},
                                     {"sort_every"}, {"wall_layers"}, {"density_filter"}, {"filter_every"},
                                     {"volume_correction"}, {"volume_correction_every"}, {"volume_correction_blend"},
-                                    {"max_fluid_loss"}, {"max_particles"}, {"beeman", kBeeman}};
+                                    {"max_fluid_loss"}, {"max_particles"}, {"max_memory_gb"}, {"beeman", kBeeman}};
 inline constexpr KeyDef kBeemanKeys[] = {{"position"}, {"start"}};
 inline constexpr KeyDef kTimeKeys[] = {{"end"},               {"output_interval"}, {"series_interval"},
                                 {"progress_interval"}, {"average_from"}};

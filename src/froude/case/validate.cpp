@@ -235,6 +235,13 @@ void check_flume(const CaseSpec& s) {
     if (j.y1_section) check_section("jump.y1_section", *j.y1_section);
     if (j.y2_section) check_section("jump.y2_section", *j.y2_section);
     check_range("jump.bin", j.bin, nonneg);
+    // A bin against the case's scales: at least half a particle spacing (narrower bins hold no
+    // particle column), at most the basin's length.
+    if (j.bin > 0.0 && !(j.bin >= lim::min_bin_over_dx * s.dx && j.bin <= f.length))
+      throw CaseError("jump.bin", fmt::format("value {} m is out of range; allowed 0 (2 numerics.dx) or [{:.6g}, {:.6g}] m "
+                                              "({} numerics.dx to flume.length)",
+                                              format_number(j.bin), lim::min_bin_over_dx * s.dx, f.length,
+                                              lim::min_bin_over_dx));
     for (std::size_t i = 0; i < j.gauges.size(); ++i) check_finite(index_key("jump.gauges", i), j.gauges[i]);
     for (std::size_t i = 0; i < j.velocity_stations.size(); ++i)
       check_finite(index_key("jump.velocity_stations", i), j.velocity_stations[i]);
@@ -273,6 +280,7 @@ void check_numerics_rest(const CaseSpec& s) {
                                     "dt_min must not exceed numerics.dt_max");
   check_range("numerics.max_fluid_loss", s.max_fluid_loss, lim::max_fluid_loss);
   check_range("numerics.max_particles", s.max_particles, lim::max_particles);
+  check_range("numerics.max_memory_gb", s.max_memory_gb, lim::max_memory_gb);
   check_range("numerics.sort_every", s.sort_every, lim::sort_every);
   check_range("numerics.wall_layers", s.wall_layers, lim::wall_layers);
   // Enums built in code from out-of-range integers.
@@ -382,6 +390,8 @@ void validate_case(const CaseSpec& s) {
   check_range("time.series_interval", s.series_interval, lim::series_interval);
   if (s.output_interval > 0.0) check_interval(s, "time.output_interval", s.output_interval);
   check_interval(s, "time.series_interval", s.series_interval);
+  // A step bound below the floor would need more than 1e9 steps (and is lost in rounding against t).
+  if (s.dt_max) check_interval(s, "numerics.dt_max", *s.dt_max);
   check_range("time.progress_interval", s.progress_interval, lim::progress_interval);
   if (!(s.average_from >= 0.0 && s.average_from <= s.t_end))
     throw CaseError("time.average_from",

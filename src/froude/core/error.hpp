@@ -24,6 +24,18 @@ struct UsageError : Error {
   using Error::Error;
 };
 
+// A stop request (Ctrl-C) honoured before the run started (core/stop.hpp): nothing was written; exit
+// code 130, as an interrupted run.
+struct Interrupted : Error {
+  using Error::Error;
+};
+
+// Input files of a finished run that are missing, malformed or do not belong together (`froude
+// analyse`): exit code 2, the message names the file.
+struct RunFolderError : Error {
+  using Error::Error;
+};
+
 // A run that went unstable or cannot continue.
 struct SimulationError : Error {
   using Error::Error;

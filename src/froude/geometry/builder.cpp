@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "froude/core/error.hpp"
+#include "froude/core/stop.hpp"
 #include "froude/geometry/polyline.hpp"
 #include "froude/neighbors/cell_list.hpp"
 
@@ -117,6 +118,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   const int layers = spec.wall_layers > 0 ? spec.wall_layers : static_cast<int>(std::ceil(2.0 * h / dx - 1e-9));
   out.wall_layers = mk ? 1 : layers;
   for (const auto& w : spec.walls_geom) {
+    poll_stop("set-up (building the walls)");
     const WallLine wl = wall_line(w);
     const std::int32_t body = body_index(w.body);
     if (wl.line.closed && w.fluid_side == FluidSide::outside) solids.push_back(wl.line);
@@ -174,7 +176,8 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
     const int nz = static_cast<int>(std::lround((hi[1] - lo[1]) / dx));
     const bool bcc = b.lattice == Lattice::staggered;
     const double per_cell = bcc ? 2.0 : 1.0;
-    for (int iz = 0; iz < nz; ++iz)
+    for (int iz = 0; iz < nz; ++iz) {
+      poll_stop("set-up (building the fluid particles)");
       for (int ix = 0; ix < nx; ++ix)
         for (int s = 0; s < (bcc ? 2 : 1); ++s) {
           const double o = bcc ? (s == 0 ? 0.25 : 0.75) : 0.5;
@@ -186,14 +189,18 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
           frho.push_back(rho);
           fm.push_back(rho * dx * dx / per_cell);
         }
+    }
   }
 
   // Drop fluid points that sit on a wall particle (closer than 0.2 dx), and those inside a solid body
   // or within 0.45 dx of its outline (cylinders do not align with the lattice).
   std::vector<char> keep(fx.size(), 1);
+  constexpr std::size_t kPollEvery = 1 << 16;  // particles between stop polls
   for (const auto& sol : solids)
-    for (std::size_t i = 0; i < fx.size(); ++i)
+    for (std::size_t i = 0; i < fx.size(); ++i) {
+      if (i % kPollEvery == 0) poll_stop("set-up (fluid inside solids)");
       if (keep[i] && (point_in_polygon(sol.pts, fx[i]) || distance_to(sol, fx[i]) < 0.45 * dx)) keep[i] = 0;
+    }
   if (!wx.empty() && !fx.empty()) {
     Vec2 lo, hi;
     std::vector<Vec2> all = wx;
@@ -202,10 +209,12 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
     CellList<2> cl(lo - Vec2{{dx, dx}}, hi + Vec2{{dx, dx}}, dx);
     cl.build(wx);
     const double lim2 = 0.04 * dx * dx;
-    for (std::size_t i = 0; i < fx.size(); ++i)
+    for (std::size_t i = 0; i < fx.size(); ++i) {
+      if (i % kPollEvery == 0) poll_stop("set-up (fluid on walls)");
       cl.for_each_candidate(fx[i], [&](std::uint32_t j) {
         if (norm2(fx[i] - wx[j]) < lim2) keep[i] = 0;
       });
+    }
   }
 
   auto& F = out.fluid;
@@ -230,6 +239,7 @@ BuiltParticles build_particles(const CaseSpec& spec, const TaitEos& eos, double 
   W.resize(wx.size());
   const double reach = (layers + 1) * dx;
   for (std::size_t k = 0; k < wx.size(); ++k) {
+    if (k % kPollEvery == 0) poll_stop("set-up (wall densities)");
     W.x[k] = wx[k];
     W.v[k] = wv[k];
     W.normal[k] = wn[k];

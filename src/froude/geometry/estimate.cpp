@@ -70,6 +70,14 @@ ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid
   return e;
 }
 
+const char* particle_count_key(const CaseSpec& spec) {
+  if (!spec.flume) return "numerics.dx";
+  const Flume& f = *spec.flume;
+  if (f.length > kMaxLengthOverHeight * f.wall_height) return "flume.length";
+  if (f.reservoir && f.reservoir->length > kMaxLengthOverHeight * f.wall_height) return "flume.reservoir.length";
+  return "numerics.dx";
+}
+
 void check_particle_budget(const CaseSpec& spec, const ParticleEstimate& e) {
   if (!(e.total() > spec.max_particles)) return;
   const auto largest = std::max_element(e.parts.begin(), e.parts.end(),

@@ -30,4 +30,8 @@ ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid
 // flume more than 1000 wall heights long, the length key (flume.length, flume.reservoir.length).
 void check_particle_budget(const CaseSpec& spec, const ParticleEstimate& estimate);
 
+// The key that drives the particle count: a flume length above 1000 wall heights (flume.length, then
+// flume.reservoir.length), else numerics.dx.
+const char* particle_count_key(const CaseSpec& spec);
+
 }  // namespace froude::geometry

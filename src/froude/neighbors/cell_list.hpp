@@ -21,6 +21,7 @@ template <int Dim>
 class CellList {
  public:
   using V = Vec<Dim>;
+  static constexpr std::int64_t kMaxCells = 400'000'000;  // a grid's largest cell count
   CellList() = default;
   // Grid covering [lo, hi] with cells of at least `cell_size`. Periodic axes (periodic[d]) wrap:
   // their extent hi - lo is the period, and it must hold at least 3 cells.
@@ -35,13 +36,17 @@ class CellList {
       const double extent = hi[d] - lo[d];
       extent_[d] = extent;
       periodic_[d] = periodic[static_cast<std::size_t>(d)];
-      n_[d] = std::max(1, static_cast<int>(std::floor(extent / cell_size)));
+      // In double first: a huge extent must not overflow the conversion to int.
+      const double nd = std::floor(extent / cell_size);
+      if (!(nd <= static_cast<double>(kMaxCells)))
+        throw Error("cell grid too large: " + std::to_string(nd) + " cells along an axis");
+      n_[d] = std::max(1, static_cast<int>(nd));
       if (periodic_[d] && n_[d] < 3)
         throw Error("a periodic axis must span at least 3 kernel supports (it spans " + std::to_string(n_[d]) + ")");
       inv_size_[d] = n_[d] / extent;  // cells are >= cell_size
       ncells_ *= n_[d];
     }
-    if (ncells_ > 400'000'000LL) throw Error("cell grid too large: " + std::to_string(ncells_) + " cells");
+    if (ncells_ > kMaxCells) throw Error("cell grid too large: " + std::to_string(ncells_) + " cells");
   }
 
   int cell_coord(const V& x, int d) const {

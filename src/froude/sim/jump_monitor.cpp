@@ -507,6 +507,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     // The mean wall forces, for `froude analyse` (the momentum balance with other sections).
     io::CsvSeries c(dir / "wall_forces_mean.csv", {"x", "z", "fx_mean", "fz_mean"});
     for (std::size_t k = 0; k < w.size(); ++k) c.row({w.x[k][0], w.x[k][1], mean_force[k][0], mean_force[k][1]});
+    written_.emplace_back("wall_forces_mean.csv", c.rows());
   }
 
   {
@@ -518,6 +519,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     for (std::size_t i = 0; i < bins_.n; ++i)
       c.row({bins_.centre(i), depth[i], depth_sd[i], bed_.z(bins_.centre(i)) + depth[i], us[i], ap.discharge[i], ap.S[i],
              ap.S_planes[i], ap.volume_depth[i], ap.mass_depth[i], ap.S_advective[i], static_cast<double>(cnt[i])});
+    written_.emplace_back("jump_profile.csv", c.rows());
   }
   {
     io::CsvSeries c(dir / "bed_shear.csv", {"x", "tau_b_mean", "tau_b_std"});

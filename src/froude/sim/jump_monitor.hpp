@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "froude/diagnostics/jump.hpp"
@@ -38,6 +39,8 @@ class JumpMonitor {
   // Analyse the averages, write the CSV files into `dir`, return the summary block; `report` gets the
   // lines the command line prints.
   io::Json finish(Simulation& sim, const std::filesystem::path& dir, std::string& report);
+  // The files finish() wrote and their data rows (for summary.json's file_rows).
+  const std::vector<std::pair<std::string, std::size_t>>& written_rows() const { return written_; }
 
  private:
   diagnostics::SurfaceProfile profile(const Simulation& sim) const;
@@ -58,6 +61,7 @@ class JumpMonitor {
   std::vector<int> body_index_;
   // Averages.
   std::size_t samples_ = 0;
+  std::vector<std::pair<std::string, std::size_t>> written_;
   diagnostics::ProfileAverager depth_avg_, us_avg_, shear_avg_, q_avg_, S_avg_, P_avg_, vol_avg_, mass_avg_, adv_avg_;
   std::vector<Vec2> force_sum_;          // per wall particle
   // Batch means (the sampling uncertainty of the flux-form residuals): the window [average_from, end] cut

@@ -11,6 +11,7 @@
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
 #include "froude/io/atomic_file.hpp"
+#include "froude/io/fnv_hash.hpp"
 #include "froude/sim/jump_report.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/io/json.hpp"
@@ -44,6 +45,7 @@ std::string resolved_case_toml(const CaseSpec& spec, const DerivedValues& d) {
   s += fmt::format("wall_mass = {:.10g}  # kg/m\n", d.wall_mass);
   s += fmt::format("dt_acoustic_bound = {:.10g}  # s, cfl h / c0 (advisory)\n", d.dt_acoustic_bound);
   s += fmt::format("dt_initial = {:.10g}  # s, first time step\n", d.dt_initial);
+  s += fmt::format("memory_estimate_gb = {:.4g}  # GB before building: {}\n", d.memory_estimated / 1e9, d.memory_detail);
   if (d.flume && d.flume->outlet)
     s += fmt::format("outlet_depth = {:.10g}  # m, the tailwater built: flume.outlet.depth (0: Belanger's conjugate of "
                      "the inflow) rounded to whole dx\n", d.flume->out_depth);
@@ -127,9 +129,11 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   fs::create_directories(dir / "frames");
   if (opt.on_warning)
     for (const auto& w : d.warnings) opt.on_warning(w);
-  io::write_file_atomic(dir / "resolved.toml", resolved_case_toml(spec, d));
+  const std::string resolved = resolved_case_toml(spec, d);
+  io::write_file_atomic(dir / "resolved.toml", resolved);
   // summary.json at once, "running": a run killed from now on leaves no stale summary of another run.
   io::Json js = summary_head(sim, omp_get_max_threads());
+  js["resolved_fnv1a64"] = io::fnv1a64_hex(resolved);  // `froude analyse` checks that the files belong together
   io::write_json_file(dir / "summary.json", js);
   try {
     return run_loop(spec, sim, opt, js);
@@ -346,6 +350,14 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     if (spec.jump && !spec.jump->velocity_stations.empty()) files["velocity_profiles"] = "velocity_profiles.csv";
   }
   js["files"] = files;
+  // The rows each CSV file got, and the last series time: `froude analyse` refuses files cut short or
+  // from another run.
+  io::Json rows = io::Json::object();
+  rows["series.csv"] = series.rows();
+  if (jump)
+    for (const auto& [name, n] : jump->written_rows()) rows[name] = n;
+  js["file_rows"] = rows;
+  js["series_time_last"] = last_row_time;
   js["units"] = summary_units(js, spec);
   io::write_json_file(dir / "summary.json", js);
   res.summary = js;

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "froude/core/error.hpp"
+#include "froude/core/stop.hpp"
+#include "froude/sim/memory_estimate.hpp"
 #include "froude/geometry/builder.hpp"
 #include "froude/geometry/case_checks.hpp"
 #include "froude/geometry/estimate.hpp"
@@ -54,6 +56,11 @@ Simulation::Simulation(const CaseSpec& in) {
   const geometry::ParticleEstimate estimate = geometry::estimate_particles(spec, user_fluid, user_walls, d.h);
   geometry::check_particle_budget(spec, estimate);
   d.particles_estimated = estimate.total();
+  const MemoryEstimate memory = estimate_memory(spec, estimate, d.support, spec.dx);
+  check_memory_budget(spec, estimate, memory);
+  d.memory_estimated = memory.total();
+  d.memory_detail = memory_parts(estimate, memory);
+  poll_stop("set-up");
   geometry::check_case_geometry(spec, user_fluid, user_walls, d.flume ? &*d.flume : nullptr, d.warnings);
   d.h_swl = geometry::reference_depth(spec);
   if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");
@@ -64,6 +71,7 @@ Simulation::Simulation(const CaseSpec& in) {
   d.B = eos.B;
 
   auto built = geometry::build_particles(spec, eos, d.h);
+  poll_stop("set-up");
   // Along a periodic axis, a shape that spans the period puts particles on both ends: those at or
   // beyond the upper end duplicate images of the lower end and are dropped (fluid too).
   const std::array<bool, 2> per = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
@@ -198,7 +206,9 @@ Simulation::Simulation(const CaseSpec& in) {
   }
   EngineOptions opt{spec.integrator, spec.beeman_position, spec.beeman_start, spec.sort_every, spec.density_filter,
                     spec.filter_every, spec.volume_correction_every};
+  poll_stop("set-up");
   engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
+  poll_stop("set-up (the neighbour search)");
   // Wall particles a kernel support or more inside the inlet buffer (x < in_x_hi) or the outlet
   // buffer (x > out_x_start) meet only buffer particles (sim/state_check.hpp). Less a quarter
   // spacing: wall particles on the lattice exactly one support in must not depend on round-off.
@@ -207,6 +217,7 @@ Simulation::Simulation(const CaseSpec& in) {
   if (d.flume && d.flume->outlet && d.flume->out_x_start < 1e299) felt_x_hi_ = d.flume->out_x_start + reach;
   mass0_ = total_mass();
   engine_->initial_sweep();
+  poll_stop("set-up (the first sweep)");
   dt_ = engine_->dt_estimate();
   d.dt_initial = dt_;  // checked against dt_min after the first step, inside the run (output kept)
 }

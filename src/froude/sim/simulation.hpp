@@ -34,6 +34,8 @@ struct DerivedValues {
   std::vector<std::string> bodies; // wall body names (WallSet::body indexes this)
   std::optional<geometry::FlumeLayout> flume;  // the expanded [flume], when there is one
   double particles_estimated = 0.0;  // from the geometry, before building (geometry/estimate.hpp)
+  double memory_estimated = 0.0;     // bytes, before building (sim/memory_estimate.hpp)
+  std::string memory_detail;         // its parts, "1.2e+05 fluid particles x 418 B, ..."
   std::vector<std::string> warnings; // named warnings of the set-up ("key: text", geometry/case_checks.hpp)
 };
 

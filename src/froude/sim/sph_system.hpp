@@ -178,6 +178,14 @@ class SphSystem {
     std::array<double, 3> tau_rho;  // SPS: (tau/rho) / rho (2D components xx, zz, xz)
   };
   std::vector<Packed> packed_;
+
+ public:
+  // Bytes the sweep keeps per fluid particle besides its FluidSet arrays (the packed neighbour record,
+  // p / rho^2) and per wall particle besides its WallSet arrays (p / rho^2), for the memory estimate.
+  static constexpr std::size_t kSweepBytesPerFluid = sizeof(Packed) + sizeof(double);
+  static constexpr std::size_t kSweepBytesPerWall = sizeof(double);
+
+ private:
   std::vector<V> body_v_;  // per body index
   bool moving_ = false;
   SweepStats stats_;

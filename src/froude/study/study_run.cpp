@@ -19,6 +19,7 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
+#include "froude/core/stop.hpp"
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/json_read.hpp"
 #include "froude/sim/simulation.hpp"
@@ -90,18 +91,24 @@ std::string format_duration(double s) { return duration(s); }
 double measure_throughput(const CaseSpec& spec, int threads, std::string& how) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
-  Simulation sim(spec);
-  sim.step();  // the first step builds the neighbour lists' storage
-  const auto t0 = Clock::now();
   int steps = 0;
-  double el = 0.0;
-  while (steps < 400 && (steps < 5 || el < 1.0)) {
-    sim.step();
-    ++steps;
-    el = std::chrono::duration<double>(Clock::now() - t0).count();
+  double el = 0.0, n = 0.0;
+  try {
+    Simulation sim(spec);
+    sim.step();  // the first step builds the neighbour lists' storage
+    const auto t0 = Clock::now();
+    while (steps < 400 && (steps < 5 || el < 1.0)) {
+      poll_stop("the throughput measurement");
+      sim.step();
+      ++steps;
+      el = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    n = static_cast<double>(sim.derived().n_fluid + sim.derived().n_wall);
+  } catch (...) {
+    omp_set_num_threads(saved);
+    throw;
   }
   omp_set_num_threads(saved);
-  const double n = static_cast<double>(sim.derived().n_fluid + sim.derived().n_wall);
   const double rate = n * steps / el;
   how = fmt::format("measured here: {} steps of case '{}' ({:.0f} particles) on {} thread(s), {:.3g} particle-steps/s",
                     steps, spec.name, n, threads, rate);
