@@ -183,12 +183,14 @@ TEST(CaseChecks, MemoryBudgetIsCheckedBeforeBuilding) {
   EXPECT_TRUE(has(d.memory_detail, "fluid particles x ")) << d.memory_detail;
   EXPECT_GT(d.memory_estimated, d.particles_estimated * 249.0 * 0.5);
   EXPECT_LT(d.memory_estimated, 0.01e9);
-  const std::string e = case_error(kTank, {"numerics.max_memory_gb=0.0001"});
-  EXPECT_TRUE(has(e, "numerics.dx | ") && has(e, "numerics.max_memory_gb = 0.0001") && has(e, "GB")) << e;
+  // At dx = 0.01 m: 5000 fluid particles, about 3 MB.
+  const std::string e = case_error(kTank, {"numerics.dx=0.01", "numerics.max_memory_gb=0.001"});
+  EXPECT_TRUE(has(e, "numerics.dx | ") && has(e, "numerics.max_memory_gb = 0.001") && has(e, "GB")) << e;
   // A 2 km square domain at dx = 0.05 m: 2.4e8 cells of one support, 3.8 GB of grid for 400 particles.
   const std::string g = case_error(kTank, {"domain.max=[2000.0, 2000.0]", "numerics.max_memory_gb=1"});
   EXPECT_TRUE(has(g, "domain.max | ") && has(g, "grid")) << g;
   EXPECT_TRUE(has(case_error(kTank, {"numerics.max_memory_gb=0"}), "numerics.max_memory_gb | "));
+  EXPECT_EQ(case_error(kTank, {"numerics.dx=0.01", "numerics.max_memory_gb=0.01"}), "");
 }
 
 // Intervals and lengths against the case's own scales: a step bound below the time step's floor, a

@@ -23,6 +23,8 @@ constexpr KeyUnit kUnits[] = {
     {"fluid_particles", "count"},
     {"wall_particles", "count"},
     {"particles_estimated", "count"},
+    {"memory_estimated", "B"},
+    {"series_time_last", "s"},
     {"particles_removed", "count"},
     {"wall_seconds", "s (wall clock)"},
     {"particle_steps_per_second", "1/s (wall clock)"},
@@ -54,6 +56,7 @@ io::Json summary_head(const Simulation& sim, int threads) {
   js["fluid_particles_initial"] = d.n_fluid;
   js["wall_particles"] = d.n_wall;
   js["particles_estimated"] = d.particles_estimated;
+  js["memory_estimated"] = d.memory_estimated;
   io::Json warnings = io::Json::array();
   for (const auto& w : d.warnings) warnings.push_back(w);
   js["warnings"] = warnings;
