@@ -261,11 +261,11 @@ def analyse_names_file(err):
     return any(f in err for f in RUN_FILES)
 
 
-def make_run(froude, cases, work, timeout):
-    out = os.path.join(work, "run")
+def make_run(froude, cases, out, t_end, timeout):
+    """A short run of the quick porous flume (coarse, no frames): the folder analyse reads."""
     rc, _, err, secs = run([froude, "run", os.path.join(cases, "porous_jump_quick.toml"), "--out", out, "--quiet",
-                            "--no-frames", "--threads", "1", "--set", "time.end=0.04", "--set", "time.average_from=0.01",
-                            "--set", "time.series_interval=0.005", "--set", "time.output_interval=0.04"], timeout)
+                            "--no-frames", "--threads", "1", "--set", "time.end=" + t_end, "--set", "time.average_from=0.004",
+                            "--set", "time.series_interval=0.002", "--set", "time.output_interval=" + t_end], timeout)
     if rc != 0:
         raise Failure(f"the flume run for the analyse fuzz failed (exit {rc}):\n{err[-2000:]}")
     return out, secs
@@ -344,7 +344,7 @@ def main():
     t0 = time.monotonic()
     work = tempfile.mkdtemp(prefix="froude_fuzz_")
     failures, counts, slowest = [], {0: 0, 2: 0}, (0.0, "")
-    n_check, n_analyse, done, stopped = 0, 0, [], None
+    n_check, n_analyse, done, stopped, run_secs = 0, 0, [], None, 0.0
 
     def record(label, rc, secs, keep_text=None, keep_name=None):
         nonlocal slowest
@@ -360,38 +360,9 @@ def main():
             write(os.path.join(a.keep, name), text)
 
     try:
-        # 1. check over the shipped cases.
-        cases = sorted(os.path.join(a.cases, f) for f in os.listdir(a.cases) if f.endswith(".toml"))
-        bases = {}
-        for c in cases:
-            try:
-                bases[c] = coarse_base(a.froude, c, read(c), work, a.timeout)
-            except Failure as e:
-                fail(str(e))
-        for k in range(a.check):
-            if time.monotonic() - t0 > a.budget * 0.7:
-                stopped = f"check: stopped at input {k} of {a.check} by the time budget"
-                break
-            c = cases[k % len(cases)]
-            text = mutate_case(bases.get(c, read(c)), rng)
-            path = os.path.join(work, f"m{k}_{os.path.basename(c)}")
-            write(path, text)
-            rc, _, err, secs = run([a.froude, "check", path] + GUARDS, a.timeout)
-            try:
-                judge(f"check input {k} (from {os.path.basename(c)})", rc, err, {0, 2}, check_names_key(path))
-                record(path, rc, secs)
-            except Failure as e:
-                fail(str(e), text, os.path.basename(path))
-            n_check += 1
-
-        # 2. analyse over a run folder.
-        run_dir, run_secs = make_run(a.froude, a.cases, work, 10 * a.timeout)
-        other_dir = os.path.join(work, "other")
-        rc, _, err, _ = run([a.froude, "run", os.path.join(a.cases, "porous_jump_quick.toml"), "--out", other_dir, "--quiet",
-                             "--no-frames", "--threads", "1", "--set", "time.end=0.03", "--set", "time.average_from=0.01",
-                             "--set", "time.series_interval=0.005", "--set", "time.output_interval=0.03"], 10 * a.timeout)
-        if rc != 0:
-            raise Failure(f"the second flume run failed (exit {rc}):\n{err[-2000:]}")
+        # 1. analyse over a run folder (first: its directed mutations are assertions that always run).
+        run_dir, run_secs = make_run(a.froude, a.cases, os.path.join(work, "run"), "0.02", 10 * a.timeout)
+        make_run(a.froude, a.cases, os.path.join(work, "other"), "0.01", 10 * a.timeout)  # another run
         rc, out, err, _ = run([a.froude, "analyse", run_dir], a.timeout)
         judge("analyse of the intact run", rc, err, {0}, analyse_names_file)
         if "warning" in err:
@@ -399,8 +370,8 @@ def main():
         done = directed(a.froude, run_dir, work, a.timeout)
         files = ["series.csv", "jump_profile.csv", "wall_forces_mean.csv", "summary.json", "resolved.toml"]
         for k in range(a.analyse):
-            if time.monotonic() - t0 > a.budget:
-                stopped = (stopped + "; " if stopped else "") + f"analyse: stopped at input {k} of {a.analyse} by the time budget"
+            if time.monotonic() - t0 > a.budget * 0.45:
+                stopped = f"analyse: stopped at input {k} of {a.analyse} by the time budget"
                 break
             d = os.path.join(work, "mut")
             copy_run(run_dir, d)
@@ -415,15 +386,37 @@ def main():
             n_analyse += 1
             try:
                 judge(f"analyse input {k} ({name} mutated)", rc, err, {0, 2}, analyse_names_file)
-                if rc == 0 and name in ("wall_forces_mean.csv", "resolved.toml") and new != text and \
-                        os.path.exists(os.path.join(d, "summary.json")):
-                    # These files are fully covered by the run's record: any change that still parses must be caught
-                    # unless it is a value-only edit of wall_forces_mean.csv (same rows).
-                    if name == "resolved.toml":
-                        raise Failure(f"analyse input {k}: an edited resolved.toml was accepted")
+                # resolved.toml is covered by the run's record (its hash): an edit must not pass.
+                if rc == 0 and name == "resolved.toml" and new != text and os.path.exists(os.path.join(d, "summary.json")):
+                    raise Failure(f"analyse input {k}: an edited resolved.toml was accepted")
                 record(f"analyse {k} {name}", rc, secs)
             except Failure as e:
                 fail(str(e), new, f"analyse_{k}_{name}")
+
+        # 2. check over the shipped cases, each coarsened first when it is above the particle guard.
+        cases = sorted(os.path.join(a.cases, f) for f in os.listdir(a.cases) if f.endswith(".toml"))
+        bases = {}
+        for k in range(a.check):
+            if time.monotonic() - t0 > a.budget:
+                stopped = (stopped + "; " if stopped else "") + f"check: stopped at input {k} of {a.check} by the time budget"
+                break
+            c = cases[k % len(cases)]
+            if c not in bases:
+                try:
+                    bases[c] = coarse_base(a.froude, c, read(c), work, a.timeout)
+                except Failure as e:
+                    fail(str(e))
+                    bases[c] = read(c)
+            text = mutate_case(bases[c], rng)
+            path = os.path.join(work, f"m{k}_{os.path.basename(c)}")
+            write(path, text)
+            rc, _, err, secs = run([a.froude, "check", path] + GUARDS, a.timeout)
+            try:
+                judge(f"check input {k} (from {os.path.basename(c)})", rc, err, {0, 2}, check_names_key(path))
+                record(path, rc, secs)
+            except Failure as e:
+                fail(str(e), text, os.path.basename(path))
+            n_check += 1
     except Failure as e:
         fail(str(e))
     finally:
@@ -432,7 +425,7 @@ def main():
     total = time.monotonic() - t0
     print(f"fuzz: {n_check} check inputs, {n_analyse} analyse inputs + {len(done)} directed; "
           f"exit 0: {counts.get(0, 0)}, exit 2: {counts.get(2, 0)}; slowest {slowest[0]:.2f} s ({os.path.basename(slowest[1])}); "
-          f"{total:.1f} s in all; {len(failures)} failure(s)")
+          f"the flume run {run_secs:.1f} s; {total:.1f} s in all; {len(failures)} failure(s)")
     if stopped:
         print("note:", stopped)
     return 1 if failures else 0
