@@ -54,5 +54,5 @@ set_tests_properties(study_shipped PROPERTIES LABELS study TIMEOUT 600)
 # run's folder mutated through `froude analyse` (tests/fuzz/fuzz_inputs.py, a fixed seed); exit 0 or 2
 # with a key path or file named, never a crash, hang or sanitizer report. Bounded by --budget (s).
 add_test(NAME fuzz_inputs COMMAND ${FROUDE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.py
-         $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases --check 100 --analyse 24 --budget 80)
+         $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases --check 200 --analyse 40 --budget 80)
 set_tests_properties(fuzz_inputs PROPERTIES LABELS fuzz TIMEOUT 300)
