@@ -27,8 +27,8 @@ import tempfile
 import time
 
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:")
-# A key path: "numerics.dx", "fluid[0].min", "flume.porous.rows", "jump.gauges[2]", or a bare table name.
-KEY_PATH = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\[\d+\])?(\.[A-Za-z0-9_]+(\[\d+\])?)*: ")
+# A key path: "numerics.dx", "fluid[0].min", "flume.porous.rows", "wall[1].points[0][1]", or a bare table name.
+KEY_PATH = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\[\d+\])*(\.[A-Za-z0-9_]+(\[\d+\])*)*: ")
 RUN_FILES = ("resolved.toml", "summary.json", "series.csv", "jump_profile.csv", "wall_forces_mean.csv", "--set")
 
 # Guards for `check`: a mutation that asks for a huge particle set is refused by the budget, not built.
@@ -346,7 +346,7 @@ def main():
     failures, counts, slowest = [], {0: 0, 2: 0}, (0.0, "")
     n_check, n_analyse, done, stopped, run_secs = 0, 0, [], None, 0.0
 
-    def record(label, rc, secs, keep_text=None, keep_name=None):
+    def record(label, rc, secs):
         nonlocal slowest
         counts[rc] = counts.get(rc, 0) + 1
         if secs > slowest[0]:
