@@ -152,8 +152,9 @@ inline constexpr KeyDef kNumericsKeys[] = {
      .meaning = "dynamic boundary particles (Crespo et al. 2007) or repulsive walls (Monaghan & Kos 1999, seed eq. 7)"},
     {.name = "cfl", .type = "float", .def = "0.2", .range = &lim::cfl,
      .meaning = "dt = cfl min(√(h/|a|max), h/(c_max + h μ_max))"},
-    {.name = "dt_max", .type = "float", .def = "none", .unit = "s", .range = &lim::dt_max,
-     .meaning = "upper bound on dt"},
+    {.name = "dt_max", .type = "float", .def = "none", .unit = "s", .allowed = "≥ max(numerics.dt_min, 1e-9 time.end)",
+     .meaning = "upper bound on dt; below the time step's floor it is refused (more than 1e9 steps, lost in rounding "
+                "against t)"},
     {.name = "dt_min", .type = "float", .def = "1e-9", .unit = "s", .range = &lim::dt_min,
      .allowed = "≤ dt_max", .meaning = "a time step below this stops the run as unstable (exit 3)"},
     {.name = "sort_every", .type = "integer", .def = "20", .unit = "steps", .range = &lim::sort_every,
@@ -180,6 +181,11 @@ inline constexpr KeyDef kNumericsKeys[] = {
                 "mass stops the run (exit 3); 1 = never"},
     {.name = "max_particles", .type = "float", .def = "5e6", .range = &lim::max_particles,
      .meaning = "particle budget: a larger count estimated from the geometry is a case error naming numerics.dx"},
+    {.name = "max_memory_gb", .type = "float", .def = "8.0", .unit = "GB (10⁹ B)", .range = &lim::max_memory_gb,
+     .meaning = "memory budget: the estimate made before anything is built (particle counts times the bytes each "
+                "carries, plus the neighbour grids' cells) above it is a case error naming numerics.dx (or a flume's "
+                "length), or domain.max when the grid dominates; the same on every machine; `froude check` prints "
+                "the estimate (memory_estimate_gb in [derived])"},
     {.name = "beeman", .child = kBeeman, .meaning = "the Beeman integrator's variants (numerics.integrator = \"beeman\")"}};
 
 inline constexpr KeyDef kBeemanKeys[] = {
@@ -381,8 +387,8 @@ inline constexpr KeyDef kOutletKeys[] = {
 inline constexpr KeyDef kJumpKeys[] = {
     {.name = "x_range", .type = "[x_a, x_b]", .def = "the basin less the buffers", .unit = "m",
      .allowed = "x_b > x_a", .meaning = "range of the profiles and the jump analysis"},
-    {.name = "bin", .type = "float", .def = "0.0", .unit = "m", .range = &lim::non_negative,
-     .meaning = "profile bin width; 0 = 2 dx"},
+    {.name = "bin", .type = "float", .def = "0.0", .unit = "m", .allowed = "0, or [dx/2, flume.length]",
+     .meaning = "profile bin width; 0 = 2 dx (a narrower bin than dx/2 holds no particle column)"},
     {.name = "y1_section", .type = "[x_a, x_b]", .def = "found from the profile", .unit = "m",
      .allowed = "x_b > x_a", .meaning = "where y1 is averaged"},
     {.name = "y2_section", .type = "[x_a, x_b]", .def = "found from the profile", .unit = "m",
