@@ -1,13 +1,17 @@
 // Throughput benchmark (issue: engine performance). The 2D dam break: a 1 m x 2 m column in a
 // 4 m x 3 m tank, dp = 0.01 m (20,000 fluid particles), Wendland C2, h = 1.41 dp, artificial
-// viscosity, dynamic walls. Reports particle-sweeps per second (fluid particles x force sweeps /
-// wall time; every integrator makes two sweeps a step) at 1 and 2 threads, and the share of the
+// viscosity, dynamic walls. Reports particle-steps per second (fluid particles x time steps / wall
+// time: the time to solution, both schemes taking the same dt here) and particle-sweeps per second
+// (symplectic makes two force sweeps a step, verlet one) at 1 and 2 threads, and the share of the
 // time spent in the neighbour search (cell-list builds and re-sorting).
 // Run: build/froude_bench   (FROUDE_CASE_DIR overrides where cases/ is found)
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "froude/case/parse.hpp"
@@ -20,17 +24,31 @@ std::string case_path() {
   return std::string(dir ? dir : FROUDE_CASE_DIR) + "/dam_break_2d.toml";
 }
 
+// The process's resident memory now, bytes (/proc/self/statm, second field: resident pages).
+double resident_bytes() {
+  std::ifstream in("/proc/self/statm");
+  double size = 0.0, resident = 0.0;
+  in >> size >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
 void BM_DamBreakSweeps(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   omp_set_num_threads(threads);
-  const std::string integrator = state.range(1) == 0 ? "symplectic" : "beeman";
+  const std::string integrator = state.range(1) == 0 ? "symplectic" : state.range(1) == 1 ? "beeman" : "verlet";
   froude::CaseSpec spec = froude::parse_case_file(
       case_path(), {"numerics.dx=0.01", "numerics.h_over_dx=1.41", "numerics.integrator=" + integrator,
                     "physics.artificial_viscosity=0.05"});
   spec.probes.clear();
+  const double rss0 = resident_bytes();
   froude::Simulation sim(spec);
   for (int k = 0; k < 100; ++k) sim.step();  // leave the start-up transient (the column begins to fall)
+  // Memory per particle (fluid and wall): the resident memory the simulation added, measured. Only the
+  // first benchmark's figure is clean (later ones reuse memory the allocator kept).
+  const double rss_per_particle =
+      (resident_bytes() - rss0) / static_cast<double>(sim.engine().fluid().size() + sim.engine().walls().size());
   const auto sweeps0 = sim.engine().sweeps();
+  const auto steps0 = sim.steps();
   const double neigh0 = sim.engine().neighbour_seconds();
   const double t0 = omp_get_wtime();
   for (auto _ : state) sim.step();
@@ -38,8 +56,10 @@ void BM_DamBreakSweeps(benchmark::State& state) {
   const double sweeps = static_cast<double>(sim.engine().sweeps() - sweeps0);
   const double n = static_cast<double>(sim.engine().fluid().size());
   state.counters["fluid_particles"] = n;
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n * static_cast<double>(sim.steps() - steps0) / wall);
   state.counters["particle_sweeps_per_s"] = benchmark::Counter(n * sweeps / wall);
   state.counters["per_thread"] = benchmark::Counter(n * sweeps / wall / threads);
+  state.counters["resident_B_per_particle"] = rss_per_particle;
   state.counters["neighbour_share_%"] = 100.0 * (sim.engine().neighbour_seconds() - neigh0) / wall;
   state.SetLabel(integrator + ", " + std::to_string(threads) + " thread(s)");
 }
@@ -47,7 +67,7 @@ void BM_DamBreakSweeps(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_DamBreakSweeps)
-    ->ArgsProduct({{1, 2}, {0}})
+    ->ArgsProduct({{1, 2}, {0, 2}})
     ->Iterations(400)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
