@@ -263,6 +263,17 @@ class Run:
         self.shear = None
         if (self.dir / "bed_shear.csv").is_file():
             self.shear = read_csv(self.dir / "bed_shear.csv", ["x", "tau_b_mean"])
+            # The seed's kinematic bed shear tau/rho (m^2/s^2) of the modelled stresses (laminar + SPS);
+            # runs without the column have the laminar part only (Pa / rho0).
+            rho0 = num(((self.resolved.get("physics") or {}) if isinstance(self.resolved.get("physics"), dict)
+                        else {}).get("rho0", 1000.0))
+            rho0 = rho0 if math.isfinite(rho0) and rho0 > 0 else 1000.0
+            if "tau_model_kinematic_mean" in self.shear:
+                self.shear["tau"] = self.shear["tau_model_kinematic_mean"]
+            else:
+                self.shear["tau"] = self.shear["tau_b_mean"] / rho0
+            if "tau_b_std" in self.shear:
+                self.shear["tau_std"] = self.shear["tau_b_std"] / rho0
         self.velocity = None
         if (self.dir / "velocity_profiles.csv").is_file():
             self.velocity = read_csv(self.dir / "velocity_profiles.csv", ["x", "z", "u_mean"])
@@ -333,7 +344,7 @@ def fig_depth_profile(run, out, written):
     if sd is not None:
         okb = ok & np.isfinite(sd)
         ax.fill_between(x[okb], (d - sd)[okb], (d + sd)[okb], color="C0", alpha=0.25, lw=0,
-                        label="\u00b1 1 std over the window")
+                        label="\u00b1 1 std of the laminar part over the window")
     ax.plot(x[ok], d[ok], color="C0", lw=1.5, label="depth (time-averaged)")
     ax.axhline(0.0, color="k", lw=0.8)
     _draw_features(ax, run)
@@ -450,8 +461,8 @@ def fig_snapshot(run, out, written):
 def fig_bed_shear(run, out, written):
     if run.shear is None:
         return None
-    x, tau = run.shear["x"], run.shear["tau_b_mean"]
-    sd = run.shear.get("tau_b_std")
+    x, tau = run.shear["x"], run.shear["tau"]
+    sd = run.shear.get("tau_std")
     ok = np.isfinite(x) & np.isfinite(tau)
     fig, ax = plt.subplots(figsize=(10, 4))
     for f in run.features:
@@ -460,18 +471,19 @@ def fig_bed_shear(run, out, written):
     if sd is not None:
         okb = ok & np.isfinite(sd)
         ax.fill_between(x[okb], (tau - sd)[okb], (tau + sd)[okb], color="C0", alpha=0.2, lw=0,
-                        label="\u00b1 1 std over the window")
-    ax.plot(x[ok], tau[ok], color="C0", lw=1.3, label="\u03c4_b (time-averaged)")
+                        label="\u00b1 1 std of the laminar part over the window")
+    ax.plot(x[ok], tau[ok], color="C0", lw=1.3, label="\u03c4_b/\u03c1 (laminar + SPS, time-averaged)")
     ax.axhline(0.0, color="k", lw=0.7)
     xt = run.j("x_toe")
     if math.isfinite(xt):
         ax.axvline(xt, color="C3", lw=1.0, label=f"toe x = {xt:.3g} m")
     if ok.any() and not np.any(tau[ok] != 0.0):
-        ax.text(0.5, 0.25, "\u03c4_b is zero everywhere: no friction on the bed in this case\n"
-                "(dynamic walls feel it only with physics.laminar_viscosity > 0)", transform=ax.transAxes,
+        ax.text(0.5, 0.25, "\u03c4_b is zero everywhere: no modelled stress on the bed in this case\n"
+                "(physics.laminar_viscosity > 0 or physics.turbulence = \"sps\"; bed_shear.csv's tau_av_mean\n"
+                "holds what the artificial viscosity transmits, numerical)", transform=ax.transAxes,
                 ha="center", va="center", fontsize=9, color="0.3")
     ax.set_xlabel("x (m)")
-    ax.set_ylabel("bed shear stress \u03c4_b (Pa)")
+    ax.set_ylabel("bed shear stress \u03c4_b/\u03c1 (m\u00b2/s\u00b2)")
     ax.set_title(f"{run.name}: bed shear stress along the flume")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
@@ -768,7 +780,7 @@ def _shear_region(c, common, where):
     """Mask of the upstream (x < array_x) or downstream (x > array end) part of a case's bed_shear."""
     ext = c.array_extent() or common
     x = c.run.shear["x"]
-    tau = c.run.shear["tau_b_mean"]
+    tau = c.run.shear["tau"]
     ok = np.isfinite(x) & np.isfinite(tau)
     if ext is None:
         return None
@@ -803,7 +815,7 @@ def fig_shear_side(study, out, written, where):
         m = _shear_region(c, common, where)
         if m is None or not m.any():
             continue
-        x, tau = c.run.shear["x"][m], c.run.shear["tau_b_mean"][m]
+        x, tau = c.run.shear["x"][m], c.run.shear["tau"][m]
         st = styles.get(c.pkey, styles[None])
         lab = f"{porosity_label(c.phi)} ({c.id})"
         ax.plot(x, tau, st["marker"], color=st["color"], ms=3, ls="none", label=lab)
@@ -818,7 +830,7 @@ def fig_shear_side(study, out, written, where):
     ax.plot([], [], "k--", lw=1.3, label="2nd-order least-squares fit")
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel("x (m)")
-    ax.set_ylabel("bed shear stress \u03c4_b (Pa)")
+    ax.set_ylabel("bed shear stress \u03c4_b/\u03c1 (m\u00b2/s\u00b2)")
     ax.set_title(f"{study.name}: \u03c4_b {side}\nat F1 = {f1:g} (asked; the F1 run for the most porosities; "
                  f"seed {seed})", fontsize=10)
     ax.grid(alpha=0.3)
@@ -881,7 +893,7 @@ def _tau_stat(c, common, where, stat):
     m = _shear_region(c, common, where)
     if m is None:
         return NAN
-    x, tau = c.run.shear["x"], c.run.shear["tau_b_mean"]
+    x, tau = c.run.shear["x"], c.run.shear["tau"]
     if not np.any(tau[np.isfinite(tau)] != 0.0):
         return NAN
     if where == "up":
@@ -922,7 +934,7 @@ def fig12(study, out, written):
                             label=f"F1 = {f1:g}, " + ("mean \u03c4_b" if s == "mean" else "max |\u03c4_b|"))
     for ax, w in zip(axes, ("upstream of the array", "downstream of the array")):
         ax.set_xlabel("porosity \u03c6 (-)   (1 = no obstacle, 0 = solid block)")
-        ax.set_ylabel("\u03c4_b (Pa)")
+        ax.set_ylabel("\u03c4_b/\u03c1 (m\u00b2/s\u00b2)")
         ax.set_title(w, fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)

@@ -19,7 +19,9 @@ std::string f4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : 
 JumpContext jump_context(const CaseSpec& s) {
   JumpContext c;
   c.g = std::hypot(s.gravity[0], s.gravity[1]);
-  c.bed_shear_modelled = s.laminar_viscosity > 0.0 || s.walls == WallKind::monaghan_kos;  // Monaghan-Kos walls: wall friction
+  // Laminar viscosity at the wall, Monaghan-Kos wall friction, or the SPS stress next to the bed.
+  c.bed_shear_modelled =
+      s.laminar_viscosity > 0.0 || s.walls == WallKind::monaghan_kos || s.turbulence == Turbulence::sps;
   if (!s.flume) return c;
   const Flume& f = *s.flume;
   if (f.inlet) c.F1_asked = f.inlet->velocity / std::sqrt(c.g * f.inlet->depth);
@@ -69,7 +71,9 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
     w.push_back(fmt::format("the y1 section is not in uniform supercritical flow (beta1 = {}, pressure {} of hydrostatic): "
                             "y1 and F1 are unreliable; set jump.y1_section upstream of the toe",
                             f3(beta1), f3(p1)));
-  if (!c.bed_shear_modelled) w.push_back("bed shear unavailable: no laminar viscosity (physics.laminar_viscosity)");
+  if (!c.bed_shear_modelled)
+    w.push_back("bed shear unavailable: no modelled stress (physics.laminar_viscosity, physics.turbulence = \"sps\"); "
+                "bed_shear.csv's tau_av_mean is what the artificial viscosity transmits (numerical)");
   return v;
 }
 

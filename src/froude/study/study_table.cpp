@@ -73,7 +73,7 @@ std::vector<Column> study_columns(const StudySpec& study) {
       {"toe_target", "m", "where the toe control holds the toe"},
       {"array_x", "m", "upstream face of the array or block"},
       {"array_length", "m", "its length along the flow"},
-      {"tau_up_max", "Pa", "largest |bed shear| between the y1 section and the array (bed_shear.csv)"},
+      {"tau_up_max", "Pa", "largest |modelled bed shear| (laminar + SPS, bed_shear.csv tau_model_mean) between the y1 section and the array"},
       {"tau_up_mean", "Pa", "mean bed shear there"},
       {"tau_down_max", "Pa", "largest |bed shear| between the array's end and the y2 section"},
       {"tau_down_mean", "Pa", "mean bed shear there"},
@@ -151,7 +151,8 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
       const double from = section_end("y1_section", 0, 0.0);
       const double hi = section_end("y2_section", 1, s.flume ? s.flume->length : 1e300);
       const auto& x = t.col("x");
-      const auto& tau = t.col("tau_b_mean");
+      // The modelled bed shear (laminar + SPS, sim/jump_monitor.cpp); older runs have only the laminar part.
+      const auto& tau = t.has("tau_model_mean") ? t.col("tau_model_mean") : t.col("tau_b_mean");
       double a_max = 0, a_sum = 0, b_max = 0, b_sum = 0;
       int na = 0, nb = 0;
       bool any = false;
