@@ -290,6 +290,23 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
     EXPECT_TRUE(name == "frames" || std::find(std::begin(kRunFiles), std::end(kRunFiles), name) != std::end(kRunFiles))
         << name << " is not in kRunFiles";
   }
+  // Bed shear (the case has laminar viscosity and SPS): the modelled total is the laminar part plus the
+  // SPS stress of the first layer, and its kinematic form is that over rho0; under the supercritical
+  // stream (x 0.1-1.3 m, moving downstream over the no-slip bed, du/dz > 0) the SPS shear stress is
+  // positive on average.
+  const io::CsvTable bs = io::read_csv(o.out_dir / "bed_shear.csv");
+  double sps_sum = 0.0;
+  int sps_n = 0;
+  for (std::size_t k = 0; k < bs.rows(); ++k) {
+    const double lam = bs.col("tau_b_mean")[k], sps = bs.col("tau_sps_mean")[k], tot = bs.col("tau_model_mean")[k];
+    if (!std::isfinite(lam) || !std::isfinite(sps)) continue;
+    EXPECT_NEAR(tot, lam + sps, 1e-9 * (std::abs(lam) + std::abs(sps) + 1e-30)) << k;
+    EXPECT_NEAR(bs.col("tau_model_kinematic_mean")[k], tot / s.rho0, 1e-12 * (std::abs(tot) + 1e-30)) << k;
+    const double x = bs.col("x")[k];
+    if (x > 0.1 && x < 1.3) sps_sum += sps, ++sps_n;
+  }
+  ASSERT_GT(sps_n, 10);
+  EXPECT_GT(sps_sum / sps_n, 0.0);
   // Surface profiles at every output time (0, 0.01, 0.02 s). At t = 0 the supercritical stream
   // upstream of flume.jump_start is the inlet's lattice of depth y1 = 0.1 m: the top particle sits at
   // y1 - dx/2, so the measured depth (top + dx/2) is y1 to round-off; allow dx/4.
