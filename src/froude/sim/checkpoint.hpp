@@ -41,7 +41,7 @@ struct RunProgress {
   std::vector<double> frame_times;  // frames.pvd's entries
   std::vector<std::string> frame_files;
   long long series_bytes = 0, surface_bytes = 0;  // series.csv, surface_profiles.csv (0: none)
-  double wall_seconds = 0.0;  // wall time of the run before this session
+  double wall_seconds = 0.0;  // wall time of the run before this resume
   template <class Ar>
   void checkpoint_state(Ar& ar) {
     ar(frames, frame, next_frame, next_row, last_row_time, next_surface, last_surface_time, next_checkpoint,
