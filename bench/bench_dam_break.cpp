@@ -4,7 +4,9 @@
 // time: the time to solution, both schemes taking the same dt here) and particle-sweeps per second
 // (symplectic makes two force sweeps a step, verlet one) at 1 and 2 threads, and the share of the
 // time spent in the neighbour search (cell-list builds and re-sorting).
-// Run: build/froude_bench   (FROUDE_CASE_DIR overrides where cases/ is found)
+// BM_PorousFlume: the seed's porous flume (below).
+// Run: build/froude_bench   (FROUDE_CASE_DIR overrides where cases/ is found; --benchmark_filter=DamBreak
+// or =PorousFlume for one of them)
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -64,7 +66,48 @@ void BM_DamBreakSweeps(benchmark::State& state) {
   state.SetLabel(integrator + ", " + std::to_string(threads) + " thread(s)");
 }
 
+// The seed's porous flume (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5, the porosity-0.85 array of
+// 0.16 m cylinders, dx = 0.024 m, about 400,000 fluid particles) for a few hundred steps: the cost of
+// the case the variable-resolution work is for, per step and per sweep, with the neighbour search's
+// share and the memory per particle.
+void BM_PorousFlume(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  omp_set_num_threads(threads);
+  const std::string integrator = state.range(1) == 0 ? "symplectic" : "verlet";
+  const char* dir = std::getenv("FROUDE_CASE_DIR");
+  froude::CaseSpec spec = froude::parse_case_file(std::string(dir ? dir : FROUDE_CASE_DIR) + "/porous_jump.toml",
+                                                  {"numerics.integrator=" + integrator});
+  spec.probes.clear();
+  const double rss0 = resident_bytes();
+  froude::Simulation sim(spec);
+  for (int k = 0; k < 20; ++k) sim.step();
+  const double rss_per_particle =
+      (resident_bytes() - rss0) / static_cast<double>(sim.engine().fluid().size() + sim.engine().walls().size());
+  const auto sweeps0 = sim.engine().sweeps();
+  const auto steps0 = sim.steps();
+  const double neigh0 = sim.engine().neighbour_seconds(), t_sim0 = sim.time();
+  const double t0 = omp_get_wtime();
+  for (auto _ : state) sim.step();
+  const double wall = omp_get_wtime() - t0;
+  const double n = static_cast<double>(sim.engine().fluid().size());
+  const double steps = static_cast<double>(sim.steps() - steps0);
+  state.counters["fluid_particles"] = n;
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n * steps / wall);
+  state.counters["particle_sweeps_per_s"] = benchmark::Counter(n * static_cast<double>(sim.engine().sweeps() - sweeps0) / wall);
+  state.counters["resident_B_per_particle"] = rss_per_particle;
+  state.counters["neighbour_share_%"] = 100.0 * (sim.engine().neighbour_seconds() - neigh0) / wall;
+  // Wall hours for the seed's 30 s at this pace (the time step as in these steps).
+  state.counters["hours_for_30s"] = (30.0 / ((sim.time() - t_sim0) / steps)) * (wall / steps) / 3600.0;
+  state.SetLabel(integrator + ", " + std::to_string(threads) + " thread(s)");
+}
+
 }  // namespace
+
+BENCHMARK(BM_PorousFlume)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK(BM_DamBreakSweeps)
     ->ArgsProduct({{1, 2}, {0, 2}})

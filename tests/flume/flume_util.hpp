@@ -65,9 +65,17 @@ inline void measured(const char* test, const char* what, double value, const cha
 inline void volume_corrected_free_jump(const std::string& integrator) {
   const CaseSpec spec = load_case("free_jump_inlet.toml", {"numerics.dx=0.0333333333333",
                                                                  "numerics.volume_correction=\"summation\"",
-                                                                 "numerics.integrator=" + integrator});
+                                                                 "numerics.integrator=" + integrator,
+                                                                 "jump.stop_when_steady=true", "jump.steady_window=6"});
   const io::Json s = run(spec, "free_vc_" + integrator);
   const io::Json& j = obj(s, "jump");
+  // jump.stop_when_steady: the run ends at the first series sample where the window [12 s, t], at least
+  // 6 s long, is steady by the report's test (outflow/inflow within 3 %, toe drift below 0.05 sqrt(g y1),
+  // the toe within 2 y1 of its target), before time.end = 24 s; the report's verdict agrees.
+  const double stopped = num(s, {"stopped_when_steady"});
+  EXPECT_GE(stopped, spec.average_from + 6.0 - 1e-9);
+  EXPECT_LT(stopped, spec.t_end);
+  EXPECT_TRUE(j.find("steady") && j.find("steady")->as_bool());
   EXPECT_NEAR(num(j, {"surface_over_mass_y2"}), 1.0, 0.02);
   EXPECT_NEAR(num(j, {"surface_over_mass_y1"}), 1.0, 0.05);
   const io::Json& mb = obj(j, "momentum_balance");

@@ -33,7 +33,9 @@ using test::run;
 //    (measured +3.5 %; +3.2 % against the clear-water depth without the correction);
 //  - the correction conserves momentum: the method-of-planes residual P1 - P2 - F/rho within 1 % of S1;
 //  - and mass: held = initial + in - out - lost to round-off, outflow/inflow over the window within 3 %;
-//  - Belanger's y2/y1 within 5 % (the target; measured -3.5 %, +3.5 % without the correction).
+//  - Belanger's y2/y1 within 5 % (the target; measured -4.7 % over the window [12, 18] s that
+//    jump.stop_when_steady ends the run at, -3.5 % over [12, 24] s, +3.5 % without the correction);
+//  - jump.stop_when_steady ends the run before time.end, once the window is 6 s long and steady.
 
 TEST(HydraulicJump, VolumeCorrectionKeepsTheTailwaterCompact) { test::volume_corrected_free_jump("symplectic"); }
 

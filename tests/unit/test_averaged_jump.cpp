@@ -132,3 +132,40 @@ TEST(AveragedJump, NoSplitWithoutTheAdvectivePart) {
   EXPECT_NEAR(js.find("momentum_balance")->find("M")->as_number(), 0.0,
               1e-3 * diagnostics::momentum_function(kY1, q, kG));
 }
+
+TEST(AveragedJump, TheY1SectionLiesInUniformSupercriticalFlow) {
+  // The failure of a wandering toe (seen at F1 = 5-7): upstream of the mean toe, the roller comes and goes
+  // over a reach a few y1 long, so there the time-averaged stream is thicker than y1, its velocity
+  // profile far from uniform (beta 1.3) and its pressure well below hydrostatic (0.55); the depth there
+  // rises by 10 % (below the plateau test's 3 % of the rise: the profile alone does not show it).
+  // Upstream of that reach the stream is uniform and hydrostatic at y1 = 0.1 m. The automatic y1 section
+  // must lie there: y1 = 0.1 m within 1 %, beta1 within 1 % of 1 (the uniform profile), the pressure
+  // hydrostatic within 1 %. Without the section's uniformity test it ends 1 y1 ahead of the toe, inside
+  // the disturbed reach, and reads y1 about 4 % high.
+  const double q = kQ;
+  std::vector<double> blend;
+  AveragedProfile p = step_profile(blend);
+  const double x0 = kXc - 0.12 - 0.5, x1 = kXc - 0.12;  // the disturbed reach, up to the step's foot
+  for (std::size_t i = 0; i < p.bins.n; ++i) {
+    const double x = p.bins.centre(i);
+    const double s = x > x0 && x < x1 ? (x - x0) / (x1 - x0) : 0.0;  // 0 upstream, 1 at the reach's end
+    if (x < x1) p.depth[i] = kY1 * (1.0 + 0.1 * s);
+    const double y = p.depth[i];
+    const ColumnFlux c = column(y, q / y, blend[i]);
+    const double beta = 1.0 + 0.3 * (x > x0 && x < x1 ? 1.0 : 0.0), pressure = x > x0 && x < x1 ? 0.55 : 1.0;
+    p.discharge.push_back(c.q);
+    p.S_advective.push_back(x > x0 && x < x1 ? beta * q * q / y : c.A);
+    p.S.push_back(p.S_advective.back() + pressure * c.Pi);
+  }
+  const AveragedJump r = analyse_averaged(p, q, diagnostics::JumpOptions{});
+  ASSERT_TRUE(r.a.depths_found) << r.a.message;
+  EXPECT_LE(r.a.y1_section.hi, x0 + kDx);
+  EXPECT_NEAR(r.a.y1 / kY1, 1.0, 0.01);
+  const double beta1 = r.A1 * r.a.y1 / (r.q1_section * r.q1_section);
+  EXPECT_NEAR(beta1, 1.0, 0.01);
+  EXPECT_NEAR((r.S1_section - r.A1) / (0.5 * kG * r.a.y1 * r.a.y1), 1.0, 0.01);
+  // A case's own y1 section is kept as given, whatever the flow there.
+  diagnostics::JumpOptions given;
+  given.y1_section = diagnostics::Range{x1 - 0.3, x1 - 0.05};
+  EXPECT_NEAR(analyse_averaged(p, q, given).a.y1_section.hi, x1 - 0.05, 1e-12);
+}

@@ -255,6 +255,12 @@ TEST(Flume, ErrorsNameTheKey) {
   // Unknown keys name their path.
   EXPECT_NE(expect_case_error(kInletFlume, {"flume.outlet.dept=0.3"}).find("flume.outlet.dept"), std::string::npos);
   EXPECT_NE(expect_case_error(kInletFlume, {"flume.end=\"closed\""}).find("flume.end"), std::string::npos);
+  // A steady-stop window longer than the averaging can last; a window of no length.
+  const std::string stop = expect_case_error(kInletFlume + "[jump]\nstop_when_steady = true\n",
+                                             {"time.end=2.0", "time.average_from=1.0", "jump.steady_window=1.5"});
+  EXPECT_NE(stop.find("jump.steady_window"), std::string::npos) << stop;
+  EXPECT_NE(stop.find("time.end - time.average_from"), std::string::npos) << stop;
+  EXPECT_NE(expect_case_error(kInletFlume + "[jump]\nsteady_window = 0.0\n").find("jump.steady_window"), std::string::npos);
 }
 
 TEST(Flume, CaseRoundTrip) {

@@ -128,6 +128,11 @@ struct JumpDiagnosticsSpec {
   std::vector<double> gauges;         // x of depth gauges (series.csv)
   std::vector<double> velocity_stations;  // x of time-averaged u(z) profiles
   std::vector<double> discharge_sections; // x of discharge sections (series.csv)
+  // End the run once the jump is steady over the averaging window (at least steady_window s long):
+  // outflow/inflow within kSteadyMass, toe drift below kSteadyToe sqrt(g y1), the toe on its target
+  // (sim/jump_report.hpp); time.end is then the longest the run may take.
+  bool stop_when_steady = false;
+  double steady_window = 2.0;             // s
 };
 
 struct CaseSpec {

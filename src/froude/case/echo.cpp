@@ -275,6 +275,8 @@ std::string case_to_toml(const CaseSpec& s) {
     w.numbers("gauges", j.gauges);
     w.numbers("velocity_stations", j.velocity_stations);
     w.numbers("discharge_sections", j.discharge_sections);
+    w.boolean("stop_when_steady", j.stop_when_steady);
+    w.num("steady_window", j.steady_window);
   }
   return w.take();
 }

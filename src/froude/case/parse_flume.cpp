@@ -158,6 +158,8 @@ void read_jump(const Reader& top, CaseSpec& s) {
   r.read("gauges", j.gauges);
   r.read("velocity_stations", j.velocity_stations);
   r.read("discharge_sections", j.discharge_sections);
+  r.read("stop_when_steady", j.stop_when_steady);
+  r.read("steady_window", j.steady_window);
   s.jump = j;
 }
 

@@ -247,6 +247,14 @@ void check_flume(const CaseSpec& s) {
       check_finite(index_key("jump.velocity_stations", i), j.velocity_stations[i]);
     for (std::size_t i = 0; i < j.discharge_sections.size(); ++i)
       check_finite(index_key("jump.discharge_sections", i), j.discharge_sections[i]);
+    check_range("jump.steady_window", j.steady_window, lim::positive_value);
+    check_interval(s, "jump.steady_window", j.steady_window);
+    // A window longer than the averaging can last would never end the run early.
+    if (j.stop_when_steady && j.steady_window > s.t_end - s.average_from)
+      throw CaseError("jump.steady_window",
+                      fmt::format("value {} s is out of range; allowed (0, {:.6g}] s (time.end - time.average_from) "
+                                  "with jump.stop_when_steady",
+                                  format_number(j.steady_window), s.t_end - s.average_from));
   }
 }
 

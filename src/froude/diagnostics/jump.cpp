@@ -301,7 +301,7 @@ JumpAnalysis analyse_jump(std::span<const double> x, std::span<const double> dep
   if (o.y1_section) {
     r.y1_section = *o.y1_section;
   } else if (r.toe_found) {
-    double lo = range.lo, hi = r.x_toe - o.y1_gap * r.y1_ref;
+    double lo = range.lo, hi = std::min(r.x_toe - o.y1_gap * r.y1_ref, o.y1_end_max);
     if (o.plateau_rise > 0.0) {
       // The upstream plateau, looked for within 2 (y1_gap + y1_length) y1_ref of the toe: from the first bin
       // at or below its level to the first persistent rise above it.

@@ -170,7 +170,7 @@ double section_mean(std::span<const double> x, std::span<const double> v, Range 
 //  - toe: the first bin where d > y1_ref + toe_rise (y2_ref - y1_ref) and stays above for `persist` bins
 //    (fewer at the end of the range); x_toe is interpolated linearly between that bin and the one before it.
 //  - y1: mean d over y1_section if given, else over [b - y1_length y1_ref, b] (clipped to the range and to the
-//    plateau's start), b = x_toe - y1_gap y1_ref or, if it lies upstream of that and at least one y1_ref past
+//    plateau's start), b = min(x_toe - y1_gap y1_ref, y1_end_max) or, if it lies upstream of that and at least one y1_ref past
 //    the plateau's start, the plateau's end: the first persistent rise above y1_ref + plateau_rise (y2_ref -
 //    y1_ref) after the first bin at or below that level (the plateau's start) within 2 (y1_gap + y1_length)
 //    y1_ref of the toe. On a time-averaged profile whose
@@ -200,6 +200,9 @@ struct JumpOptions {
   double y2_length = 3.0;                // units of y2_ref
   double roller_margin = 0.5;            // units of Lj
   std::optional<Range> y1_section, y2_section;
+  // The automatic y1 section ends at or upstream of this x (analyse_averaged sets it where the flow
+  // under the toe's excursions is not uniform); +inf: no limit.
+  double y1_end_max = std::numeric_limits<double>::infinity();
   // Obstacles standing on the bed (x extents): the automatic y2 section starts downstream of any that
   // its start falls on or before within the section's length (over a block the flow is its jet).
   std::vector<Range> obstacles;

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <span>
+
+#include "froude/sim/jump_report.hpp"
 
 namespace froude {
 
@@ -41,6 +44,21 @@ double wall_force_between(const AveragedProfile& p, double xa, double xb) {
     if (p.wall_x[k] >= xa && p.wall_x[k] <= xb) F += p.wall_fx[k];
   return F;
 }
+// Every bin of the section (centre in it) with a near-uniform velocity profile: the Boussinesq beta =
+// A y / q_s^2 at most kUniformBeta (A, q_s the bin's mean advective flux and discharge; bins without a
+// finite depth are skipped). The roller's backflow over a wandering toe raises beta; the pressure's
+// deficit is left to the report's warning, since a stream a few dx deep shows one at any section (the
+// kernel's truncation at the free surface). True where the flux split is not measured.
+bool uniform_velocity_profile(const AveragedProfile& p, std::span<const double> x, d::Range sec) {
+  if (p.S_advective.size() != p.bins.n || p.discharge.size() != p.bins.n) return true;
+  for (std::size_t i = 0; i < p.bins.n; ++i) {
+    if (x[i] < sec.lo || x[i] > sec.hi) continue;
+    const double y = p.depth[i], A = p.S_advective[i], qs = p.discharge[i];
+    if (!std::isfinite(y) || !(y > 0.0) || !std::isfinite(A) || !std::isfinite(qs) || qs == 0.0) continue;
+    if (A * y / (qs * qs) > kUniformBeta) return false;
+  }
+  return true;
+}
 }  // namespace
 
 FluxResiduals flux_residuals(const AveragedProfile& p, double xa, double xb, double rho) {
@@ -63,6 +81,27 @@ AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions
   AveragedJump r;
   r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
   if (!r.a.depths_found) return r;
+  // y1 in uniform supercritical flow: where a bin of the automatic section shows the toe's excursions in
+  // its velocity profile (Boussinesq beta above kUniformBeta, the report's test, jump_report.hpp), the
+  // section moves upstream, bin by bin, to the first span of the same length whose every bin passes;
+  // if none does, it stays, and the report warns.
+  if (!o.y1_section) {
+    const d::Range s0 = r.a.y1_section;
+    const double len = s0.hi - s0.lo;
+    const double lo_min = o.range ? o.range->lo : x.front();
+    double hi = s0.hi;
+    bool moved = false;
+    while (!uniform_velocity_profile(p, x, {hi - len, hi})) {
+      hi -= p.bins.width;
+      if (hi - len < lo_min) break;
+      moved = true;
+    }
+    if (moved && hi - len >= lo_min) {
+      o.y1_end_max = hi;
+      r.a = d::analyse_jump(x, p.depth, q, o, p.u_s);
+      if (!r.a.depths_found) return r;
+    }
+  }
   // The control-volume force: every wall particle between the section middles (obstacle, array, bed).
   const double xa = 0.5 * (r.a.y1_section.lo + r.a.y1_section.hi), xb = 0.5 * (r.a.y2_section.lo + r.a.y2_section.hi);
   r.xa = xa;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "froude/io/csv.hpp"
+#include "froude/sim/jump_report.hpp"
 
 namespace froude {
 
@@ -37,6 +38,7 @@ JumpMonitor::JumpMonitor(const Simulation& sim) {
   const CaseSpec& s = sim.spec();
   const DerivedValues& dv = sim.derived();
   spec_ = s.jump ? *s.jump : JumpDiagnosticsSpec{};
+  toe_target_ = jump_context(s).toe_target;
   dx_ = s.dx;
   g_ = dv.g;
   const auto& L = *dv.flume;
@@ -325,6 +327,20 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
     for (std::size_t b = 0; b < bodies_.size(); ++b) body_force_[b].add(body_fx[b]);
   }
   return row;
+}
+
+bool JumpMonitor::steady_stop_due() const {
+  if (!spec_.stop_when_steady || samples_ < static_cast<std::size_t>(kMinSamples)) return false;
+  if (t_last_ - t_first_ < spec_.steady_window * (1.0 - 1e-9)) return false;
+  // The report's test (judge_jump) on the window so far: outflow/inflow and the toe's drift against
+  // sqrt(g y1); and the toe within kToeTolerance_y1 y1 of a toe control's target.
+  const double din = mass_in_last_ - mass_in_first_, dout = mass_out_last_ - mass_out_first_;
+  if (!(din > 0.0) || std::abs(dout / din - 1.0) > kSteadyMass) return false;
+  if (toe_.count() < static_cast<std::size_t>(kMinSamples) || y1_.count() == 0) return false;
+  const double y1 = y1_.mean(), drift = toe_trend_.slope();
+  if (!std::isfinite(y1) || !(y1 > 0.0) || !std::isfinite(drift) || std::abs(drift) > kSteadyToe * std::sqrt(g_ * y1))
+    return false;
+  return !std::isfinite(toe_target_) || std::abs(toe_.mean() - toe_target_) <= kToeTolerance_y1 * y1;
 }
 
 template <class Ar>

@@ -29,6 +29,10 @@ class JumpMonitor {
   // Values for the columns; `average` adds the sample to the time averages.
   std::vector<double> sample(Simulation& sim, bool average);
   std::size_t averaged_samples() const { return samples_; }
+  // jump.stop_when_steady: the averaging window, at least jump.steady_window long and with kMinSamples
+  // samples, is steady by the report's own test (judge_jump: outflow/inflow, toe drift) and the toe
+  // is on its target; the run may end.
+  bool steady_stop_due() const;
   // Outlet control after each sample. The held depth y_t: fixed, or with flume.outlet.hold_toe_at
   // y_t = y_t0 + K e, e = x_toe - x_target (toe low-pass filtered over tau/2).
   // The outlet buffer moves at u = (q / y_t) (h / y_t)^4, h the depth 2 y_t upstream of it.
@@ -57,6 +61,7 @@ class JumpMonitor {
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
 
   JumpDiagnosticsSpec spec_;
+  double toe_target_ = std::nan("");      // jump_context(): where a toe control holds the toe
   double dx_ = 0.0, g_ = 9.81;
   double q_inlet_ = 0.0;
   diagnostics::Bins bins_;

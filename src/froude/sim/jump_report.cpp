@@ -104,8 +104,10 @@ std::string engineer_report(const io::Json& j, const JumpContext& c, const JumpV
                              f3(c.porosity_asked), f3(n), f3(num(p, {"rows"})))
                : fmt::format("  array    porosity {}: a solid block\n", f3(built));
   }
-  r += fmt::format("  steady   {} (outflow/inflow {}, toe drift {} m/s)\n", v.steady ? "yes" : "no",
-                   f4(num(&j, {"mass_balance", "window_out_over_in"})), f3(num(&j, {"toe_velocity"})));
+  const double stopped = num(&j, {"stopped_when_steady"});
+  r += fmt::format("  steady   {} (outflow/inflow {}, toe drift {} m/s){}\n", v.steady ? "yes" : "no",
+                   f4(num(&j, {"mass_balance", "window_out_over_in"})), f3(num(&j, {"toe_velocity"})),
+                   std::isfinite(stopped) ? fmt::format("; run ended once steady, t = {} s", f3(stopped)) : "");
   for (const auto& w : v.warnings) r += "  warning: " + w + "\n";
   return r;
 }

@@ -307,6 +307,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     io::write_json_file(dir / "summary.json", running);
   };
   if (!cp) outputs_due(true);
+  double steady_stop = std::nan("");  // the time jump.stop_when_steady ended the run at
   try {
     while (sim.time() < spec.t_end) {
       if (opt.stop && opt.stop->load()) {
@@ -316,6 +317,10 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
       }
       sim.step();
       outputs_due(false);
+      if (jump && jump->steady_stop_due()) {  // jump.stop_when_steady: the window is steady, the toe on target
+        steady_stop = sim.time();
+        break;
+      }
       const auto now = clock::now();
       if (sim.time() < spec.t_end) {
         const bool sim_due = sim.time() >= pg.next_checkpoint - 1e-12;
@@ -384,6 +389,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   if (!res.message.empty()) js["message"] = res.message;
   js["time"] = res.t;
   js["t_end"] = spec.t_end;
+  if (std::isfinite(steady_stop)) js["stopped_when_steady"] = steady_stop;  // before time.end: jump.stop_when_steady
   js["steps"] = static_cast<long long>(res.steps);
   js["sweeps"] = static_cast<long long>(res.sweeps);
   js["fluid_particles"] = res.n_fluid;
@@ -415,6 +421,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   }
   if (jump) {
     js["jump"] = jump->finish(sim, dir, res.report_detail);
+    if (std::isfinite(steady_stop)) js["jump"]["stopped_when_steady"] = steady_stop;
     // The engineer's report and the verdict (steady, warnings); the research lines go to --verbose.
     JumpContext jc = jump_context(spec);
     jc.status = status_name(res.status);
