@@ -187,6 +187,11 @@ int run_study(const StudySpec& study, const StudyOptions& opt) {
   const double span = std::max(total / jobs, longest);
   std::printf("  total: %s of case time, about %s with %d job(s) (throughput %s; steps from the first time step)\n",
               duration(total).c_str(), duration(span).c_str(), jobs, how.c_str());
+  std::size_t early = 0;
+  for (const auto& p : plans) early += p.spec.jump && p.spec.jump->stop_when_steady ? 1 : 0;
+  if (early > 0)
+    std::printf("  %zu case(s) with jump.stop_when_steady end once steady: for them these are the longest, to time.end\n",
+                early);
   std::fflush(stdout);
   if (opt.plan_only) return 0;
 
