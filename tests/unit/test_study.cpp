@@ -86,6 +86,12 @@ hold_toe_at = 1.2
   EXPECT_EQ(*case_spec(s, s.cases[0]).flume->outlet->hold_toe_at, 1.2);
   const StudySpec keep = parse_study_file(write_study("keep", "hold_toe_at = \"case\"\n[factors]\n\"flume.inlet.froude\" = [4.0]\n"));
   EXPECT_EQ(*case_spec(keep, keep.cases[0]).flume->outlet->hold_toe_at, 1.6);  // as the case has it
+  // A base case's own tailwater start (a solid block's: lower than Belanger's) is kept; 0 stays
+  // Belanger's.
+  const StudySpec own = parse_study_file(write_study("own_depth", "[factors]\n\"flume.inlet.froude\" = [4.0]\n"
+                                                                  "[set]\n\"flume.outlet.depth\" = 0.3\n"));
+  EXPECT_EQ(case_spec(own, own.cases[0]).flume->outlet->depth, 0.3);
+  EXPECT_EQ(*case_spec(own, own.cases[0]).flume->outlet->hold_toe_at, 1.6);
 }
 
 TEST(Study, ErrorsNameTheKey) {

@@ -63,8 +63,8 @@ struct StudySpec {
 StudySpec parse_study_file(const std::filesystem::path& file);
 
 // The case of one study entry: the base case with the entry's overrides, validated; with the toe
-// target applied (see hold_toe_at above: the tailwater starts from Belanger's conjugate depth and the
-// outlet, or the tailgate, holds the toe there).
+// target applied (see hold_toe_at above: the tailwater starts from the base case's outlet depth, or
+// Belanger's conjugate depth where that is 0, and the outlet, or the tailgate, holds the toe there).
 CaseSpec case_spec(const StudySpec& study, const StudyCase& c);
 
 struct StudyOptions {

@@ -276,8 +276,10 @@ CaseSpec case_spec(const StudySpec& study, const StudyCase& c) {
   CaseSpec spec = parse(ov);
   if (study.toe != ToeTarget::case_value && spec.flume) {
     // The seed's set-up: the tailgate is adjusted so that the jump forms on the array. The tailwater
-    // starts from Belanger's conjugate depth of the inflow (outlet depth 0) and the toe control holds
-    // the toe at the target: the array's upstream face (or the solid block's), or the study's x.
+    // starts from the base case's flume.outlet.depth, or where that is 0 from Belanger's conjugate
+    // depth of the inflow, and the toe control holds the toe at the target: the array's upstream face
+    // (or the solid block's), or the study's x. (An obstacle takes part of the momentum Belanger's
+    // depth would hold back: from that depth its roller is pushed up to the inflow.)
     double x = study.toe_x;
     if (study.toe == ToeTarget::array_face) {
       if (spec.flume->porous) x = spec.flume->porous->x;
@@ -288,7 +290,6 @@ CaseSpec case_spec(const StudySpec& study, const StudyCase& c) {
       ov.push_back(fmt::format("flume.inlet.hold_toe_at={}", x));  // the case holds the toe with the inflow
     } else if (spec.flume->outlet) {
       ov.push_back(fmt::format("flume.outlet.hold_toe_at={}", x));
-      ov.push_back("flume.outlet.depth=0.0");
     } else if (spec.flume->tailgate) {
       ov.push_back(fmt::format("flume.tailgate.hold_toe_at={}", x));
     } else {
