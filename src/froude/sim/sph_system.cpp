@@ -139,7 +139,10 @@ void SphSystem<Dim, Kernel>::sweep() {
   const FluidPairMomentum<Dim> mom{av, h, four_nu, laminar, sps};
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
-#pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
+  // Dynamic chunks: a particle's work follows its neighbour count (near walls and in the bulk more than
+  // at the surface), so equal index ranges are unequal work. Each particle's sum is still its own, in a
+  // fixed order, so the result does not depend on the schedule or the thread count.
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : max_acc2, max_mu, max_c)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
     const Packed& pi_ = nb[k];
@@ -254,7 +257,7 @@ void SphSystem<Dim, Kernel>::sweep() {
     const std::size_t nw = walls_.size();
     const bool wall_diffuse = diffuse && p_.wall_diffusion;
     const double* __restrict wrho_k = walls_.rho.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t k = 0; k < nw; ++k) {
       const V xk = wx[k], vk = wv[k];
       const double rhok = wrho_k[k];
