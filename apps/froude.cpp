@@ -19,9 +19,9 @@
 #include "froude/core/stop.hpp"
 #include "froude/core/version.hpp"
 #include "froude/io/json.hpp"
-#include "froude/sim/reanalyse.hpp"
-#include "froude/sim/run.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/flume/reanalyse.hpp"
+#include "froude/engine/run.hpp"
+#include "froude/engine/simulation.hpp"
 #include "froude/study/study.hpp"
 #include "froude/study/study_table.hpp"
 

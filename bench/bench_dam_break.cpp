@@ -15,7 +15,7 @@
 #include <string>
 
 #include "froude/case/parse.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/simulation.hpp"
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include <initializer_list>
 #include <string>
 
-#include "froude/diagnostics/jump.hpp"
+#include "froude/flume/jump.hpp"
 #include "froude/io/json.hpp"
-#include "froude/sim/run.hpp"
+#include "froude/engine/run.hpp"
 #include "../verification/verification_util.hpp"
 
 namespace froude::test {

@@ -3,7 +3,7 @@
 #pragma once
 #include <cstdint>
 
-#include "froude/particles/particle_set.hpp"
+#include "froude/engine/particles/particle_set.hpp"
 
 namespace froude::test {
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <vector>
 
-#include "froude/diagnostics/jump.hpp"
-#include "froude/sim/averaged_jump.hpp"
+#include "froude/flume/jump.hpp"
+#include "froude/flume/averaged_jump.hpp"
 
 using namespace froude;
 

@@ -10,8 +10,8 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
-#include "froude/geometry/estimate.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/geometry/estimate.hpp"
+#include "froude/engine/simulation.hpp"
 
 using namespace froude;
 

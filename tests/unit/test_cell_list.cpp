@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "froude/neighbors/cell_list.hpp"
+#include "froude/engine/neighbors/cell_list.hpp"
 
 using namespace froude;
 

@@ -17,8 +17,8 @@
 #include "froude/core/error.hpp"
 #include "froude/io/binary_archive.hpp"
 #include "froude/io/csv.hpp"
-#include "froude/sim/checkpoint.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/checkpoint.hpp"
+#include "froude/engine/simulation.hpp"
 
 namespace fs = std::filesystem;
 using namespace froude;

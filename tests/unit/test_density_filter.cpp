@@ -18,9 +18,9 @@
 #include <random>
 #include <vector>
 
-#include "froude/filters/density_filter.hpp"
-#include "froude/kernels/cubic_spline.hpp"
-#include "froude/kernels/wendland_c2.hpp"
+#include "froude/engine/filters/density_filter.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
 
 using namespace froude;
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "froude/physics/tait_eos.hpp"
+#include "froude/engine/physics/tait_eos.hpp"
 
 using namespace froude;
 

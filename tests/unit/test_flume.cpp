@@ -10,14 +10,14 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
-#include "froude/diagnostics/jump.hpp"
-#include "froude/geometry/builder.hpp"
-#include "froude/geometry/flume.hpp"
-#include "froude/geometry/porous.hpp"
+#include "froude/flume/jump.hpp"
+#include "froude/engine/geometry/builder.hpp"
+#include "froude/flume/flume.hpp"
+#include "froude/flume/porous.hpp"
 #include "froude/io/csv.hpp"
-#include "froude/sim/reanalyse.hpp"
-#include "froude/sim/run.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/flume/reanalyse.hpp"
+#include "froude/engine/run.hpp"
+#include "froude/engine/simulation.hpp"
 
 using namespace froude;
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "froude/case/case.hpp"
-#include "froude/geometry/builder.hpp"
-#include "froude/geometry/polyline.hpp"
-#include "froude/physics/tait_eos.hpp"
+#include "froude/engine/geometry/builder.hpp"
+#include "froude/engine/geometry/polyline.hpp"
+#include "froude/engine/physics/tait_eos.hpp"
 
 using namespace froude;
 using namespace froude::geometry;

@@ -17,8 +17,8 @@
 #include <numbers>
 #include <vector>
 
-#include "froude/integrators/integrators.hpp"
-#include "froude/particles/particle_set.hpp"
+#include "froude/engine/integrators/integrators.hpp"
+#include "froude/engine/particles/particle_set.hpp"
 
 using namespace froude;
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "froude/diagnostics/jump.hpp"
+#include "froude/flume/jump.hpp"
 
 using namespace froude;
 using namespace froude::diagnostics;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "froude/io/json.hpp"
-#include "froude/sim/jump_report.hpp"
+#include "froude/flume/jump_report.hpp"
 
 using namespace froude;
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "froude/kernels/cubic_spline.hpp"
-#include "froude/kernels/wendland_c2.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
 
 using namespace froude;
 

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "flat_bed.hpp"
-#include "froude/kernels/cubic_spline.hpp"
-#include "froude/kernels/wendland_c2.hpp"
-#include "froude/particles/particle_set.hpp"
-#include "froude/sim/sph_system.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/particles/particle_set.hpp"
+#include "froude/engine/sph_system.hpp"
 
 using namespace froude;
 

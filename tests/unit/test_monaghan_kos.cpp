@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "froude/physics/monaghan_kos.hpp"
+#include "froude/engine/physics/monaghan_kos.hpp"
 
 using namespace froude;
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "froude/core/error.hpp"
-#include "froude/geometry/polyline.hpp"
-#include "froude/geometry/porous.hpp"
+#include "froude/engine/geometry/polyline.hpp"
+#include "froude/flume/porous.hpp"
 
 using namespace froude;
 using namespace froude::geometry;

@@ -14,11 +14,11 @@
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
 #include "froude/core/version.hpp"
-#include "froude/sim/output_folder.hpp"
-#include "froude/sim/run.hpp"
-#include "froude/sim/run_summary.hpp"
-#include "froude/sim/simulation.hpp"
-#include "froude/sim/state_check.hpp"
+#include "froude/engine/output_folder.hpp"
+#include "froude/engine/run.hpp"
+#include "froude/engine/run_summary.hpp"
+#include "froude/engine/simulation.hpp"
+#include "froude/engine/state_check.hpp"
 
 using namespace froude;
 namespace fs = std::filesystem;

@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "froude/kernels/wendland_c2.hpp"
-#include "froude/sim/sph_system.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/sph_system.hpp"
 
 using namespace froude;
 

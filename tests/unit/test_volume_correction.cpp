@@ -17,10 +17,10 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
-#include "froude/filters/volume_correction.hpp"
-#include "froude/sim/simulation.hpp"
-#include "froude/kernels/cubic_spline.hpp"
-#include "froude/kernels/wendland_c2.hpp"
+#include "froude/engine/filters/volume_correction.hpp"
+#include "froude/engine/simulation.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
 
 using namespace froude;
 

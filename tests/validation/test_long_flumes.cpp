@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <string>
 
-#include "froude/diagnostics/jump.hpp"
+#include "froude/flume/jump.hpp"
 #include "froude/io/csv.hpp"
-#include "froude/sim/run.hpp"
+#include "froude/engine/run.hpp"
 #include "../verification/verification_util.hpp"
 #include "../flume/flume_util.hpp"
 

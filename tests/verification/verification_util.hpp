@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "froude/case/parse.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/simulation.hpp"
 
 namespace froude::test {
 

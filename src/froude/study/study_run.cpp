@@ -22,8 +22,8 @@
 #include "froude/core/stop.hpp"
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/json_read.hpp"
-#include "froude/sim/checkpoint.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/checkpoint.hpp"
+#include "froude/engine/simulation.hpp"
 #include "froude/study/study.hpp"
 #include "froude/study/study_table.hpp"
 

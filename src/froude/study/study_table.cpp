@@ -11,7 +11,7 @@
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/io/json_read.hpp"
-#include "froude/sim/jump_report.hpp"
+#include "froude/flume/jump_report.hpp"
 
 namespace froude::study {
 namespace {

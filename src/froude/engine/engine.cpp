@@ -1,0 +1,246 @@
+#include "froude/engine/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/core/error.hpp"
+#include "froude/engine/integrators/integrators.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+
+namespace froude {
+
+namespace {
+
+template <int Dim, class Kernel>
+class Engine final : public EngineBase<Dim> {
+ public:
+  Engine(const SphParams<Dim>& params, const EngineOptions& opt, FluidSet<Dim> fluid, WallSet<Dim> walls)
+      : sys_(params, std::move(fluid), std::move(walls)),
+        integ_(opt.integrator, opt.beeman_position, opt.beeman_start, opt.verlet_euler_every),
+        sort_every_(opt.sort_every),
+        filter_(opt.density_filter),
+        filter_every_(opt.filter_every),
+        volume_every_(opt.volume_correction_every) {
+    std::int64_t next = 0;
+    for (auto id : sys_.fluid().id) next = std::max(next, id + 1);
+    next_id_ = next;
+    classify_zones();
+    sys_.update_eos();
+  }
+
+  void step(double dt) override {
+    if (steps_ > 0 && steps_ % sort_every_ == 0) sys_.sort_by_cell();
+    sys_.reset_dt_estimate();
+    integ_.step(sys_, dt);
+    ++steps_;
+    sys_.move_walls(dt);  // moving gates: positions at t + dt (the step's sweeps saw them at t, with their velocity)
+    sys_.wrap_periodic();
+    open_boundaries(dt);
+    removed_last_ = sys_.remove_outside(mass_lost_, loss_);
+    removed_ += removed_last_;
+    // Density filter between steps, every N steps (seed-methods 1.2 item 8); it leaves the rate history alone.
+    if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) {
+      filter_singular_ += sys_.filter_density(filter_);
+      integ_.restart_leapfrog();  // verlet: rho^{n-1} is not the filtered density's predecessor
+    }
+    // Volume correction, likewise between steps (filters/volume_correction.hpp).
+    if (sys_.params().volume_correction && steps_ % volume_every_ == 0) {
+      const VolumeCorrectionStats st = sys_.correct_volume();
+      integ_.restart_leapfrog();
+      ++volume_.applications;
+      volume_.corrected += static_cast<double>(st.corrected);
+      volume_.gap_sum += st.mean_gap * static_cast<double>(st.corrected);
+    }
+    sys_.update_eos();
+  }
+  void initial_sweep() override {
+    sys_.reset_dt_estimate();
+    sys_.sweep();
+  }
+  bool wants_priming_step() const override { return integ_.wants_priming_step(); }
+  double dt_estimate() const override { return sys_.dt_estimate(); }
+  const FluidSet<Dim>& fluid() const override { return sys_.fluid(); }
+  const WallSet<Dim>& walls() const override { return sys_.walls(); }
+  const SphParams<Dim>& params() const override { return sys_.params(); }
+  const SweepStats& last_stats() const override { return sys_.last_stats(); }
+  double pressure_at(const Vec<Dim>& x) override {
+    if (cells_step_ != steps_) {
+      sys_.rebuild_cells();
+      cells_step_ = steps_;
+    }
+    return sys_.pressure_at(x);
+  }
+  std::vector<Vec<Dim>> wall_viscous_forces() override {
+    cells_step_ = -1;  // the fluid cell list is rebuilt
+    return sys_.wall_viscous_forces();
+  }
+  std::vector<Vec<Dim>> wall_av_forces() override {
+    cells_step_ = -1;
+    return sys_.wall_av_forces();
+  }
+  std::vector<Vec<Dim>> wall_forces() override {
+    cells_step_ = -1;
+    return sys_.wall_forces();
+  }
+  std::vector<double> plane_stress_x(double x0, double spacing, std::size_t n_planes) override {
+    cells_step_ = -1;
+    return sys_.plane_stress_x(x0, spacing, n_planes);
+  }
+  typename EngineBase<Dim>::VolumeTotals volume_totals() const override { return volume_; }
+  double mass_in() const override { return mass_in_; }
+  double mass_out() const override { return mass_out_; }
+  double mass_lost() const override { return mass_lost_; }
+  const DomainLoss<Dim>& domain_loss() const override { return loss_; }
+  double outlet_velocity() const override { return sys_.params().open.out_velocity; }
+  void set_outlet_velocity(double u) override {
+    sys_.set_outlet_velocity(u);
+    set_buffer_velocity(kZoneOutlet, u);
+  }
+  double inlet_velocity() const override { return sys_.params().open.in_velocity; }
+  void set_inlet_velocity(double u) override {
+    sys_.set_inlet_velocity(u);
+    set_buffer_velocity(kZoneInlet, u);
+  }
+  void set_body_velocity(int body, const Vec<Dim>& v) override { sys_.set_body_velocity(body, v); }
+  std::int64_t sweeps() const override { return sys_.sweeps(); }
+  double neighbour_seconds() const override { return sys_.neighbour_seconds(); }
+  double sweep_seconds() const override { return sys_.sweep_seconds(); }
+  std::size_t removed_total() const override { return removed_; }
+  std::size_t removed_last_step() const override { return removed_last_; }
+  void save_state(io::BinaryWriter& out) override { checkpoint_state(out); }
+  void load_state(io::BinaryReader& in) override {
+    const std::size_t n_walls = sys_.walls().size();  // wall particles are never added or removed
+    checkpoint_state(in);
+    if (sys_.walls().size() != n_walls)
+      throw Error("checkpoint: " + std::to_string(sys_.walls().size()) + " wall particles, the case has " +
+                  std::to_string(n_walls));
+    sys_.restored();
+    cells_step_ = -1;  // the cell-list cache of pressure_at
+  }
+
+ private:
+  template <class Ar>
+  void checkpoint_state(Ar& ar) {
+    sys_.checkpoint_state(ar);
+    integ_.checkpoint_state(ar);
+    ar(filter_singular_, volume_, steps_, removed_, removed_last_, next_id_, phase_, mass_in_, mass_out_, mass_lost_,
+       loss_);
+  }
+  // The particles of a kinematic buffer (inlet or outlet zone) move at u along x from now on.
+  void set_buffer_velocity(std::int8_t zone, double u) {
+    auto& f = sys_.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.zone[i] == zone) f.v[i][0] = f.v_n[i][0] = f.vmove[i][0] = u;  // v_n: verlet's v^{n-1}
+  }
+  // Zone of every particle from its position: the inlet buffer [in_x_lo, in_x_hi) and the outlet buffer
+  // [out_x_start, ...). Used once at the start; afterwards particles only move inlet -> fluid -> outlet.
+  void classify_zones() {
+    auto& f = sys_.fluid();
+    const OpenBoundaryParams& ob = sys_.params().open;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      f.zone[i] = kZoneFluid;
+      if (ob.inlet && f.x[i][0] < ob.in_x_hi) {
+        f.zone[i] = kZoneInlet;
+        f.v[i] = V{};
+        f.v[i][0] = ob.in_velocity;
+        f.vmove[i] = f.v_n[i] = f.v[i];
+      } else if (ob.outlet && f.x[i][0] >= ob.out_x_start) {
+        enter_outlet(i);
+      }
+    }
+  }
+  void enter_outlet(std::size_t i) {
+    auto& f = sys_.fluid();
+    f.zone[i] = kZoneOutlet;
+    f.v[i] = V{};
+    f.v[i][0] = sys_.params().open.out_velocity;
+    f.vmove[i] = f.v_n[i] = f.v[i];  // v_n: verlet's v^{n-1} (kinematic from now on)
+  }
+  // After each step: release inlet particles that crossed x_hi, capture fluid entering the outlet
+  // buffer, remove what passed the outlet's end (mass out), and insert a new inlet column whenever
+  // the buffer has advanced one dx (mass in). The buffer moves rigidly at V1, so new columns keep the
+  // lattice spacing exactly (the phase s is the distance moved since the last insertion).
+  void open_boundaries(double dt) {
+    const OpenBoundaryParams& ob = sys_.params().open;
+    if (!ob.inlet && !ob.outlet) return;
+    auto& f = sys_.fluid();
+    const std::size_t n = f.size();
+    if (ob.outlet) {
+      std::vector<char> keep(n, 1);
+      bool any = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (f.zone[i] == kZoneFluid && f.x[i][0] >= ob.out_x_start) enter_outlet(i);
+        if (f.x[i][0] > ob.out_x_end) {
+          keep[i] = 0;
+          any = true;
+        }
+      }
+      if (any) mass_out_ += sys_.remove(keep);
+    }
+    if (ob.inlet) {
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.zone[i] == kZoneInlet && f.x[i][0] >= ob.in_x_hi) f.zone[i] = kZoneFluid;
+      const double dx = sys_.params().dx;
+      const TaitEos& eos = sys_.params().eos;
+      const double g = std::abs(sys_.params().gravity[Dim - 1]);
+      const int rows = static_cast<int>(std::lround(ob.in_depth / dx));
+      phase_ += ob.in_velocity * dt;
+      while (phase_ >= dx) {
+        phase_ -= dx;
+        const std::size_t first = sys_.append(static_cast<std::size_t>(rows));
+        auto& F = sys_.fluid();
+        for (int k = 0; k < rows; ++k) {
+          const std::size_t i = first + static_cast<std::size_t>(k);
+          V x{}, v{};
+          x[0] = ob.in_x_lo + 0.5 * dx + phase_;
+          x[Dim - 1] = ob.in_z_bed + (k + 0.5) * dx;
+          v[0] = ob.in_velocity;
+          // Hydrostatic density below the inflow's free surface (seed-methods 7.3), mass rho dx^2.
+          const double rho = eos.density(eos.rho0 * g * (ob.in_depth - (k + 0.5) * dx));
+          F.x[i] = F.x_n[i] = x;
+          F.v[i] = F.v_n[i] = F.vmove[i] = F.vmove_n[i] = v;
+          F.acc[i] = F.acc_n[i] = F.acc_prev[i] = V{};
+          F.rho[i] = F.rho_n[i] = rho;
+          F.drho[i] = F.drho_n[i] = F.drho_prev[i] = 0.0;
+          F.mass[i] = rho * std::pow(dx, Dim);
+          F.tau[i] = {};
+          F.nu_t[i] = 0.0;
+          F.id[i] = next_id_++;
+          F.zone[i] = kZoneInlet;
+          mass_in_ += F.mass[i];
+        }
+      }
+    }
+  }
+
+  using V = Vec<Dim>;
+  SphSystem<Dim, Kernel> sys_;
+  TimeIntegrator integ_;
+  int sort_every_;
+  DensityFilterKind filter_;
+  int filter_every_;
+  std::size_t filter_singular_ = 0;
+  int volume_every_;
+  typename EngineBase<Dim>::VolumeTotals volume_;
+  std::int64_t steps_ = 0, cells_step_ = -1;
+  std::size_t removed_ = 0, removed_last_ = 0;
+  std::int64_t next_id_ = 0;
+  double phase_ = 0.0, mass_in_ = 0.0, mass_out_ = 0.0, mass_lost_ = 0.0;
+  DomainLoss<Dim> loss_;  // mass_lost_ by side
+};
+
+}  // namespace
+
+std::unique_ptr<EngineBase<2>> make_engine(KernelKind kernel, const SphParams<2>& params, const EngineOptions& opt,
+                                           FluidSet<2> fluid, WallSet<2> walls) {
+  switch (kernel) {
+    case KernelKind::wendland_c2:
+      return std::make_unique<Engine<2, WendlandC2<2>>>(params, opt, std::move(fluid), std::move(walls));
+    case KernelKind::cubic_spline:
+      return std::make_unique<Engine<2, CubicSpline<2>>>(params, opt, std::move(fluid), std::move(walls));
+  }
+  return nullptr;
+}
+
+}  // namespace froude

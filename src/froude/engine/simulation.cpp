@@ -1,0 +1,429 @@
+#include "froude/engine/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "froude/core/error.hpp"
+#include "froude/core/stop.hpp"
+#include "froude/engine/memory_estimate.hpp"
+#include "froude/engine/geometry/builder.hpp"
+#include "froude/engine/geometry/case_checks.hpp"
+#include "froude/engine/geometry/estimate.hpp"
+#include "froude/engine/state_check.hpp"
+
+namespace froude {
+
+namespace {
+
+// The verlet scheme's leap v^{n+1} = v^{n-1} + 2 dt F^n is unstable for diffusion (dv/dt = -lambda v):
+// its parasitic root grows by (1 + lambda dt) a step. The first-order step every N steps
+// (numerics.verlet_euler_every) resets that mode to a fraction ~lambda dt of itself, so over a cycle it is
+// amplified by about x (1 + x)^N, x = lambda dt. Morris et al.'s (1997) limit dt = 0.125 h^2 / nu is
+// x = 2 (forward Euler's bound) for the stiffest viscous mode, lambda_max = 16 nu / h^2; the verlet scheme
+// takes the x that keeps the cycle's amplification at 1/2, as a fraction x / 2 of that limit (N = 40:
+// x = 0.055, a factor 0.027). Laminar viscosity only: in a flume (nu = 1e-6 m^2/s) the viscous limit is
+// orders of magnitude above the acoustic one and this factor does not bind.
+double verlet_viscous_dt_factor(const CaseSpec& spec) {
+  if (spec.integrator != IntegratorKind::verlet || spec.verlet_euler_every < 2) return 1.0;
+  const int N = spec.verlet_euler_every;
+  double lo = 0.0, hi = 2.0;
+  for (int it = 0; it < 60; ++it) {
+    const double x = 0.5 * (lo + hi);
+    (x * std::pow(1.0 + x, N) > 0.5 ? hi : lo) = x;
+  }
+  return 0.5 * lo;
+}
+
+}  // namespace
+
+namespace {
+
+// A flume expands into walls, fluid blocks and (when not given) the domain: its extent with a
+// margin of two kernel supports, and room above the walls for splashes.
+CaseSpec with_flume(const CaseSpec& in, DerivedValues& d) {
+  CaseSpec s = in;
+  if (!in.flume) return s;
+  d.flume = geometry::expand_flume(*in.flume, in.walls, in.dx, d.h, d.g);
+  const geometry::FlumeLayout& L = *d.flume;
+  s.walls_geom.insert(s.walls_geom.end(), L.walls.begin(), L.walls.end());
+  s.fluid.insert(s.fluid.end(), L.fluid.begin(), L.fluid.end());
+  if (in.domain_auto) {
+    const double m = 2.0 * d.support + in.dx;
+    s.domain_min = {L.x_min - m, L.z_min - m};
+    s.domain_max = {L.x_max + m, L.z_max + 0.5 * in.flume->wall_height + m};
+  }
+  // An inflow faster than sqrt(g H): the reference depth grows to V1^2 / g so that
+  // c0 = coef sqrt(g h_swl) >= coef V1 (the seed's c0 >= 10 v_max, seed-methods 7.1).
+  if (!s.h_swl && L.expected_speed > 0.0) {
+    const double H = geometry::reference_depth(s);
+    s.h_swl = std::max(H, L.expected_speed * L.expected_speed / d.g);
+  }
+  return s;
+}
+
+}  // namespace
+
+Simulation::Simulation(const CaseSpec& in) {
+  DerivedValues& d = derived_;
+  d.g = std::hypot(in.gravity[0], in.gravity[1]);
+  d.h = in.h_over_dx * in.dx;
+  d.support = 2.0 * d.h;
+  spec_ = with_flume(in, d);
+  const CaseSpec& spec = spec_;
+  // Bounded set-up: the particle count from the geometry, before anything is built; then the
+  // geometry checks (fluid or walls outside the domain, overlaps, probes and sections).
+  const std::size_t user_fluid = in.fluid.size(), user_walls = in.walls_geom.size();
+  const geometry::ParticleEstimate estimate = geometry::estimate_particles(spec, user_fluid, user_walls, d.h);
+  geometry::check_particle_budget(spec, estimate);
+  d.particles_estimated = estimate.total();
+  const MemoryEstimate memory = estimate_memory(spec, estimate, d.support, spec.dx);
+  check_memory_budget(spec, estimate, memory);
+  d.memory_estimated = memory.total();
+  d.memory_detail = memory_parts(estimate, memory);
+  poll_stop("set-up");
+  geometry::check_case_geometry(spec, user_fluid, user_walls, d.flume ? &*d.flume : nullptr, d.warnings);
+  d.h_swl = geometry::reference_depth(spec);
+  if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");
+  if (!(d.g > 0.0)) throw CaseError("physics.gravity", "zero gravity needs physics.h_swl and a sound speed; not supported");
+  // c0 = coef sqrt(g H) (seed-methods 7.1); B = c0^2 rho0 / gamma (seed eq. 10).
+  d.c0 = spec.coef_sound * std::sqrt(d.g * d.h_swl);
+  const TaitEos eos(spec.rho0, spec.gamma, d.c0);
+  d.B = eos.B;
+
+  auto built = geometry::build_particles(spec, eos, d.h);
+  poll_stop("set-up");
+  // Along a periodic axis, a shape that spans the period puts particles on both ends: those at or
+  // beyond the upper end duplicate images of the lower end and are dropped (fluid too).
+  const std::array<bool, 2> per = {spec.periodic == Periodicity::x || spec.periodic == Periodicity::xz,
+                                   spec.periodic == Periodicity::z || spec.periodic == Periodicity::xz};
+  auto outside_period = [&](const Vec2& x) {
+    for (int k = 0; k < 2; ++k) {
+      const double lo = spec.domain_min[k], hi = spec.domain_max[k], tol = 1e-9 * (hi - lo);
+      if (per[k] && (x[k] < lo - tol || x[k] >= hi - tol)) return true;
+    }
+    return false;
+  };
+  if (per[0] || per[1]) {
+    std::vector<char> keep(built.walls.size());
+    for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = outside_period(built.walls.x[k]) ? 0 : 1;
+    built.walls.compact(keep);
+    keep.assign(built.fluid.size(), 1);
+    for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = outside_period(built.fluid.x[k]) ? 0 : 1;
+    built.fluid.compact(keep);
+  }
+  // A tailgate that slides in a slot: the bed is cut where it passes (its own particles fill the slot).
+  if (d.flume && !d.flume->bed_slots.empty()) {
+    const auto ch = std::find(built.bodies.begin(), built.bodies.end(), "channel");
+    const int channel = ch == built.bodies.end() ? -1 : static_cast<int>(ch - built.bodies.begin());
+    std::vector<char> keep(built.walls.size(), 1);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+      for (const auto& s : d.flume->bed_slots)
+        if (built.walls.body[k] == channel && built.walls.x[k][0] > s[0] - 0.25 * spec.dx &&
+            built.walls.x[k][0] < s[1] + 0.25 * spec.dx)
+          keep[k] = 0;
+    built.walls.compact(keep);
+    for (std::size_t k = 0; k < built.walls.size(); ++k) built.walls.id[k] = static_cast<std::int64_t>(k);  // ids stay 0..n-1
+  }
+  if (d.flume)
+    for (const auto& m : d.flume->motions) {
+      const auto it = std::find(built.bodies.begin(), built.bodies.end(), m.body);
+      if (it == built.bodies.end()) continue;
+      MovingBody b;
+      b.name = m.body;
+      b.index = static_cast<int>(it - built.bodies.begin());
+      b.motion = m;
+      b.offset = m.offset_at(0.0);  // 0: built at the schedule's first opening
+      moving_.push_back(b);
+    }
+  d.n_fluid = built.fluid.size();
+  d.n_wall = built.walls.size();
+  d.fluid_removed_overlap = built.fluid_removed_overlap;
+  d.wall_layers = built.wall_layers;
+  d.bodies = built.bodies;
+  d.mass_min = *std::min_element(built.fluid.mass.begin(), built.fluid.mass.end());
+  d.mass_max = *std::max_element(built.fluid.mass.begin(), built.fluid.mass.end());
+  d.wall_mass = built.walls.size() ? built.walls.mass[0] : 0.0;
+  d.dt_acoustic_bound = spec.cfl * d.h / d.c0;
+
+  SphParams<2> p;
+  p.dx = spec.dx;
+  p.h = d.h;
+  p.gravity = Vec2{{spec.gravity[0], spec.gravity[1]}};
+  p.eos = eos;
+  p.alpha = spec.artificial_viscosity;
+  p.wall_av = spec.wall_artificial_viscosity;
+  p.wall_diffusion = spec.wall_density_diffusion;
+  p.xsph_eps = spec.xsph_epsilon;
+  p.nu = spec.laminar_viscosity;
+  p.sps = spec.turbulence == Turbulence::sps;
+  p.sps_model = SpsModel(std::sqrt(2.0) * spec.dx / 2.0);  // dl = sqrt(dx^2 + dz^2) / 2 (seed-methods 5.2)
+  p.periodic = per;
+  if (spec.density_diffusion != DensityDiffusion::none) {
+    p.diffusion.coef = 2.0 * spec.delta_sph * d.h * d.c0;
+    p.diffusion.hydro_coef = spec.density_diffusion == DensityDiffusion::fourtakas ? spec.rho0 / (d.c0 * d.c0) : 0.0;
+  }
+  p.walls = spec.walls;
+  p.mk.h = d.h;
+  p.mk.beta = spec.coef_sound / 10.0;
+  p.mk.c0 = d.c0;
+  p.mk.h_swl = d.h_swl;
+  p.mk.z_bed = spec.mk_bed_level;
+  p.mk.g = d.g;
+  p.mk.nu_wall = spec.mk_wall_viscosity;
+  p.cfl = spec.cfl;
+  p.viscous_dt_factor = verlet_viscous_dt_factor(spec);
+  p.dt_max = spec.dt_max;
+  p.domain_lo = Vec2{{spec.domain_min[0], spec.domain_min[1]}};
+  p.domain_hi = Vec2{{spec.domain_max[0], spec.domain_max[1]}};
+  // The neighbour grid covers the domain and every wall particle, with a margin of one support.
+  Vec2 lo = p.domain_lo, hi = p.domain_hi;
+  for (const auto& x : built.walls.x)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
+    }
+  for (int k = 0; k < 2; ++k) {
+    if (p.periodic[static_cast<std::size_t>(k)]) {  // a periodic axis: the grid is exactly one period
+      lo[k] = p.domain_lo[k];
+      hi[k] = p.domain_hi[k];
+      continue;
+    }
+    lo[k] -= d.support;
+    hi[k] += d.support;
+  }
+  for (const auto& b : moving_) {  // room for the moving bodies' whole travel
+    lo[1] += std::min(0.0, b.motion.offset_min);
+    hi[1] += std::max(0.0, b.motion.offset_max);
+  }
+  if ((p.periodic[0] && (hi[0] - lo[0]) < 3 * d.support) || (p.periodic[1] && (hi[1] - lo[1]) < 3 * d.support))
+    throw CaseError("domain.periodic", fmt::format("a periodic axis must span at least 3 kernel supports (3 x {:.4g} m)",
+                                                   d.support));
+  p.grid_lo = lo;
+  p.grid_hi = hi;
+  if (d.flume) {
+    const geometry::FlumeLayout& L = *d.flume;
+    p.open.inlet = L.inlet;
+    p.open.in_x_lo = L.in_x_lo;
+    p.open.in_x_hi = L.in_x_hi;
+    p.open.in_z_bed = 0.0;
+    p.open.in_depth = L.in_depth;
+    p.open.in_velocity = L.in_velocity;
+    p.open.outlet = L.outlet;
+    p.open.out_x_start = L.out_x_start;
+    p.open.out_x_end = L.out_x_end;
+    p.open.out_velocity = L.out_velocity;
+  }
+
+  // Volume correction: kappa is the lattice sum of the start lattice, one for every fluid block.
+  p.volume_correction = spec.volume_correction == VolumeCorrection::summation;
+  p.volume.blend = spec.volume_correction_blend;
+  if (!spec.fluid.empty()) {
+    p.staggered_lattice = spec.fluid.front().lattice == Lattice::staggered;
+    for (const auto& b : spec.fluid)
+      if (p.volume_correction && (b.lattice == Lattice::staggered) != p.staggered_lattice)
+        throw CaseError("numerics.volume_correction",
+                        "needs one lattice (square or staggered) for every fluid block: its reference density "
+                        "is the kernel's sum on the start lattice");
+  }
+  EngineOptions opt{spec.integrator,         spec.beeman_position, spec.beeman_start, spec.sort_every,
+                    spec.verlet_euler_every, spec.density_filter,  spec.filter_every, spec.volume_correction_every};
+  poll_stop("set-up");
+  engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
+  poll_stop("set-up (the neighbour search)");
+  // Wall particles a kernel support or more inside the inlet buffer (x < in_x_hi) or the outlet
+  // buffer (x > out_x_start) meet only buffer particles (sim/state_check.hpp). Less a quarter
+  // spacing: wall particles on the lattice exactly one support in must not depend on round-off.
+  const double reach = d.support - 0.25 * spec.dx;
+  if (d.flume && d.flume->inlet) felt_x_lo_ = d.flume->in_x_hi - reach;
+  if (d.flume && d.flume->outlet && d.flume->out_x_start < 1e299) felt_x_hi_ = d.flume->out_x_start + reach;
+  mass0_ = total_mass();
+  engine_->initial_sweep();
+  poll_stop("set-up (the first sweep)");
+  dt_ = engine_->dt_estimate();
+  d.dt_initial = dt_;  // checked against dt_min after the first step, inside the run (output kept)
+}
+
+void Simulation::step() {
+  if (engine_->wants_priming_step()) {  // Beeman's zero-length priming step (seed-methods finding 1)
+    engine_->step(0.0);
+    ++steps_;
+    dt_ = engine_->dt_estimate();
+    return;
+  }
+  double dt = dt_;
+  if (t_ + dt > spec_.t_end) dt = std::max(spec_.t_end - t_, 0.0);  // land on t_end
+  move_bodies(dt);
+  engine_->step(dt);
+  for (auto& b : moving_) b.offset += b.velocity * dt;
+  t_ += dt;
+  ++steps_;
+  dt_ = engine_->dt_estimate();
+  check_state();
+}
+
+// Velocities of the moving bodies for a step of dt: a schedule's offset is reached exactly at t + dt
+// (up to round-off in the sum of steps); a controlled body keeps its set velocity, stopped at its range.
+void Simulation::move_bodies(double dt) {
+  if (!(dt > 0.0)) return;
+  for (auto& b : moving_) {
+    double w = b.velocity;
+    if (!b.motion.controlled) {
+      w = (b.motion.offset_at(t_ + dt) - b.offset) / dt;
+    } else {
+      const double next = std::clamp(b.offset + w * dt, b.motion.offset_min, b.motion.offset_max);
+      w = (next - b.offset) / dt;
+    }
+    if (w != 0.0 || b.velocity != 0.0) engine_->set_body_velocity(b.index, Vec2{{0.0, w}});
+    b.velocity = w;
+  }
+}
+
+void Simulation::save_state(io::BinaryWriter& out) {
+  const std::uint64_t n_bodies = moving_.size();
+  out(t_, dt_, mass0_, steps_, n_bodies);
+  for (auto& b : moving_) out(b.offset, b.velocity);
+  out(buffer_walls_.deviation, buffer_walls_.where, buffer_walls_.x, buffer_walls_time_);
+  engine_->save_state(out);
+}
+
+void Simulation::load_state(io::BinaryReader& in) {
+  std::uint64_t n_bodies = 0;
+  in(t_, dt_, mass0_, steps_, n_bodies);
+  if (n_bodies != moving_.size())
+    throw Error(fmt::format("checkpoint: {} moving bodies, the case has {}", n_bodies, moving_.size()));
+  for (auto& b : moving_) in(b.offset, b.velocity);
+  in(buffer_walls_.deviation, buffer_walls_.where, buffer_walls_.x, buffer_walls_time_);
+  engine_->load_state(in);
+}
+
+void Simulation::set_body_velocity(const std::string& name, double w) {
+  for (auto& b : moving_)
+    if (b.name == name && b.motion.controlled) {
+      b.velocity = w;
+      return;
+    }
+  throw std::invalid_argument("no controlled moving body named " + name);
+}
+
+void Simulation::check_state() {
+  const double worst_before = buffer_walls_.deviation;
+  if (const auto bad = find_unstable_particle(engine_->fluid(), engine_->walls(), spec_.rho0, derived_.bodies,
+                                              felt_x_lo_, felt_x_hi_, &buffer_walls_))
+    throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: {}", t_, steps_, *bad));
+  if (buffer_walls_.deviation > worst_before) buffer_walls_time_ = t_;
+  // Fluid that left the domain box (not through an outlet, which is accounted as mass out).
+  const double lost = fluid_loss_fraction();
+  if (lost > spec_.max_fluid_loss) {
+    const auto& L = engine_->domain_loss();
+    throw SimulationError(fmt::format(
+        "unstable at t = {:.6g} s, step {}: {:.6g} kg/m of fluid ({:.3g} % of the initial + inflow mass {:.6g} kg/m) "
+        "left the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m, above numerics.max_fluid_loss = {:.3g} %: by side {}; "
+        "removed within [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m (enlarge domain.min / domain.max, close the walls, "
+        "or find why the fluid leaves)",
+        t_, steps_, engine_->mass_lost(), 100.0 * lost, mass0_ + engine_->mass_in(), spec_.domain_min[0],
+        spec_.domain_max[0], spec_.domain_min[1], spec_.domain_max[1], 100.0 * spec_.max_fluid_loss,
+        domain_loss_text(), L.lo[0], L.hi[0], L.lo[1], L.hi[1]));
+  }
+  if (dt_ < spec_.dt_min && t_ < spec_.t_end) {
+    const auto& st = engine_->last_stats();
+    // The particle that drives the step down: the largest acceleration (overflowed ones count as
+    // infinite), the lowest index among equals.
+    const auto& f = engine_->fluid();
+    std::size_t k = f.size();
+    double worst = -1.0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double a = std::hypot(f.acc[i][0], f.acc[i][1]);
+      const double key = std::isnan(a) ? std::numeric_limits<double>::infinity() : a;
+      if (key > worst) worst = key, k = i;
+    }
+    const std::string who =
+        k < f.size() ? fmt::format("; the largest at fluid particle id {} at (x, z) = ({:.4g}, {:.4g}) m, velocity "
+                                   "({:.4g}, {:.4g}) m/s, acceleration {:.4g} m/s^2",
+                                   f.id[k], f.x[k][0], f.x[k][1], f.v[k][0], f.v[k][1], worst)
+                     : std::string();
+    throw SimulationError(fmt::format(
+        "unstable at t = {:.6g} s, step {}: time step {:.3g} s fell below numerics.dt_min = {:.3g} s (largest "
+        "acceleration {:.4g} m/s^2, largest sound speed {:.4g} m/s, viscous rate {:.4g} 1/s{})",
+        t_, steps_, dt_, spec_.dt_min, st.max_acc, st.max_c, st.max_mu, who));
+  }
+}
+
+std::optional<std::string> Simulation::buffer_wall_warning() const {
+  if (!(buffer_walls_.deviation > max_density_deviation)) return std::nullopt;
+  return fmt::format("{}: wall particles that only the open-boundary buffers meet (deeper inside a buffer "
+                     "than the kernel support, x outside [{:.4g}, {:.4g}] m) left the density bounds {:.2g}-{:.2g} rho0, "
+                     "at worst {} at t = {:.6g} s; the buffers move kinematically, so the computed flow does not "
+                     "feel them",
+                     buffer_walls_.x < felt_x_lo_ ? "flume.inlet" : "flume.outlet", felt_x_lo_, felt_x_hi_,
+                     1.0 - max_density_deviation, 1.0 + max_density_deviation,
+                     buffer_walls_.where, buffer_walls_time_);
+}
+
+double Simulation::fluid_loss_fraction() const {
+  const double total = mass0_ + engine_->mass_in();
+  return total > 0.0 ? engine_->mass_lost() / total : 0.0;
+}
+
+std::string Simulation::domain_loss_text() const {
+  static constexpr const char* kSide[] = {"x min", "x max", "z min", "z max"};
+  const auto& L = engine_->domain_loss();
+  std::string s;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (L.count[k] > 0)
+      s += fmt::format("{}{} {:.6g} kg/m ({} particles)", s.empty() ? "" : ", ", kSide[k], L.mass[k], L.count[k]);
+  return s.empty() ? "none" : s;
+}
+
+double Simulation::kinetic_energy() const {
+  const auto& f = engine_->fluid();
+  double e = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) e += 0.5 * f.mass[i] * norm2(f.v[i]);
+  return e;
+}
+
+double Simulation::potential_energy() const {
+  const auto& f = engine_->fluid();
+  const Vec2 g{{spec_.gravity[0], spec_.gravity[1]}};
+  double e = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) e -= f.mass[i] * dot(g, f.x[i]);
+  return e;
+}
+
+double Simulation::total_mass() const {
+  const auto& f = engine_->fluid();
+  double m = 0.0;
+  for (double mi : f.mass) m += mi;
+  return m;
+}
+
+std::vector<double> Simulation::probe_values() {
+  std::vector<double> out;
+  const auto& f = engine_->fluid();
+  for (const auto& pr : spec_.probes) {
+    double val = 0.0;
+    switch (pr.kind) {
+      case ProbeKind::pressure: val = engine_->pressure_at(Vec2{{pr.at[0], pr.at[1]}}); break;
+      case ProbeKind::front: {  // leading edge: largest x of fluid below z = at[1] (at[1] <= 0: all fluid)
+        double xf = -1e300;
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (pr.at[1] <= 0.0 || f.x[i][1] < pr.at[1]) xf = std::max(xf, f.x[i][0]);
+        val = xf > -1e300 ? xf + 0.5 * spec_.dx : 0.0;
+        break;
+      }
+      case ProbeKind::depth: {  // water depth above z = at[1] at x = at[0]: top of the highest particle near x
+        double top = pr.at[1];
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (std::abs(f.x[i][0] - pr.at[0]) <= spec_.dx) top = std::max(top, f.x[i][1] + 0.5 * spec_.dx);
+        val = top - pr.at[1];
+        break;
+      }
+    }
+    out.push_back(val);
+  }
+  return out;
+}
+
+}  // namespace froude

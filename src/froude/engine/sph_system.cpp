@@ -1,0 +1,557 @@
+#include "froude/engine/sph_system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/engine/filters/density_filter.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+
+namespace froude {
+
+namespace {
+// The momentum equation's fluid-fluid pair terms: the part of dv_i/dt due to neighbour j, for the sweep
+// and for the method-of-planes flux (one definition, so the flux books exactly the forces the fluid
+// feels). Pressure (seed eq. 5), artificial viscosity (seed eq. 6, approaching pairs), laminar viscosity
+// (Lo & Shao 2002, seed eq. 16) and the SPS stress divergence (seed eq. 16, Gotoh et al. 2001; tau_rho
+// holds tau/rho^2 per particle, the stress of the previous sweep).
+template <int Dim>
+struct FluidPairMomentum {
+  ArtificialViscosity av;
+  double h = 0.0, four_nu = 0.0;
+  bool laminar = false, sps = false;
+  template <class P, class V>
+  [[gnu::always_inline]] inline V operator()(const P& pi, const P& pj, const V& rij, const V& vij, double F, double vr,
+                                             double inv_r2e) const {
+    double s = pressure_term(pj.m, pi.p_rho2, pj.p_rho2);
+    if (vr < 0.0) s += av.from_mu(pj.m, h * vr * inv_r2e, pi.c, pj.c, pi.rho, pj.rho);
+    V a = (s * F) * rij;
+    if (laminar) a += laminar_viscosity_factor(four_nu, pj.m, pi.rho, pj.rho, F) * vij;
+    if constexpr (Dim == 2)
+      if (sps) {
+        const V gw = F * rij;
+        const auto& ti = pi.tau_rho;
+        const auto& tj = pj.tau_rho;
+        a[0] += pj.m * ((ti[0] + tj[0]) * gw[0] + (ti[2] + tj[2]) * gw[1]);
+        a[1] += pj.m * ((ti[2] + tj[2]) * gw[0] + (ti[1] + tj[1]) * gw[1]);
+      }
+    return a;
+  }
+};
+}  // namespace
+
+template <int Dim, class Kernel>
+SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fluid, WallSet<Dim> walls)
+    : p_(params), kernel_(params.h), fluid_(std::move(fluid)), walls_(std::move(walls)) {
+  const double s = kernel_.support();
+  support2_ = s * s;
+  eta2_ = 0.01 * p_.h * p_.h;
+  av_ = ArtificialViscosity{p_.alpha, p_.h, eta2_};
+  p_.mk.eta2 = eta2_;
+  cells_.configure(p_.grid_lo, p_.grid_hi, s, p_.periodic);
+  wall_cells_.configure(p_.grid_lo, p_.grid_hi, s, p_.periodic);
+  // Walls are fixed: sort them by cell once, for locality, and build their cell list once.
+  wall_cells_.build(walls_.x);
+  walls_.permute(wall_cells_.order());
+  wall_cells_.build(walls_.x);
+  p_.volume.kappa = lattice_kernel_sum<Dim>(kernel_, p_.dx, p_.staggered_lattice);
+  sort_by_cell();
+  update_eos();
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::update_eos() {
+  const TaitEos& eos = p_.eos;
+  const std::size_t n = fluid_.size();
+  p_rho2_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = fluid_.rho[i];
+    fluid_.p[i] = eos.pressure(rho);
+    fluid_.c[i] = eos.sound_speed(rho);
+    p_rho2_[i] = fluid_.p[i] / (rho * rho);
+  }
+  const std::size_t nw = walls_.size();
+  wall_p_rho2_.resize(nw);
+  if (p_.walls == WallKind::dynamic) {
+    for (std::size_t k = 0; k < nw; ++k) {
+      const double rho = walls_.rho[k];
+      walls_.p[k] = eos.pressure(rho);
+      walls_.c[k] = eos.sound_speed(rho);
+      wall_p_rho2_[k] = walls_.p[k] / (rho * rho);
+    }
+  }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::after_density_update() {
+  if (p_.walls != WallKind::dynamic) return;
+  const double rho0 = p_.eos.rho0;
+  for (auto& r : walls_.rho) r = std::max(r, rho0);
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::pack() {
+  update_eos();
+  cells_.build(fluid_.x);
+  const auto& order = cells_.order();
+  const std::size_t n = fluid_.size();
+  // Neighbour data packed in cell order: one contiguous record per particle, read sequentially by
+  // the pair loop (no indirection, one cache line per neighbour).
+  packed_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    const double ir = 1.0 / fluid_.rho[i];
+    const auto& t = fluid_.tau[i];
+    packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i],
+                        {t[0] * ir, t[1] * ir, t[2] * ir}};
+  }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sweep() {
+  const double t0 = omp_get_wtime();
+  pack();
+  const double t1 = omp_get_wtime();
+
+  const auto& order = cells_.order();
+  const std::size_t n = fluid_.size();
+  const Packed* __restrict nb = packed_.data();
+  const double* __restrict m = fluid_.mass.data();
+  const V* __restrict wx = walls_.x.data();
+  const V* __restrict wv = walls_.v.data();
+  const double support2 = support2_, eta2 = eta2_, eps = p_.xsph_eps;
+  const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic, wall_av = p_.wall_av;
+  const DensityDiffusionTerm diff = p_.diffusion;
+  const bool diffuse = diff.coef > 0.0;
+  const double four_nu = 4.0 * p_.nu;
+  const bool sps = p_.sps;
+  const SpsModel sps_model = p_.sps_model;
+  const bool laminar = four_nu > 0.0;
+  const Kernel K = kernel_;
+  const ArtificialViscosity av = av_;
+  const MonaghanKosWall<Dim> mk = p_.mk;
+  const V g = p_.gravity;
+  const double h = p_.h;
+  const FluidPairMomentum<Dim> mom{av, h, four_nu, laminar, sps};
+  double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
+
+#pragma omp parallel for schedule(static) reduction(max : max_acc2, max_mu, max_c)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    const Packed& pi_ = nb[k];
+    const V xi = pi_.x, vi = pi_.v;
+    const double rhoi = pi_.rho, ci = pi_.c, pi = pi_.p_rho2;
+    V a{}, xs{};
+    double dr = 0.0, mu = 0.0;
+    std::array<double, 4> grad{};  // SPS: du/dx, du/dz, dw/dx, dw/dz
+    // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
+    // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
+    typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+    const int nr = cells_.neighbour_ranges(xi, ranges);
+    for (int q = 0; q < nr; ++q) {
+      const V xs_i = xi - ranges[q].shift;  // x_i - (x_j + shift) = (x_i - shift) - x_j
+      for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+        const Packed& pj = nb[kk];
+        const V rij = xs_i - pj.x;
+        const double r2 = norm2(rij);
+        if (r2 >= support2 || kk == k) continue;
+        const double r = std::sqrt(r2);
+        const double F = K.grad_factor(r);
+        const V vij = vi - pj.v;
+        const double vr = dot(vij, rij);
+        const double inv_r2e = 1.0 / (r2 + eta2);
+        a += mom(pi_, pj, rij, vij, F, vr, inv_r2e);
+        dr += continuity_term(pj.m, vr, F);
+        if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
+        if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
+        if constexpr (Dim == 2) if (sps) {  // velocity gradient for the next sweep's SPS stress
+          const V gw = F * rij;
+          const double vol = pj.m / pj.rho;
+          const V du = pj.v - vi;
+          grad[0] += vol * du[0] * gw[0];
+          grad[1] += vol * du[0] * gw[1];
+          grad[2] += vol * du[1] * gw[0];
+          grad[3] += vol * du[1] * gw[1];
+        }
+        mu = std::max(mu, std::abs(vr) * inv_r2e);
+      }
+    }
+    // Fluid-wall pairs.
+    if (dyn) {
+      // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
+      // terms as fluid neighbours, with the wall particle's own density and pressure.
+      const double* __restrict wrho = walls_.rho.data();
+      const double* __restrict wm = walls_.mass.data();
+      const double* __restrict wc = walls_.c.data();
+      const double* __restrict wpr2 = wall_p_rho2_.data();
+      const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
+      for (int q = 0; q < nwr; ++q) {
+        const V xs_i = xi - ranges[q].shift;
+        for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
+          const V rij = xs_i - wx[j];
+          const double r2 = norm2(rij);
+          if (r2 >= support2) continue;
+          const double r = std::sqrt(r2);
+          const double F = K.grad_factor(r);
+          const V vij = vi - wv[j];
+          const double vr = dot(vij, rij);
+          const double inv_r2e = 1.0 / (r2 + eta2);
+          double s = pressure_term(wm[j], pi, wpr2[j]);
+          if (vr < 0.0 && wall_av) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
+          a += (s * F) * rij;
+          if (laminar) {
+            const V& nw = walls_.normal[j];
+            const double d_w = walls_.db_minus[j];
+            const double beta = norm2(nw) > 0.0 ? no_slip_factor(d_w, dot(rij, nw) - d_w) : 1.0;
+            a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F)) * vij;
+          }
+          dr += continuity_term(wm[j], vr, F);
+          mu = std::max(mu, std::abs(vr) * inv_r2e);
+        }
+      }
+    } else {
+      const V* __restrict wn = walls_.normal.data();
+      const double vol_i = m[i] / rhoi;
+      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j, const V& shift) {
+        const V rij = xi - (wx[j] + shift);
+        const double r2 = norm2(rij);
+        if (r2 >= support2) return;
+        a += mk.repulsion(xi, vi, ci, wx[j] + shift, wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
+                          walls_.two_sided[j] != 0);
+        const double r = std::sqrt(r2);
+        const V vij = vi - wv[j];
+        a += mk.friction(vol_i, r2, K.grad_factor(r)) * vij;
+        mu = std::max(mu, dt_mu(dot(vij, rij), r2, eta2));
+      });
+    }
+    a += g;
+    if (fluid_.zone[i] != kZoneFluid) {  // open-boundary buffer: kinematic, rates overridden
+      a = V{};
+      xs = V{};
+      if (fluid_.zone[i] == kZoneInlet) dr = 0.0;  // inlet density held hydrostatic
+    }
+    if constexpr (Dim == 2)
+      if (sps) fluid_.tau[i] = sps_model.stress(grad, fluid_.nu_t[i]);  // read by the next sweep (packed copy)
+    fluid_.acc[i] = a;
+    fluid_.drho[i] = dr;
+    fluid_.vmove[i] = vi + xs;
+    max_acc2 = std::max(max_acc2, norm2(a));
+    max_mu = std::max(max_mu, mu);
+    max_c = std::max(max_c, ci);
+  }
+
+  // Dynamic wall particles: continuity from their fluid neighbours (Crespo et al. 2007), optionally with
+  // the density-diffusion term towards those neighbours (delta-SPH, Molteni & Colagrossi 2009, with
+  // Fourtakas et al. 2019's hydrostatic part; physics.wall_density_diffusion). Without it the wall's
+  // density integrates the fluid's fluctuations, and the floor rho >= rho0 (after_density_update)
+  // rectifies them: under a turbulent roller the bed's pressure drifts to several times hydrostatic
+  // (docs/validation.md, the obstacle case). The term is one-sided: the fluid's continuity is unchanged.
+  if (dyn) {
+    const std::size_t nw = walls_.size();
+    const bool wall_diffuse = diffuse && p_.wall_diffusion;
+    const double* __restrict wrho_k = walls_.rho.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < nw; ++k) {
+      const V xk = wx[k], vk = wv[k];
+      const double rhok = wrho_k[k];
+      double dr = 0.0;
+      typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+      const int nr = cells_.neighbour_ranges(xk, ranges);
+      for (int q = 0; q < nr; ++q) {
+        const V xs_k = xk - ranges[q].shift;
+        for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+          const Packed& pj = nb[kk];
+          const V rkj = xs_k - pj.x;
+          const double r2 = norm2(rkj);
+          if (r2 >= support2) continue;
+          const double F = K.grad_factor(std::sqrt(r2));
+          dr += continuity_term(pj.m, dot(vk - pj.v, rkj), F);
+          if (wall_diffuse) dr += diff(rhok, pj.rho, pj.m, g, rkj, F, r2, 1.0 / (r2 + eta2));
+        }
+      }
+      // Walls under an open boundary's buffer hold their density: the buffer's particles move
+      // kinematically and leave (or enter) abruptly at its end, so the continuity sum there measures
+      // the particles' removal, not a compression, and integrated it drove the outlet bed's density
+      // to many times rho0. The buffer's fluid feels no wall force, and the basin's fluid within 2h
+      // of the buffer sees these walls at the start's (hydrostatic) density.
+      const double xw = xk[0];
+      if ((p_.open.outlet && xw >= p_.open.out_x_start) || (p_.open.inlet && xw < p_.open.in_x_hi)) dr = 0.0;
+      walls_.drho[k] = dr;
+    }
+  }
+
+  stats_ = SweepStats{std::sqrt(max_acc2), max_mu, max_c};
+  const double dt_f = stats_.max_acc > 0.0 ? std::sqrt(h / stats_.max_acc) : 1e300;
+  const double dt_cv = h / (stats_.max_c + h * stats_.max_mu);
+  double dt = p_.cfl * std::min(dt_f, dt_cv);
+  // Viscous diffusion limit (Morris, Fox & Zhu 1997): dt <= 0.125 h^2 / nu, tightened for the verlet
+  // scheme (viscous_dt_factor, sim/simulation.cpp).
+  if (p_.nu > 0.0) dt = std::min(dt, p_.viscous_dt_factor * 0.125 * h * h / p_.nu);
+  if (p_.dt_max) dt = std::min(dt, *p_.dt_max);
+  if (!(dt == dt)) dt = 0.0;  // NaN: reported as unstable by the caller
+  dt_est_ = std::min(dt_est_, dt);
+  ++sweeps_;
+  const double t2 = omp_get_wtime();
+  t_neigh_ += t1 - t0;
+  t_sweep_ += t2 - t0;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::dt_estimate() const {
+  return dt_est_;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::set_body_velocity(int body, const V& v) {
+  if (body < 0) return;
+  const auto b = static_cast<std::size_t>(body);
+  if (body_v_.size() <= b) body_v_.resize(b + 1, V{});
+  body_v_[b] = v;
+  moving_ = false;
+  for (const V& u : body_v_) moving_ = moving_ || norm2(u) > 0.0;
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if (walls_.body[k] == body) walls_.v[k] = v;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::move_walls(double dt) {
+  if (!moving_ || dt == 0.0) return;
+  const double t0 = omp_get_wtime();
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const auto b = walls_.body[k];
+    if (b >= 0 && static_cast<std::size_t>(b) < body_v_.size()) walls_.x[k] += dt * body_v_[static_cast<std::size_t>(b)];
+  }
+  wall_cells_.build(walls_.x);
+  walls_.permute(wall_cells_.order());
+  wall_cells_.build(walls_.x);
+  t_neigh_ += omp_get_wtime() - t0;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sort_by_cell() {
+  const double t0 = omp_get_wtime();
+  cells_.build(fluid_.x);
+  fluid_.permute(cells_.order());
+  cells_.build(fluid_.x);
+  t_neigh_ += omp_get_wtime() - t0;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
+  return remove_outside(mass, nullptr);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>& loss) {
+  return remove_outside(mass, &loss);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>* loss) {
+  const std::size_t n = fluid_.size();
+  std::vector<char> keep(n, 1);
+  std::size_t removed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : removed)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < Dim; ++d) {
+      const double xd = fluid_.x[i][d];
+      if (p_.periodic[static_cast<std::size_t>(d)]) continue;
+      if (xd < p_.domain_lo[d] || xd > p_.domain_hi[d]) keep[i] = 0;  // NaN stays: check_state reports it
+    }
+    removed += keep[i] ? 0 : 1;
+  }
+  if (removed == 0) return 0;
+  if (loss) record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
+  mass += remove(keep);
+  return removed;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::remove(const std::vector<char>& keep) {
+  double mass = 0.0;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (!keep[i]) mass += fluid_.mass[i];
+  fluid_.compact(keep);
+  cells_.build(fluid_.x);
+  p_rho2_.resize(fluid_.size());
+  return mass;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::append(std::size_t n) {
+  const std::size_t first = fluid_.size();
+  fluid_.resize(first + n);
+  p_rho2_.resize(fluid_.size());
+  return first;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::filter_density(DensityFilterKind kind) {
+  if (kind == DensityFilterKind::none) return 0;
+  cells_.build(fluid_.x);
+  const DensityFilterStats st =
+      kind == DensityFilterKind::shepard ? shepard_filter(fluid_, cells_, kernel_) : mls_filter(fluid_, cells_, kernel_);
+  update_eos();
+  return st.singular;
+}
+
+template <int Dim, class Kernel>
+VolumeCorrectionStats SphSystem<Dim, Kernel>::correct_volume() {
+  cells_.build(fluid_.x);
+  const bool dyn = p_.walls == WallKind::dynamic;  // dynamic wall particles fill the support by the walls
+  const VolumeCorrectionStats st =
+      froude::correct_volume(fluid_, cells_, dyn ? &walls_ : nullptr, dyn ? &wall_cells_ : nullptr, kernel_, p_.volume);
+  update_eos();
+  return st;
+}
+
+template <int Dim, class Kernel>
+Vec<Dim> SphSystem<Dim, Kernel>::wall_pair_acc(std::uint32_t i, const V& xi, std::size_t k) const {
+  const V xk = walls_.x[k], vk = walls_.v[k], nk = walls_.normal[k];
+  const V rik = xi - xk;  // r_ij of the fluid particle i and wall particle k
+  const double r2 = norm2(rik);
+  if (r2 >= support2_) return V{};
+  const double r = std::sqrt(r2);
+  const double F = kernel_.grad_factor(r);
+  const V vik = fluid_.v[i] - vk;
+  const double rhoi = fluid_.rho[i];
+  V a{};  // acceleration of fluid particle i due to wall particle k, exactly as in sweep()
+  if (p_.walls == WallKind::dynamic) {
+    const double vr = dot(vik, rik), inv_r2e = 1.0 / (r2 + eta2_);
+    double s = pressure_term(walls_.mass[k], p_rho2_[i], wall_p_rho2_[k]);
+    if (vr < 0.0 && p_.wall_av) s += av_.from_mu(walls_.mass[k], p_.h * vr * inv_r2e, fluid_.c[i], walls_.c[k], rhoi, walls_.rho[k]);
+    a += (s * F) * rik;
+    if (p_.nu > 0.0) {
+      const double d_w = walls_.db_minus[k];
+      const double beta = norm2(nk) > 0.0 ? no_slip_factor(d_w, dot(rik, nk) - d_w) : 1.0;
+      a += (beta * laminar_viscosity_factor(4.0 * p_.nu, walls_.mass[k], rhoi, walls_.rho[k], F)) * vik;
+    }
+  } else {
+    a += p_.mk.repulsion(xi, fluid_.v[i], fluid_.c[i], xk, vk, nk, walls_.db_minus[k], walls_.db_plus[k],
+                         walls_.two_sided[k] != 0);
+    a += p_.mk.friction(fluid_.mass[i] / rhoi, r2, F) * vik;
+  }
+  return a;
+}
+
+template <int Dim, class Kernel>
+std::vector<Vec<Dim>> SphSystem<Dim, Kernel>::wall_forces() {
+  update_eos();
+  cells_.build(fluid_.x);
+  const std::size_t nw = walls_.size();
+  std::vector<V> force(nw);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < nw; ++k) {
+    V f{};
+    cells_.for_each_candidate(walls_.x[k], [&](std::uint32_t i, const V& shift) {
+      f -= fluid_.mass[i] * wall_pair_acc(i, fluid_.x[i] + shift, k);  // Newton's third law: the wall feels -m_i a_ik
+    });
+    force[k] = f;
+  }
+  return force;
+}
+
+template <int Dim, class Kernel>
+std::vector<double> SphSystem<Dim, Kernel>::plane_stress_x(double x0, double spacing, std::size_t n_planes) {
+  pack();
+  const std::size_t n = fluid_.size();
+  const Packed* __restrict nb = packed_.data();
+  const double support2 = support2_, eta2 = eta2_, support = std::sqrt(support2_);
+  const Kernel K = kernel_;
+  const FluidPairMomentum<Dim> mom{av_, p_.h, 4.0 * p_.nu, p_.nu > 0.0, p_.sps};
+  const auto last = static_cast<double>(n_planes) - 1.0;
+  std::vector<double> total(n_planes, 0.0);
+  if (n_planes == 0 || !(spacing > 0.0)) return total;
+#pragma omp parallel
+  {
+    std::vector<double> local(n_planes, 0.0);
+    typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const Packed& pi_ = nb[k];
+      const V xi = pi_.x;
+      if (!std::isfinite(xi[0])) continue;  // a diverged particle (check_state reports it) crosses no plane
+      // Planes X_p = x0 + p spacing with x_j < X_p <= x_i for some neighbour j (x_j > x_i - support).
+      const double hi_f = std::floor((xi[0] - x0) / spacing);
+      if (hi_f < 0.0 || std::floor((xi[0] - support - x0) / spacing) + 1.0 > last) continue;
+      const double top = std::min(hi_f, last);
+      const int nr = cells_.neighbour_ranges(xi, ranges);
+      for (int q = 0; q < nr; ++q) {
+        const V xs_i = xi - ranges[q].shift;
+        for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+          const Packed& pj = nb[kk];
+          const V rij = xs_i - pj.x;
+          const double r2 = norm2(rij);
+          if (!(r2 < support2) || kk == k || !(rij[0] > 0.0)) continue;  // j upstream of i: each pair once (NaN: none)
+          const double lo_f = std::max(0.0, std::floor((xi[0] - rij[0] - x0) / spacing) + 1.0);
+          if (lo_f > top) continue;
+          const double r = std::sqrt(r2);
+          const V vij = pi_.v - pj.v;
+          // The force of j (upstream) on i (downstream): m_i (dv_i/dt)_j.
+          const double f = pi_.m * mom(pi_, pj, rij, vij, K.grad_factor(r), dot(vij, rij), 1.0 / (r2 + eta2))[0];
+          for (auto p = static_cast<std::size_t>(lo_f); p <= static_cast<std::size_t>(top); ++p) local[p] += f;
+        }
+      }
+    }
+    // Fluid-wall pairs across the planes: the section runs on through the wall particles, so that two
+    // planes' fluxes differ by exactly the force on the wall particles between them (wall_forces()). Near
+    // the bed the pressure is carried partly by these pairs (the fluid's own support is cut by the bed).
+    const std::size_t nw = walls_.size();
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < nw; ++k) {
+      const double xk = walls_.x[k][0];
+      if (std::floor((xk + support - x0) / spacing) < 0.0 || std::floor((xk - support - x0) / spacing) + 1.0 > last) continue;
+      cells_.for_each_candidate(walls_.x[k], [&](std::uint32_t i, const V& shift) {
+        const V xi = fluid_.x[i] + shift;
+        if (!std::isfinite(xi[0])) return;
+        const double lo = std::min(xi[0], xk), hi = std::max(xi[0], xk);  // planes lo < X_p <= hi
+        const double lo_f = std::max(0.0, std::floor((lo - x0) / spacing) + 1.0);
+        const double top = std::min(std::floor((hi - x0) / spacing), last);
+        if (lo_f > top || norm2(xi - walls_.x[k]) >= support2) return;
+        // The force of the upstream particle on the downstream one: m_i a_ik on the fluid particle if it is
+        // downstream, its reaction -m_i a_ik on the wall particle if that is.
+        const double fx = fluid_.mass[i] * wall_pair_acc(i, xi, k)[0];
+        const double f = xi[0] > xk ? fx : -fx;
+        for (auto p = static_cast<std::size_t>(lo_f); p <= static_cast<std::size_t>(top); ++p) local[p] += f;
+      });
+    }
+#pragma omp critical
+    for (std::size_t p = 0; p < n_planes; ++p) total[p] += local[p];
+  }
+  return total;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::wrap_periodic() {
+  for (int d = 0; d < Dim; ++d) {
+    if (!p_.periodic[static_cast<std::size_t>(d)]) continue;
+    const double lo = p_.domain_lo[d], L = p_.domain_hi[d] - p_.domain_lo[d];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < fluid_.size(); ++i) {
+      double& xd = fluid_.x[i][d];
+      if (xd < lo || xd >= lo + L) xd -= L * std::floor((xd - lo) / L);
+    }
+  }
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::pressure_at(const V& x) const {
+  double num = 0.0, den = 0.0;
+  cells_.for_each_candidate(x, [&](std::uint32_t j, const V& shift) {
+    const double r2 = norm2(x - (fluid_.x[j] + shift));
+    if (r2 >= support2_) return;
+    const double w = kernel_.w(std::sqrt(r2)) * fluid_.mass[j] / fluid_.rho[j];
+    num += fluid_.p[j] * w;
+    den += w;
+  });
+  return den > 0.0 ? num / den : 0.0;
+}
+
+template class SphSystem<2, WendlandC2<2>>;
+template class SphSystem<2, CubicSpline<2>>;
+
+}  // namespace froude

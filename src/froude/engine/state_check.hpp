@@ -1,0 +1,38 @@
+// The instability check of a state: the first fluid or wall particle whose position, velocity or
+// density is not finite, or whose density is outside [1 - max_density_deviation, 1 + ...] rho0.
+// Walls get the same check and the same diagnosis (kind, id, body, position, quantity) as fluid: a
+// dynamic wall particle's density comes from its continuity equation and can blow up on its own.
+// One exception: wall particles deeper inside an open-boundary buffer than the kernel support (x
+// outside [felt_x_lo, felt_x_hi]) meet only buffer particles, which move kinematically, so the
+// computed flow does not feel them; their density is reported (BufferWalls), not a stop.
+#pragma once
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "froude/engine/particles/particle_set.hpp"
+
+namespace froude {
+
+// |rho / rho0 - 1| above this stops a run (a weakly compressible run stays within a few per cent).
+inline constexpr double max_density_deviation = 0.5;
+
+// The diagnosis of the worst particle ("non-finite ... of wall particle id 7 (body \"channel\") at
+// (x, z) = (...) m", "density ... of fluid particle id 3 at ..."), or none. Non-finite values come
+// first (fluid, then walls), then the largest density deviation (fluid, then walls); ties go to the
+// lowest index, whatever the thread count. `bodies` names WallSet::body ("" = an unnamed wall).
+// The worst density of the wall particles that only buffer particles meet.
+struct BufferWalls {
+  double deviation = 0.0;  // largest |rho / rho0 - 1|
+  std::string where;       // its density and particle, as in a diagnosis
+  double x = 0.0;          // its position along the flume, m
+};
+
+std::optional<std::string> find_unstable_particle(const FluidSet<2>& fluid, const WallSet<2>& walls, double rho0,
+                                                  const std::vector<std::string>& bodies = {},
+                                                  double felt_x_lo = -std::numeric_limits<double>::infinity(),
+                                                  double felt_x_hi = std::numeric_limits<double>::infinity(),
+                                                  BufferWalls* buffer_walls = nullptr);
+
+}  // namespace froude

@@ -1,0 +1,113 @@
+#include "froude/flume/jump_report.hpp"
+
+#include <fmt/format.h>
+
+#include <initializer_list>
+
+#include "froude/io/json_read.hpp"
+
+namespace froude {
+namespace {
+
+double num(const io::Json* j, std::initializer_list<const char*> path) { return io::number_at(j, path); }
+
+std::string f3(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "n/a"; }
+std::string f4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "n/a"; }
+
+}  // namespace
+
+JumpContext jump_context(const CaseSpec& s) {
+  JumpContext c;
+  c.g = std::hypot(s.gravity[0], s.gravity[1]);
+  // Laminar viscosity at the wall, Monaghan-Kos wall friction, or the SPS stress next to the bed.
+  c.bed_shear_modelled =
+      s.laminar_viscosity > 0.0 || s.walls == WallKind::monaghan_kos || s.turbulence == Turbulence::sps;
+  if (!s.flume) return c;
+  const Flume& f = *s.flume;
+  if (f.inlet) c.F1_asked = f.inlet->velocity / std::sqrt(c.g * f.inlet->depth);
+  if (f.outlet && f.outlet->hold_toe_at) c.toe_target = *f.outlet->hold_toe_at;
+  if (f.tailgate && f.tailgate->hold_toe_at) c.toe_target = *f.tailgate->hold_toe_at;
+  if (f.inlet && f.inlet->hold_toe_at) c.toe_target = *f.inlet->hold_toe_at;
+  if (f.porous) {
+    c.porosity_asked = f.porous->porosity;
+    c.array_x = f.porous->x;
+    c.array_length = f.porous->length;
+  } else if (f.obstacle) {
+    c.porosity_asked = 0.0;
+    c.array_x = f.obstacle->x;
+    c.array_length = f.obstacle->thickness;
+  }
+  return c;
+}
+
+JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
+  JumpVerdict v;
+  const double y1 = num(&j, {"y1"}), F1 = num(&j, {"F1"}), x_toe = num(&j, {"x_toe"});
+  const double out_in = num(&j, {"mass_balance", "window_out_over_in"}), drift = num(&j, {"toe_velocity"});
+  v.steady = c.status == "completed" && std::isfinite(out_in) && std::abs(out_in - 1.0) <= kSteadyMass &&
+             std::isfinite(drift) && std::isfinite(y1) && std::abs(drift) <= kSteadyToe * std::sqrt(c.g * y1);
+  auto& w = v.warnings;
+  if (c.status != "completed") w.push_back("run " + c.status);
+  const double samples = num(&j, {"samples"});
+  if (!(samples >= kMinSamples))
+    w.push_back(fmt::format("only {} samples in the averaging window (at least {}: time.average_from, time.series_interval)",
+                            f3(samples), kMinSamples));
+  if (const io::Json* m = j.find("message"); m && m->kind() == io::Json::Kind::String) w.push_back(m->as_string());
+  if (!v.steady && c.status == "completed")
+    w.push_back(fmt::format("not steady: outflow/inflow {} over the window, toe drift {} m/s (run longer or average later)",
+                            f4(out_in), f3(drift)));
+  if (std::isfinite(c.toe_target) && std::isfinite(x_toe) && std::isfinite(y1) &&
+      std::abs(x_toe - c.toe_target) > kToeTolerance_y1 * y1)
+    w.push_back(fmt::format("toe at {} m, off its target {} m", f3(x_toe), f3(c.toe_target)));
+  if (c.porosity_asked < 1.0 && std::isfinite(c.array_x) && std::isfinite(x_toe) && std::isfinite(y1) &&
+      (x_toe < c.array_x - kToeTolerance_y1 * y1 || x_toe > c.array_x + c.array_length))
+    w.push_back(fmt::format("toe off the array ({} m; the array spans {}-{} m)", f3(x_toe), f3(c.array_x),
+                            f3(c.array_x + c.array_length)));
+  if (std::isfinite(F1) && std::isfinite(c.F1_asked) && std::abs(F1 / c.F1_asked - 1.0) > kF1Tolerance)
+    w.push_back(fmt::format("measured F1 {} is {:+.0f} % from the inflow's {}", f3(F1), 100.0 * (F1 / c.F1_asked - 1.0),
+                            f3(c.F1_asked)));
+  const double beta1 = num(&j, {"momentum_balance", "beta1"}), p1 = num(&j, {"momentum_balance", "pressure_over_hydrostatic1"});
+  if ((std::isfinite(beta1) && beta1 > kUniformBeta) || (std::isfinite(p1) && p1 < kUniformPressure))
+    w.push_back(fmt::format("the y1 section is not in uniform supercritical flow (beta1 = {}, pressure {} of hydrostatic): "
+                            "y1 and F1 are unreliable; set jump.y1_section upstream of the toe",
+                            f3(beta1), f3(p1)));
+  if (!c.bed_shear_modelled)
+    w.push_back("bed shear unavailable: no modelled stress (physics.laminar_viscosity, physics.turbulence = \"sps\"); "
+                "bed_shear.csv's tau_av_mean is what the artificial viscosity transmits (numerical)");
+  return v;
+}
+
+std::string engineer_report(const io::Json& j, const JumpContext& c, const JumpVerdict& v) {
+  const io::Json* win = j.find("window");
+  double t0 = std::nan(""), t1 = std::nan("");
+  if (win && win->kind() == io::Json::Kind::Array && win->size() == 2) {
+    t0 = win->at(0).kind() == io::Json::Kind::Number ? win->at(0).as_number() : t0;
+    t1 = win->at(1).kind() == io::Json::Kind::Number ? win->at(1).as_number() : t1;
+  }
+  std::string r = fmt::format("hydraulic jump, averaged over {} samples (t = {}..{} s):\n", f3(num(&j, {"samples"})), f3(t0), f3(t1));
+  const double ratio = num(&j, {"y2_over_y1"}), YB = num(&j, {"y2_over_y1_belanger"}), y2 = num(&j, {"y2"});
+  r += fmt::format("  inflow   F1 = {} (inflow {}), y1 = {} m, V1 = {} m/s, q = {} m^2/s\n", f3(num(&j, {"F1"})),
+                   f3(c.F1_asked), f4(num(&j, {"y1"})), f3(num(&j, {"V1"})), f3(num(&j, {"q"})));
+  r += fmt::format("  depths   y2 = {} m, y2/y1 = {} (Belanger {}: {})\n", f4(y2), f3(ratio), f3(YB),
+                   std::isfinite(ratio / YB) ? fmt::format("{:+.1f} %", 100.0 * (ratio / YB - 1.0)) : "n/a");
+  r += fmt::format("  energy   E_L/E1 = {} (a free jump at this F1: {})\n", f3(num(&j, {"EL_over_E1"})),
+                   f3(num(&j, {"EL_over_E1_belanger"})));
+  const double Lj = num(&j, {"jump_length"});
+  r += fmt::format("  length   L_j = {} m = {} y2 (classical free jump about 6 y2); roller {} m\n", f3(Lj), f3(Lj / y2),
+                   f3(num(&j, {"roller_length"})));
+  r += fmt::format("  toe      x = {} +- {} m", f3(num(&j, {"x_toe"})), f3(num(&j, {"x_toe_spread"})));
+  r += std::isfinite(c.toe_target) ? fmt::format(", held at {} m", f3(c.toe_target)) : std::string();
+  r += std::isfinite(c.array_x) ? fmt::format(" (array {}-{} m)\n", f3(c.array_x), f3(c.array_x + c.array_length)) : "\n";
+  if (const io::Json* p = j.find("porous")) {
+    const double built = num(p, {"porosity_geometric"}), n = num(p, {"cylinders"});
+    r += n > 0 ? fmt::format("  array    porosity {} built (asked {}): {} cylinders in {} staggered rows\n", f3(built),
+                             f3(c.porosity_asked), f3(n), f3(num(p, {"rows"})))
+               : fmt::format("  array    porosity {}: a solid block\n", f3(built));
+  }
+  r += fmt::format("  steady   {} (outflow/inflow {}, toe drift {} m/s)\n", v.steady ? "yes" : "no",
+                   f4(num(&j, {"mass_balance", "window_out_over_in"})), f3(num(&j, {"toe_velocity"})));
+  for (const auto& w : v.warnings) r += "  warning: " + w + "\n";
+  return r;
+}
+
+}  // namespace froude
