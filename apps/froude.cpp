@@ -22,6 +22,7 @@
 #include "froude/flume/reanalyse.hpp"
 #include "froude/engine/run.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_run.hpp"
 #include "froude/study/study.hpp"
 #include "froude/study/study_table.hpp"
 
@@ -221,9 +222,10 @@ int main(int argc, char** argv) {
                                 overrides);
     if (resume) case_file = (std::filesystem::path(resume_dir) / "resolved.toml").string();
     if (check->parsed()) {
-      froude::Simulation sim(spec);
+      const froude::RunSetup setup = froude::flume_run_setup(spec);
+      froude::Simulation sim(spec, setup.scene);
       for (const auto& w : sim.derived().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-      std::cout << froude::resolved_case_toml(spec, sim.derived());
+      std::cout << froude::resolved_case_toml(spec, sim.derived(), setup.derived_toml);
       if (estimate) {
         // On stderr, so that stdout stays a case file.
         const froude::DerivedValues& d = sim.derived();
@@ -252,7 +254,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     opt.on_warning = [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); };
     if (resume) opt.out_dir = resume_dir;
-    const froude::RunResult r = resume ? froude::resume_run(resume_dir, opt) : froude::run_case(spec, opt);
+    const froude::RunResult r = resume ? froude::resume_flume_run(resume_dir, opt) : froude::run_flume_case(spec, opt);
     std::printf("\n%s: t = %.4g s in %lld steps, %.1f s wall, %zu fluid + %zu wall particles, %.3g particle-steps/s\n",
                 r.status == froude::RunStatus::completed     ? "completed"
                 : r.status == froude::RunStatus::interrupted ? "interrupted"

@@ -47,6 +47,11 @@ set_tests_properties(case_reference PROPERTIES LABELS cli TIMEOUT 60)
 # Checkpoint and restart: killed and resumed runs against the uninterrupted ones, bit for bit.
 add_test(NAME cli_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_checkpoint.sh $<TARGET_FILE:froude> ${CMAKE_SOURCE_DIR}/cases)
 set_tests_properties(cli_checkpoint PROPERTIES LABELS cli TIMEOUT 300)
+# The layers (ARCHITECTURE.md): every include of src/froude/ points to its own layer or one below
+# (engine never flume/ or study/, flume never study/), each layer folder has its LAYER.md, no source
+# file over 500 lines.
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layers.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS cli TIMEOUT 60)
 
 # The study layer: the plotting script and report on a synthetic study (python3 with matplotlib), and
 # `froude study` end to end on a tiny study (label "study").

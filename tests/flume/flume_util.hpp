@@ -12,6 +12,7 @@
 #include "froude/flume/jump.hpp"
 #include "froude/io/json.hpp"
 #include "froude/engine/run.hpp"
+#include "froude/flume/flume_run.hpp"
 #include "../verification/verification_util.hpp"
 
 namespace froude::test {
@@ -22,7 +23,7 @@ inline io::Json run(const CaseSpec& spec, const std::string& tag, RunResult* out
   o.out_dir = std::filesystem::temp_directory_path() / ("froude_vjump_" + tag);
   o.progress = false;
   o.frames = false;
-  RunResult r = run_case(spec, o);
+  RunResult r = run_flume_case(spec, o);
   EXPECT_EQ(r.status, RunStatus::completed) << r.message;
   std::printf("%s", r.report.c_str());
   if (out) *out = r;

@@ -12,6 +12,8 @@
 #include "froude/core/error.hpp"
 #include "froude/engine/geometry/estimate.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_run.hpp"
+#include "froude/flume/flume_scene.hpp"
 
 using namespace froude;
 
@@ -57,7 +59,7 @@ opening = 0.1
 std::string case_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
     const CaseSpec s = parse_case_string(text, overrides, "test");
-    Simulation sim(s);
+    Simulation sim = flume_simulation(s);
   } catch (const CaseError& e) {
     return e.key + " | " + e.what();
   }
@@ -67,7 +69,7 @@ std::string case_error(const std::string& text, const std::vector<std::string>& 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::vector<std::string> warnings_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const Simulation sim(parse_case_string(text, overrides, "test"));
+  const Simulation sim = flume_simulation(parse_case_string(text, overrides, "test"));
   return sim.derived().warnings;
 }
 
@@ -105,7 +107,7 @@ TEST(CaseChecks, ParticleBudgetIsCheckedBeforeBuilding) {
   // The limit is a key; the estimate is close to the count built.
   EXPECT_TRUE(has(case_error(kTank, {"numerics.max_particles=100"}), "numerics.dx"));
   EXPECT_TRUE(has(case_error(kTank, {"numerics.max_particles=0"}), "numerics.max_particles"));
-  const Simulation sim(parse_case_string(kTank));
+  const Simulation sim = flume_simulation(parse_case_string(kTank));
   const double built = static_cast<double>(sim.derived().n_fluid + sim.derived().n_wall);
   EXPECT_NEAR(sim.derived().particles_estimated / built, 1.0, 0.1);
   // A flume 1e5 wall heights long: the key is the length.
@@ -176,7 +178,7 @@ TEST(CaseChecks, NamedWarnings) {
 // particle carries, plus the neighbour grids. Above numerics.max_memory_gb the case is refused with the
 // key that drives it: dx for the particles, domain.max for a grid over a huge, nearly empty domain.
 TEST(CaseChecks, MemoryBudgetIsCheckedBeforeBuilding) {
-  const Simulation sim(parse_case_string(kTank));
+  const Simulation sim = flume_simulation(parse_case_string(kTank));
   const DerivedValues& d = sim.derived();
   // The per-particle bytes are at least the FluidSet's own arrays (21 arrays: 9 vectors of 2 doubles,
   // 8 doubles, an int64, an int8, 3 doubles of SPS stress, a double: 249 B) and the whole is the parts.

@@ -18,6 +18,8 @@
 #include "froude/flume/reanalyse.hpp"
 #include "froude/engine/run.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_run.hpp"
+#include "froude/flume/flume_scene.hpp"
 
 using namespace froude;
 
@@ -44,7 +46,7 @@ depth = 0.0
 std::string expect_case_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
     const CaseSpec s = parse_case_string(text, overrides, "test");
-    Simulation sim(s);
+    Simulation sim = flume_simulation(s);
   } catch (const CaseError& e) {
     return e.key + " | " + e.what();
   }
@@ -73,7 +75,7 @@ TEST(Flume, InletFromDischargeAndFroudeMatchesTheSeed) {
       EXPECT_NEAR(s.flume->inlet->velocity * y1, 10.96, 1e-12);
       const double F1 = s.flume->inlet->velocity / std::sqrt(9.81 * y1);
       EXPECT_NEAR(F1 / e[0] - 1.0, 0.0, 1.5 * 0.5 * dx / y1 + 1e-9) << "F1 = " << e[0] << ", dx = " << dx;
-      Simulation sim(s);  // and the flume builds (its inlet-depth check passes)
+      Simulation sim = flume_simulation(s);  // and the flume builds (its inlet-depth check passes)
     }
   }
 }
@@ -83,8 +85,9 @@ TEST(Flume, InletVelocityAndBuffers) {
   ASSERT_TRUE(s.flume && s.flume->inlet);
   const double V1 = 3.5 * std::sqrt(9.81 * 0.1);  // F1 = V1 / sqrt(g y1)
   EXPECT_NEAR(s.flume->inlet->velocity, V1, 1e-12);
-  Simulation sim(s);
-  const auto& L = *sim.derived().flume;
+  Simulation sim = flume_simulation(s);
+  const FlumeScene scene = flume_scene(s);
+  const auto& L = *scene.layout;
   EXPECT_NEAR(L.q, V1 * 0.1, 1e-12);
   // Buffers: 2h + dx rounded up to whole dx (h = 1.3 dx: 3.6 dx -> 4 dx).
   EXPECT_NEAR(L.in_x_hi - L.in_x_lo, 0.08, 1e-12);
@@ -112,7 +115,7 @@ TEST(Flume, InletInsertsColumnsAndCountsMass) {
   // After the buffer has moved n dx, n new columns have been created: mass_in = n * rows * rho dx^2,
   // and held = initial + in - out - lost exactly (a conservation identity of the bookkeeping).
   const CaseSpec s = parse_case_string(kInletFlume, {"flume.length=0.6", "flume.jump_start=0.3"}, "test");
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   const double V1 = s.flume->inlet->velocity;
   while (sim.time() < 0.02) sim.step();
   const double moved = V1 * sim.time();
@@ -130,7 +133,7 @@ TEST(Flume, InletInsertsColumnsAndCountsMass) {
 // of travel, the same bookkeeping as above with V1 replaced).
 TEST(Flume, InletVelocityCanBeAdjusted) {
   const CaseSpec s = parse_case_string(kInletFlume, {"flume.length=0.6", "flume.jump_start=0.3"}, "test");
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   const double V = 1.2 * s.flume->inlet->velocity;
   sim.engine().set_inlet_velocity(V);
   EXPECT_EQ(sim.engine().inlet_velocity(), V);
@@ -187,7 +190,7 @@ x = 8.0
 crest = 0.6
 )";
   const CaseSpec s = parse_case_string(text, {}, "test");
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   const auto& f = sim.engine().fluid();
   const double t_gate = std::ceil(2 * 0.13 / 0.1) * 0.1;  // default thickness: 2h rounded up to dx
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -216,8 +219,9 @@ rows = 0
 porosity = 0.88
 )";
   const CaseSpec s = parse_case_string(text, {}, "test");
-  Simulation sim(s);
-  const auto& L = *sim.derived().flume;
+  Simulation sim = flume_simulation(s);
+  const FlumeScene scene = flume_scene(s);
+  const auto& L = *scene.layout;
   ASSERT_GT(L.cylinders, 0);
   // Geometric porosity from the count: 1 - N pi D^2 / (4 L H) (seed eq. 18).
   EXPECT_NEAR(L.porosity_geometric, 1.0 - L.cylinders * M_PI * 0.01 / (4 * 1.15 * 0.46), 1e-12);
@@ -279,7 +283,7 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   o.out_dir = std::filesystem::temp_directory_path() / "froude_unit_flume_run";
   o.progress = false;
   o.frames = false;
-  const RunResult r = run_case(s, o);
+  const RunResult r = run_flume_case(s, o);
   ASSERT_EQ(r.status, RunStatus::completed) << r.message;
   for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "surface_profiles.csv",
                         "series.csv", "summary.json", "wall_forces_mean.csv"})
@@ -349,7 +353,7 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
   o.out_dir = std::filesystem::temp_directory_path() / "froude_unit_analyse_run";
   o.progress = false;
   o.frames = false;
-  const RunResult r = run_case(s, o);
+  const RunResult r = run_flume_case(s, o);
   ASSERT_EQ(r.status, RunStatus::completed) << r.message;
   const io::Json& j = *r.summary.find("jump");
   ASSERT_TRUE(j.find("depths_found")->as_bool()) << "the start's step is a jump";
@@ -500,7 +504,7 @@ TEST(Flume, GateOpensOnItsSchedule) {
   // below it or past it before it opens (mass conservation: nothing leaks); (3) once open, water
   // flows under it (Torricelli: the discharge is checked in the verification run of the case).
   const CaseSpec s = parse_case_string(kScheduledGate, {}, "test");
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   const int gate = body_of(sim, "gate");
   ASSERT_LT(static_cast<std::size_t>(gate), sim.derived().bodies.size());
   ASSERT_EQ(sim.moving_bodies().size(), 1u);
@@ -594,7 +598,7 @@ TEST(Flume, TailgateSlidesInABedSlot) {
   EXPECT_EQ(case_to_toml(back), case_to_toml(s));
   ASSERT_TRUE(back.flume->tailgate && back.flume->tailgate->hold_depth);
   EXPECT_EQ(*back.flume->tailgate->hold_depth, 0.2);
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   const int tg = body_of(sim, "tailgate"), ch = body_of(sim, "channel");
   const auto& w = sim.engine().walls();
   const double support = 2.0 * 1.3 * 0.02;
@@ -634,7 +638,7 @@ TEST(Flume, BasinBelowAnInletStartsMassConsistent) {
   const CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/tailgate_toe.toml", {});
   ASSERT_TRUE(s.flume && s.flume->inlet && s.flume->tailgate && s.flume->tailgate->hold_toe_at);
   const double q = s.flume->inlet->depth * s.flume->inlet->velocity, u_basin = q / s.flume->initial_depth;
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   const auto& f = sim.engine().fluid();
   std::size_t n_sup = 0, n_sub = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -667,7 +671,7 @@ TEST(Flume, OutletBedWallsKeepTheirDensity) {
   const CaseSpec s = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_quick.toml",
                                      {"time.end=0.3", "time.output_interval=0.1", "time.average_from=0",
                                       "flume.porous.porosity=1.0", "flume.inlet.froude=3.0"});
-  Simulation sim(s);
+  Simulation sim = flume_simulation(s);
   while (sim.time() < 0.3) sim.step();
   const auto& w = sim.engine().walls();
   double worst = 0.0, x_worst = 0.0;
@@ -685,15 +689,17 @@ TEST(Flume, OutletBedWallsKeepTheirDensity) {
 TEST(Flume, InletGateLipOverTheInflow) {
   const std::string path = std::string(FROUDE_SOURCE_DIR) + "/cases/porous_jump_quick.toml";
   auto gate_particles = [&](bool on) {
-    Simulation sim(parse_case_file(path, {std::string("flume.inlet.gate=") + (on ? "true" : "false")}));
+    const CaseSpec spec = parse_case_file(path, {std::string("flume.inlet.gate=") + (on ? "true" : "false")});
+    Simulation sim = flume_simulation(spec);
     const auto& d = sim.derived();
+    const FlumeScene scene = flume_scene(spec);
     const auto& w = sim.engine().walls();
     int n = 0;
     for (std::size_t k = 0; k < w.size(); ++k) {
       if (d.bodies[static_cast<std::size_t>(w.body[k])] != "inlet_gate") continue;
       ++n;
       EXPECT_LE(w.x[k][0], 0.0) << k;
-      EXPECT_GE(w.x[k][0], d.flume->in_x_lo - 1e-9) << k;
+      EXPECT_GE(w.x[k][0], scene.layout->in_x_lo - 1e-9) << k;
       EXPECT_GE(w.x[k][1], 0.1) << k;  // y1 = 0.1 m
     }
     return n;

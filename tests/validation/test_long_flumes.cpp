@@ -12,6 +12,7 @@
 #include "froude/flume/jump.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/engine/run.hpp"
+#include "froude/flume/flume_run.hpp"
 #include "../verification/verification_util.hpp"
 #include "../flume/flume_util.hpp"
 

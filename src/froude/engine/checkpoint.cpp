@@ -9,7 +9,7 @@
 #include "froude/core/error.hpp"
 #include "froude/core/version.hpp"
 #include "froude/io/atomic_file.hpp"
-#include "froude/flume/jump_monitor.hpp"
+#include "froude/engine/run_observer.hpp"
 #include "froude/engine/simulation.hpp"
 
 namespace froude {
@@ -33,14 +33,14 @@ std::uint64_t fnv1a(std::string_view s) {
 
 std::uint64_t case_hash(std::string_view resolved_toml) { return fnv1a(resolved_toml); }
 
-void write_checkpoint(const fs::path& dir, std::uint64_t hash, int threads, Simulation& sim, JumpMonitor* jump,
+void write_checkpoint(const fs::path& dir, std::uint64_t hash, int threads, Simulation& sim, RunObserver* observer,
                       RunProgress& progress) {
   io::BinaryWriter payload;
   payload(progress);
-  bool has_jump = jump != nullptr;
-  payload(has_jump);
+  bool has_observer = observer != nullptr;
+  payload(has_observer);
   sim.save_state(payload);
-  if (jump) jump->save_state(payload);
+  if (observer) observer->save_state(payload);
 
   io::BinaryWriter file;
   file.raw(kMagic, sizeof kMagic);
@@ -97,15 +97,15 @@ Checkpoint read_checkpoint(const fs::path& dir, std::uint64_t hash) {
   return cp;
 }
 
-void restore_checkpoint(const Checkpoint& cp, Simulation& sim, JumpMonitor* jump, RunProgress& progress) {
+void restore_checkpoint(const Checkpoint& cp, Simulation& sim, RunObserver* observer, RunProgress& progress) {
   try {
     io::BinaryReader r(cp.payload);
     r(progress);
-    bool has_jump = false;
-    r(has_jump);
-    if (has_jump != (jump != nullptr)) throw Error("the flume monitor does not match the case");
+    bool has_observer = false;
+    r(has_observer);
+    if (has_observer != (observer != nullptr)) throw Error("the run's observer (a flume's monitor) does not match the case");
     sim.load_state(r);
-    if (jump) jump->load_state(r);
+    if (observer) observer->load_state(r);
     if (!r.at_end()) throw Error("bytes left after the state (another case's checkpoint?)");
     if (progress.frame_times.size() != progress.frame_files.size()) throw Error("frame list corrupt");
   } catch (const Error& e) {

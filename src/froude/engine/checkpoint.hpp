@@ -3,13 +3,13 @@
 // RUN_DIR` continues exactly as the uninterrupted run would have: every particle array of the fluid
 // and wall sets in its storage order (doubles bit for bit), time, step count, the next time step,
 // the integrator's state, the open boundaries and moving bodies, the mass counters, the flume's
-// averages and controllers (JumpMonitor), and the run driver's schedules and file lengths
+// averages and controllers (the run's observer, engine/run_observer.hpp), and the run driver's schedules and file lengths
 // (RunProgress). Written atomically (temporary file, fsync, rename): a run killed at any moment
 // leaves the previous checkpoint or the new one.
 //
 // Layout: the magic "FROUDECK", the format version (uint32), a header (froude's version string, the
 // FNV-1a hash of resolved.toml, the thread count, time, steps, the payload's length and FNV-1a
-// hash), then the payload (RunProgress, the Simulation, the JumpMonitor). Numbers are stored as the
+// hash), then the payload (RunProgress, the Simulation, the observer's state). Numbers are stored as the
 // machine's bytes: a checkpoint is read back by the same build on the same kind of machine.
 #pragma once
 #include <cstdint>
@@ -24,7 +24,7 @@
 namespace froude {
 
 class Simulation;
-class JumpMonitor;
+class RunObserver;
 
 inline constexpr std::string_view kCheckpointFile = "checkpoint.bin";
 inline constexpr std::uint32_t kCheckpointFormat = 1;
@@ -60,9 +60,9 @@ struct CheckpointHeader {
 // FNV-1a 64-bit hash of the resolved case's text (resolved.toml).
 std::uint64_t case_hash(std::string_view resolved_toml);
 
-// Writes dir/checkpoint.bin atomically and durably. `jump` is null for a run without a flume.
+// Writes dir/checkpoint.bin atomically and durably. `observer` is null for a run without one.
 void write_checkpoint(const std::filesystem::path& dir, std::uint64_t hash, int threads, Simulation& sim,
-                      JumpMonitor* jump, RunProgress& progress);
+                      RunObserver* observer, RunProgress& progress);
 
 // A checkpoint read from dir/checkpoint.bin, its header checked against this build and the case.
 struct Checkpoint {
@@ -74,7 +74,7 @@ struct Checkpoint {
 // differs from `hash` (resolved.toml was changed).
 Checkpoint read_checkpoint(const std::filesystem::path& dir, std::uint64_t hash);
 
-// Restores the state into a Simulation (and JumpMonitor) built from the same case.
-void restore_checkpoint(const Checkpoint& cp, Simulation& sim, JumpMonitor* jump, RunProgress& progress);
+// Restores the state into a Simulation (and its observer) built from the same case.
+void restore_checkpoint(const Checkpoint& cp, Simulation& sim, RunObserver* observer, RunProgress& progress);
 
 }  // namespace froude

@@ -12,12 +12,10 @@
 #include "froude/core/error.hpp"
 #include "froude/io/atomic_file.hpp"
 #include "froude/io/fnv_hash.hpp"
-#include "froude/flume/jump_report.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/io/json.hpp"
 #include "froude/io/vtk.hpp"
 #include "froude/engine/checkpoint.hpp"
-#include "froude/flume/jump_monitor.hpp"
 #include "froude/engine/output_folder.hpp"
 #include "froude/engine/run_summary.hpp"
 #include "froude/engine/simulation.hpp"
@@ -26,7 +24,7 @@ namespace froude {
 
 namespace fs = std::filesystem;
 
-std::string resolved_case_toml(const CaseSpec& spec, const DerivedValues& d) {
+std::string resolved_case_toml(const CaseSpec& spec, const DerivedValues& d, const std::string& extra_derived) {
   std::string s = "# froude resolved case: every input value with its default, then the derived values.\n";
   s += case_to_toml(spec);
   s += "\n# Derived at set-up (not an input; ignored when this file is read back as a case).\n[derived]\n";
@@ -47,13 +45,7 @@ std::string resolved_case_toml(const CaseSpec& spec, const DerivedValues& d) {
   s += fmt::format("dt_acoustic_bound = {:.10g}  # s, cfl h / c0 (advisory)\n", d.dt_acoustic_bound);
   s += fmt::format("dt_initial = {:.10g}  # s, first time step\n", d.dt_initial);
   s += fmt::format("memory_estimate_gb = {:.4g}  # GB before building: {}\n", d.memory_estimated / 1e9, d.memory_detail);
-  if (d.flume && d.flume->outlet)
-    s += fmt::format("outlet_depth = {:.10g}  # m, the tailwater built: flume.outlet.depth (0: Belanger's conjugate of "
-                     "the inflow) rounded to whole dx\n", d.flume->out_depth);
-  if (spec.flume && spec.flume->inlet) {
-    const auto& in = *spec.flume->inlet;
-    s += fmt::format("inlet_froude = {:.10g}  # F1 of the inlet as built, V1 / sqrt(g y1)\n", in.velocity / std::sqrt(d.g * in.depth));
-  }
+  s += extra_derived;
   return s;
 }
 
@@ -117,8 +109,8 @@ void advance_schedule(double& next, double interval, double t, const char* key) 
 
 // The time loop and the outputs of run_case, after the folder is prepared; `js` is the summary so far,
 // `cp` the checkpoint to continue from (null: from the start), `hash` the case's (case_hash).
-RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js, const Checkpoint* cp,
-                   std::uint64_t hash);
+RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer, const RunOptions& opt, io::Json& js,
+                   const Checkpoint* cp, std::uint64_t hash);
 
 // A resumed run: the frames from index `first` on are rewritten, so older ones there go.
 void remove_frames_from(const fs::path& frames_dir, int first) {
@@ -137,12 +129,13 @@ void remove_frames_from(const fs::path& frames_dir, int first) {
 
 }  // namespace
 
-RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
+RunResult run_case(const CaseSpec& spec, const RunOptions& opt, const RunSetup& setup) {
   if (!opt.resume) check_output_folder(opt.out_dir, opt.existing);  // UsageError before anything is built or written
-  Simulation sim(spec);  // CaseError propagates before anything is written
+  Simulation sim(spec, setup.scene);  // CaseError propagates before anything is written
   const DerivedValues& d = sim.derived();
+  const std::unique_ptr<RunObserver> observer = setup.observer ? setup.observer(sim) : nullptr;
   const fs::path dir = opt.out_dir;
-  const std::string resolved = resolved_case_toml(spec, d);
+  const std::string resolved = resolved_case_toml(spec, d, setup.derived_toml);
   const std::uint64_t hash = case_hash(resolved);
   std::optional<Checkpoint> cp;
   if (opt.resume)
@@ -164,7 +157,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   js["resolved_fnv1a64"] = io::fnv1a64_hex(resolved);  // `froude analyse` checks that the files belong together
   io::write_json_file(dir / "summary.json", js);
   try {
-    return run_loop(spec, sim, opt, js, cp ? &*cp : nullptr, hash);
+    return run_loop(spec, sim, observer.get(), opt, js, cp ? &*cp : nullptr, hash);
   } catch (const std::exception& e) {
     // An error during the run (a full disk, ...): the summary says so, if it can still be written.
     js["status"] = "failed";
@@ -177,7 +170,7 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt) {
   }
 }
 
-RunResult resume_run(const fs::path& run_dir, RunOptions opt) {
+RunResult resume_run(const fs::path& run_dir, RunOptions opt, const std::function<RunSetup(const CaseSpec&)>& setup_for) {
   const fs::path resolved = run_dir / "resolved.toml";
   std::error_code ec;
   if (!fs::is_regular_file(resolved, ec))
@@ -186,13 +179,13 @@ RunResult resume_run(const fs::path& run_dir, RunOptions opt) {
   const CaseSpec spec = parse_case_file(resolved.string(), {});
   opt.out_dir = run_dir;
   opt.resume = true;
-  return run_case(spec, opt);
+  return run_case(spec, opt, setup_for ? setup_for(spec) : RunSetup{});
 }
 
 namespace {
 
-RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt, io::Json& js, const Checkpoint* cp,
-                   std::uint64_t hash) {
+RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer, const RunOptions& opt, io::Json& js,
+                   const Checkpoint* cp, std::uint64_t hash) {
   using clock = std::chrono::steady_clock;
   const DerivedValues& d = sim.derived();
   const fs::path dir = opt.out_dir;
@@ -203,11 +196,8 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   std::vector<std::string> cols = {"time", "steps", "dt", "fluid_particles", "mass", "kinetic_energy",
                                    "potential_energy", "mechanical_energy"};
   for (const auto& p : spec.probes) cols.push_back(p.name);
-  std::optional<JumpMonitor> jump;
-  if (sim.derived().flume) {
-    jump.emplace(sim);
-    for (const auto& c : jump->columns()) cols.push_back(c);
-  }
+  if (observer)
+    for (const auto& c : observer->columns()) cols.push_back(c);
   // Wall shear: the viscous force of the fluid on each wall particle, time-averaged from
   // time.average_from, written to wall_shear.csv at the end (when there is wall friction).
   const bool shear = sim.engine().walls().size() > 0 &&
@@ -215,7 +205,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   pg.shear_sum.assign(shear ? sim.engine().walls().size() : 0, Vec2{});
   std::vector<io::PvdCollection::Entry> frames_so_far;
   if (cp) {  // the state, schedules and averages at the checkpoint; the files cut back to it
-    restore_checkpoint(*cp, sim, jump ? &*jump : nullptr, pg);
+    restore_checkpoint(*cp, sim, observer, pg);
     for (std::size_t k = 0; k < pg.frame_times.size(); ++k) frames_so_far.push_back({pg.frame_times[k], pg.frame_files[k]});
     remove_frames_from(dir / "frames", pg.frame);
   }
@@ -224,17 +214,17 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
   auto& next_row = pg.next_row;
   auto& next_surface = pg.next_surface;
   io::CsvSeries series = cp ? io::CsvSeries(dir / "series.csv", cols, pg.series_bytes) : io::CsvSeries(dir / "series.csv", cols);
-  // Flumes: the instantaneous free-surface profile at every output time (time.output_interval),
-  // frames or not; one row per bin.
+  // The observer's rows at every output time (time.output_interval), frames or not (a flume's: the
+  // instantaneous free-surface profile, one row per bin).
   std::optional<io::CsvSeries> surface;
-  const std::vector<std::string> surface_cols = {"time", "x", "eta", "depth", "u_surface"};
-  if (jump && cp)
-    surface.emplace(dir / "surface_profiles.csv", surface_cols, pg.surface_bytes);
-  else if (jump)
-    surface.emplace(dir / "surface_profiles.csv", surface_cols);
+  const std::string surface_file = observer ? observer->output_file() : std::string();
+  if (!surface_file.empty() && cp)
+    surface.emplace(dir / surface_file, observer->output_columns(), pg.surface_bytes);
+  else if (!surface_file.empty())
+    surface.emplace(dir / surface_file, observer->output_columns());
   auto write_surface = [&] {
     pg.last_surface_time = sim.time();
-    for (const auto& r : jump->surface_rows(sim)) surface->row(r);
+    for (const auto& r : observer->output_rows(sim)) surface->row(r);
   };
   io::PvdCollection pvd = cp ? io::PvdCollection(dir / "frames.pvd", frames_so_far) : io::PvdCollection(dir / "frames.pvd");
 
@@ -252,9 +242,9 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     std::vector<double> row = {sim.time(), static_cast<double>(sim.steps()), sim.dt(),
                                static_cast<double>(sim.engine().fluid().size()), sim.total_mass(), ek, ep, ek + ep};
     for (double v : sim.probe_values()) row.push_back(v);
-    if (jump) {
-      for (double v : jump->sample(sim, sim.time() >= spec.average_from)) row.push_back(v);
-      jump->control(sim);
+    if (observer) {
+      for (double v : observer->sample(sim, sim.time() >= spec.average_from)) row.push_back(v);
+      observer->control(sim);
     }
     series.row(row);
   };
@@ -294,7 +284,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     pg.series_bytes = series.bytes();
     pg.surface_bytes = surface ? surface->bytes() : 0;
     pg.wall_seconds = wall_before + std::chrono::duration<double>(now - t_start).count();
-    write_checkpoint(dir, hash, omp_get_max_threads(), sim, jump ? &*jump : nullptr, pg);
+    write_checkpoint(dir, hash, omp_get_max_threads(), sim, observer, pg);
     last_checkpoint = now;
     io::Json running = js;
     running["time"] = sim.time();
@@ -413,36 +403,25 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, const RunOptions& opt,
     vc["kappa"] = sim.engine().params().volume.kappa;
     js["volume_correction"] = vc;
   }
-  if (jump) {
-    js["jump"] = jump->finish(sim, dir, res.report_detail);
-    // The engineer's report and the verdict (steady, warnings); the research lines go to --verbose.
-    JumpContext jc = jump_context(spec);
-    jc.status = status_name(res.status);
-    const JumpVerdict v = judge_jump(js["jump"], jc);
-    res.report = engineer_report(js["jump"], jc, v);
-    js["jump"]["steady"] = v.steady;
-    io::Json w = io::Json::array();
-    for (const auto& s : v.warnings) w.push_back(s);
-    js["jump"]["warnings"] = w;
+  ObserverSummary end;
+  if (observer) {
+    end = observer->finish(sim, dir, status_name(res.status));
+    js[end.key] = end.block;
+    res.report = end.report;
+    res.report_detail = end.report_detail;
   }
   io::Json files = io::Json::object();
   files["resolved_case"] = "resolved.toml";
   files["series"] = "series.csv";
   if (frames) files["frames"] = "frames.pvd";
   if (shear && pg.shear_samples > 0) files["wall_shear"] = "wall_shear.csv";
-  if (jump) {
-    files["jump_profile"] = "jump_profile.csv";
-    files["bed_shear"] = "bed_shear.csv";
-    files["surface_profiles"] = "surface_profiles.csv";
-    if (spec.jump && !spec.jump->velocity_stations.empty()) files["velocity_profiles"] = "velocity_profiles.csv";
-  }
+  for (const auto& [name, file] : end.files) files[name] = file;
   js["files"] = files;
   // The rows each CSV file got, and the last series time: `froude analyse` refuses files cut short or
   // from another run.
   io::Json rows = io::Json::object();
   rows["series.csv"] = series.rows();
-  if (jump)
-    for (const auto& [name, n] : jump->written_rows()) rows[name] = n;
+  for (const auto& [name, n] : end.rows) rows[name] = n;
   js["file_rows"] = rows;
   js["series_time_last"] = pg.last_row_time;
   js["units"] = summary_units(js, spec);

@@ -8,11 +8,14 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "froude/case/case.hpp"
 #include "froude/io/json.hpp"
 #include "froude/engine/output_folder.hpp"
+#include "froude/engine/run_observer.hpp"
+#include "froude/engine/scene.hpp"
 
 namespace froude {
 
@@ -37,8 +40,8 @@ enum class RunStatus { completed, interrupted, unstable };
 struct RunResult {
   RunStatus status = RunStatus::completed;
   std::string message;           // diagnosis when unstable
-  std::string report;            // flumes: the engineer's report (sim/jump_report.hpp), as printed at the end
-  std::string report_detail;     // flumes: every diagnostic line (the momentum balance's forms, ...), for --verbose
+  std::string report;            // the observer's report (a flume's: flume/jump_report.hpp), as printed at the end
+  std::string report_detail;     // the observer's every diagnostic line (the momentum balance's forms, ...), for --verbose
   double t = 0.0;
   std::int64_t steps = 0, sweeps = 0;
   std::size_t n_fluid = 0, n_wall = 0, removed = 0;
@@ -51,18 +54,30 @@ struct RunResult {
   io::Json summary;              // what summary.json holds
 };
 
+// What a layer above adds to a run (the flume layer's: flume/flume_run.hpp): the scene the Simulation
+// is built with, lines for resolved.toml's [derived] table, and the observer, made once the
+// Simulation is built (null: none).
+struct RunSetup {
+  Scene scene;
+  std::string derived_toml;
+  std::function<std::unique_ptr<RunObserver>(const Simulation&)> observer;
+};
+
 // Runs the case to t_end. Throws UsageError when the folder holds a run and options.existing is
 // refuse, CaseError when the case cannot be built (nothing is written then); returns status unstable
 // with a diagnosis when the run blows up (output so far kept). Leftover temporaries of a killed run
 // in the folder are deleted at the start.
-RunResult run_case(const CaseSpec& spec, const RunOptions& options);
+RunResult run_case(const CaseSpec& spec, const RunOptions& options, const RunSetup& setup = {});
 
-// `froude run --resume RUN_DIR`: the case from RUN_DIR/resolved.toml, run_case with options.resume
-// and options.out_dir = run_dir. Throws UsageError when the folder holds no resolved.toml or no
+// `froude run --resume RUN_DIR`: the case from RUN_DIR/resolved.toml, run_case with options.resume,
+// options.out_dir = run_dir and the setup `setup_for` gives for the case (none: an empty one). Throws UsageError when the folder holds no resolved.toml or no
 // checkpoint, or when the checkpoint does not belong to this case or build.
-RunResult resume_run(const std::filesystem::path& run_dir, RunOptions options);
+RunResult resume_run(const std::filesystem::path& run_dir, RunOptions options,
+                     const std::function<RunSetup(const CaseSpec&)>& setup_for = {});
 
-// The resolved case as TOML: case_to_toml(spec) then a [derived] table (ignored when read back).
-std::string resolved_case_toml(const CaseSpec& spec, const struct DerivedValues& derived);
+// The resolved case as TOML: case_to_toml(spec) then a [derived] table (ignored when read back),
+// ending with `extra_derived` (a setup's derived_toml).
+std::string resolved_case_toml(const CaseSpec& spec, const struct DerivedValues& derived,
+                               const std::string& extra_derived = "");
 
 }  // namespace froude

@@ -41,37 +41,36 @@ double verlet_viscous_dt_factor(const CaseSpec& spec) {
 
 namespace {
 
-// A flume expands into walls, fluid blocks and (when not given) the domain: its extent with a
-// margin of two kernel supports, and room above the walls for splashes.
-CaseSpec with_flume(const CaseSpec& in, DerivedValues& d) {
+// The case as built: the scene's walls and fluid after the case's own, its domain when the case's is
+// automatic, and the reference depth for the speed it expects.
+CaseSpec with_scene(const CaseSpec& in, const Scene& scene, double g) {
   CaseSpec s = in;
-  if (!in.flume) return s;
-  d.flume = geometry::expand_flume(*in.flume, in.walls, in.dx, d.h, d.g);
-  const geometry::FlumeLayout& L = *d.flume;
-  s.walls_geom.insert(s.walls_geom.end(), L.walls.begin(), L.walls.end());
-  s.fluid.insert(s.fluid.end(), L.fluid.begin(), L.fluid.end());
-  if (in.domain_auto) {
-    const double m = 2.0 * d.support + in.dx;
-    s.domain_min = {L.x_min - m, L.z_min - m};
-    s.domain_max = {L.x_max + m, L.z_max + 0.5 * in.flume->wall_height + m};
+  if (scene.empty()) return s;
+  s.walls_geom.insert(s.walls_geom.end(), scene.walls.begin(), scene.walls.end());
+  s.fluid.insert(s.fluid.end(), scene.fluid.begin(), scene.fluid.end());
+  if (in.domain_auto && scene.domain) {
+    s.domain_min = (*scene.domain)[0];
+    s.domain_max = (*scene.domain)[1];
   }
-  // An inflow faster than sqrt(g H): the reference depth grows to V1^2 / g so that
-  // c0 = coef sqrt(g h_swl) >= coef V1 (the seed's c0 >= 10 v_max, seed-methods 7.1).
-  if (!s.h_swl && L.expected_speed > 0.0) {
+  // A flow faster than sqrt(g H): the reference depth grows to V^2 / g so that
+  // c0 = coef sqrt(g h_swl) >= coef V (the seed's c0 >= 10 v_max, seed-methods 7.1).
+  if (!s.h_swl && scene.expected_speed > 0.0) {
     const double H = geometry::reference_depth(s);
-    s.h_swl = std::max(H, L.expected_speed * L.expected_speed / d.g);
+    s.h_swl = std::max(H, scene.expected_speed * scene.expected_speed / g);
   }
   return s;
 }
 
 }  // namespace
 
-Simulation::Simulation(const CaseSpec& in) {
+Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
   DerivedValues& d = derived_;
   d.g = std::hypot(in.gravity[0], in.gravity[1]);
   d.h = in.h_over_dx * in.dx;
   d.support = 2.0 * d.h;
-  spec_ = with_flume(in, d);
+  if (in.flume && scene.empty())  // the one place the engine looks at [flume]: a guard against a bare build
+    throw Error("a case with a [flume] is built through the flume layer (flume/flume_scene.hpp: flume_simulation)");
+  spec_ = with_scene(in, scene, d.g);
   const CaseSpec& spec = spec_;
   // Bounded set-up: the particle count from the geometry, before anything is built; then the
   // geometry checks (fluid or walls outside the domain, overlaps, probes and sections).
@@ -84,7 +83,8 @@ Simulation::Simulation(const CaseSpec& in) {
   d.memory_estimated = memory.total();
   d.memory_detail = memory_parts(estimate, memory);
   poll_stop("set-up");
-  geometry::check_case_geometry(spec, user_fluid, user_walls, d.flume ? &*d.flume : nullptr, d.warnings);
+  geometry::check_case_geometry(spec, user_fluid, user_walls, d.warnings);
+  if (scene.check) scene.check(spec, d.warnings);
   d.h_swl = geometry::reference_depth(spec);
   if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");
   if (!(d.g > 0.0)) throw CaseError("physics.gravity", "zero gravity needs physics.h_swl and a sound speed; not supported");
@@ -114,30 +114,29 @@ Simulation::Simulation(const CaseSpec& in) {
     for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = outside_period(built.fluid.x[k]) ? 0 : 1;
     built.fluid.compact(keep);
   }
-  // A tailgate that slides in a slot: the bed is cut where it passes (its own particles fill the slot).
-  if (d.flume && !d.flume->bed_slots.empty()) {
-    const auto ch = std::find(built.bodies.begin(), built.bodies.end(), "channel");
+  // A body that slides in a slot (a tailgate): the bed is cut where it passes (its own particles fill the slot).
+  if (!scene.bed_slots.empty()) {
+    const auto ch = std::find(built.bodies.begin(), built.bodies.end(), scene.slot_body);
     const int channel = ch == built.bodies.end() ? -1 : static_cast<int>(ch - built.bodies.begin());
     std::vector<char> keep(built.walls.size(), 1);
     for (std::size_t k = 0; k < keep.size(); ++k)
-      for (const auto& s : d.flume->bed_slots)
+      for (const auto& s : scene.bed_slots)
         if (built.walls.body[k] == channel && built.walls.x[k][0] > s[0] - 0.25 * spec.dx &&
             built.walls.x[k][0] < s[1] + 0.25 * spec.dx)
           keep[k] = 0;
     built.walls.compact(keep);
     for (std::size_t k = 0; k < built.walls.size(); ++k) built.walls.id[k] = static_cast<std::int64_t>(k);  // ids stay 0..n-1
   }
-  if (d.flume)
-    for (const auto& m : d.flume->motions) {
-      const auto it = std::find(built.bodies.begin(), built.bodies.end(), m.body);
-      if (it == built.bodies.end()) continue;
-      MovingBody b;
-      b.name = m.body;
-      b.index = static_cast<int>(it - built.bodies.begin());
-      b.motion = m;
-      b.offset = m.offset_at(0.0);  // 0: built at the schedule's first opening
-      moving_.push_back(b);
-    }
+  for (const auto& m : scene.motions) {
+    const auto it = std::find(built.bodies.begin(), built.bodies.end(), m.body);
+    if (it == built.bodies.end()) continue;
+    MovingBody b;
+    b.name = m.body;
+    b.index = static_cast<int>(it - built.bodies.begin());
+    b.motion = m;
+    b.offset = m.offset_at(0.0);  // 0: built at the schedule's first opening
+    moving_.push_back(b);
+  }
   d.n_fluid = built.fluid.size();
   d.n_wall = built.walls.size();
   d.fluid_removed_overlap = built.fluid_removed_overlap;
@@ -203,19 +202,7 @@ Simulation::Simulation(const CaseSpec& in) {
                                                    d.support));
   p.grid_lo = lo;
   p.grid_hi = hi;
-  if (d.flume) {
-    const geometry::FlumeLayout& L = *d.flume;
-    p.open.inlet = L.inlet;
-    p.open.in_x_lo = L.in_x_lo;
-    p.open.in_x_hi = L.in_x_hi;
-    p.open.in_z_bed = 0.0;
-    p.open.in_depth = L.in_depth;
-    p.open.in_velocity = L.in_velocity;
-    p.open.outlet = L.outlet;
-    p.open.out_x_start = L.out_x_start;
-    p.open.out_x_end = L.out_x_end;
-    p.open.out_velocity = L.out_velocity;
-  }
+  p.open = scene.open;
 
   // Volume correction: kappa is the lattice sum of the start lattice, one for every fluid block.
   p.volume_correction = spec.volume_correction == VolumeCorrection::summation;
@@ -237,8 +224,10 @@ Simulation::Simulation(const CaseSpec& in) {
   // buffer (x > out_x_start) meet only buffer particles (sim/state_check.hpp). Less a quarter
   // spacing: wall particles on the lattice exactly one support in must not depend on round-off.
   const double reach = d.support - 0.25 * spec.dx;
-  if (d.flume && d.flume->inlet) felt_x_lo_ = d.flume->in_x_hi - reach;
-  if (d.flume && d.flume->outlet && d.flume->out_x_start < 1e299) felt_x_hi_ = d.flume->out_x_start + reach;
+  if (p.open.inlet) felt_x_lo_ = p.open.in_x_hi - reach;
+  if (p.open.outlet && p.open.out_x_start < 1e299) felt_x_hi_ = p.open.out_x_start + reach;
+  inlet_key_ = scene.inlet_key;
+  outlet_key_ = scene.outlet_key;
   mass0_ = total_mass();
   engine_->initial_sweep();
   poll_stop("set-up (the first sweep)");
@@ -357,7 +346,7 @@ std::optional<std::string> Simulation::buffer_wall_warning() const {
                      "than the kernel support, x outside [{:.4g}, {:.4g}] m) left the density bounds {:.2g}-{:.2g} rho0, "
                      "at worst {} at t = {:.6g} s; the buffers move kinematically, so the computed flow does not "
                      "feel them",
-                     buffer_walls_.x < felt_x_lo_ ? "flume.inlet" : "flume.outlet", felt_x_lo_, felt_x_hi_,
+                     buffer_walls_.x < felt_x_lo_ ? inlet_key_ : outlet_key_, felt_x_lo_, felt_x_hi_,
                      1.0 - max_density_deviation, 1.0 + max_density_deviation,
                      buffer_walls_.where, buffer_walls_time_);
 }

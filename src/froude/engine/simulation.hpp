@@ -1,5 +1,5 @@
 // Simulation: a resolved case turned into a running engine. It derives h, c0, B and the particle sets
-// from the CaseSpec, advances time step by step with the variable time step, checks every step for
+// from the CaseSpec (plus the Scene a layer above adds: engine/scene.hpp), advances time step by step with the variable time step, checks every step for
 // instability, and evaluates diagnostics (energies, mass, probes). Output lives in sim/run.hpp.
 #pragma once
 #include <cstdint>
@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "froude/case/case.hpp"
-#include "froude/flume/flume.hpp"
 #include "froude/engine/engine.hpp"
+#include "froude/engine/geometry/body_motion.hpp"
+#include "froude/engine/scene.hpp"
 #include "froude/engine/state_check.hpp"
 
 namespace froude {
@@ -32,7 +33,6 @@ struct DerivedValues {
   double dt_acoustic_bound = 0.0;  // CFL h / c0, s (advisory)
   double dt_initial = 0.0;         // first time step, s
   std::vector<std::string> bodies; // wall body names (WallSet::body indexes this)
-  std::optional<geometry::FlumeLayout> flume;  // the expanded [flume], when there is one
   double particles_estimated = 0.0;  // from the geometry, before building (geometry/estimate.hpp)
   double memory_estimated = 0.0;     // bytes, before building (sim/memory_estimate.hpp)
   std::string memory_detail;         // its parts, "1.2e+05 fluid particles x 418 B, ..."
@@ -41,9 +41,11 @@ struct DerivedValues {
 
 class Simulation {
  public:
-  explicit Simulation(const CaseSpec& spec);  // throws CaseError for cases that cannot be built
+  // Throws CaseError for cases that cannot be built. `scene`: the shapes, boundaries and motions a layer
+  // above adds (a [flume] case is built through the flume layer: flume/flume_scene.hpp).
+  explicit Simulation(const CaseSpec& spec, const Scene& scene = {});
 
-  const CaseSpec& spec() const { return spec_; }  // the case with a flume expanded (walls, fluid, domain)
+  const CaseSpec& spec() const { return spec_; }  // the case as built (the scene's walls and fluid, the domain)
   const DerivedValues& derived() const { return derived_; }
   EngineBase<2>& engine() { return *engine_; }
   const EngineBase<2>& engine() const { return *engine_; }
@@ -96,6 +98,7 @@ class Simulation {
   double t_ = 0.0, dt_ = 0.0, mass0_ = 0.0;
   // Wall particles with x outside [felt_x_lo_, felt_x_hi_] meet only buffer particles (sim/state_check.hpp).
   double felt_x_lo_ = -std::numeric_limits<double>::infinity(), felt_x_hi_ = std::numeric_limits<double>::infinity();
+  std::string inlet_key_, outlet_key_;  // the buffers' key paths, for the warning
   BufferWalls buffer_walls_;
   double buffer_walls_time_ = 0.0;  // when their worst density was seen
   std::int64_t steps_ = 0;

@@ -335,15 +335,4 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
   return L;
 }
 
-double BodyMotion::offset_at(double t) const {
-  if (times.empty()) return 0.0;
-  if (t <= times.front()) return offsets.front();
-  for (std::size_t k = 1; k < times.size(); ++k)
-    if (t <= times[k]) {
-      const double w = (t - times[k - 1]) / (times[k] - times[k - 1]);
-      return offsets[k - 1] + w * (offsets[k] - offsets[k - 1]);
-    }
-  return offsets.back();
-}
-
 }  // namespace froude::geometry

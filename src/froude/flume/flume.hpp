@@ -6,8 +6,8 @@
 //   reservoir    fluid block upstream of the gate, still water of the given depth (hydrostatic start)
 //   sluice_gate  a box from `opening` above the bed to the wall top, body "gate"
 //   weir / tailgate / obstacle   boxes standing on the bed, bodies "weir", "tailgate", "obstacle"
-//   porous       a staggered cylinder array (geometry/porous.hpp), closed circles, body "porous"
-//   inlet        a buffer upstream of x = 0 where particles move at V1 with depth y1 (sim/engine.cpp),
+//   porous       a staggered cylinder array (flume/porous.hpp), closed circles, body "porous"
+//   inlet        a buffer upstream of x = 0 where particles move at V1 with depth y1 (engine/engine.cpp),
 //                filled at the start with the supercritical stream up to `jump_start`
 //   outlet       a buffer at the downstream end moving at q / y_t; the basin downstream of `jump_start`
 //                starts at the tailwater depth y_t
@@ -21,20 +21,9 @@
 #include <vector>
 
 #include "froude/case/case.hpp"
+#include "froude/engine/geometry/body_motion.hpp"
 
 namespace froude::geometry {
-
-// Vertical rigid-body motion of a named body (sluice gate on a schedule, adjusted tailgate): its
-// offset from the position it was built at, prescribed at times (linear between, held outside), or
-// set during the run by a controller within [offset_min, offset_max].
-struct BodyMotion {
-  std::string body;
-  std::vector<double> times, offsets;  // prescribed; empty when controlled
-  bool controlled = false;
-  double offset_min = 0.0, offset_max = 0.0;
-  // The prescribed offset at time t.
-  double offset_at(double t) const;
-};
 
 struct FlumeLayout {
   std::vector<WallBlock> walls;

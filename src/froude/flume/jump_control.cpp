@@ -56,7 +56,7 @@ void JumpMonitor::control_tailgate(Simulation& sim) {
       const double toe_before = tg_toe_filtered_;
       low_pass(tg_toe_filtered_, last_toe_, dt, 0.5 * tg_tau_);
       if (std::isfinite(toe_before) && dt > 0.0) low_pass(tg_toe_speed_, (tg_toe_filtered_ - toe_before) / dt, dt, 0.5 * tg_tau_);
-      const double y1 = q_inlet_ > 0.0 ? sim.derived().flume->in_depth : last_y1_;
+      const double y1 = q_inlet_ > 0.0 ? layout_.in_depth : last_y1_;
       if (std::isfinite(y1)) {
         const double tau_o = tg_tau_, e = tg_toe_filtered_ - tg_target_, c = std::isfinite(tg_toe_speed_) ? tg_toe_speed_ : 0.0;
         tg_integral_ += e * dt / (3.0 * tau_o);

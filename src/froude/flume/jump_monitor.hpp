@@ -15,6 +15,7 @@
 
 #include "froude/flume/jump.hpp"
 #include "froude/flume/averaged_jump.hpp"
+#include "froude/flume/flume.hpp"
 #include "froude/io/binary_archive.hpp"
 #include "froude/io/json.hpp"
 #include "froude/engine/simulation.hpp"
@@ -23,7 +24,8 @@ namespace froude {
 
 class JumpMonitor {
  public:
-  explicit JumpMonitor(const Simulation& sim);
+  // `layout`: the case's [flume] as expanded (flume/flume_scene.hpp) and built into `sim`.
+  JumpMonitor(const Simulation& sim, const geometry::FlumeLayout& layout);
 
   std::vector<std::string> columns() const;  // series.csv columns, after the engine's
   // Values for the columns; `average` adds the sample to the time averages.
@@ -57,6 +59,7 @@ class JumpMonitor {
   double measured_q(const Simulation& sim, const diagnostics::JumpAnalysis& a) const;
 
   JumpDiagnosticsSpec spec_;
+  geometry::FlumeLayout layout_;
   double dx_ = 0.0, g_ = 9.81;
   double q_inlet_ = 0.0;
   diagnostics::Bins bins_;

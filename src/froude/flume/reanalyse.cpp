@@ -15,6 +15,7 @@
 #include "froude/io/json_read.hpp"
 #include "froude/flume/averaged_jump.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_scene.hpp"
 
 namespace froude {
 
@@ -133,14 +134,15 @@ Reanalysis reanalyse_run(const fs::path& dir, const std::vector<std::string>& ov
   }
 
   // The run's bins, as JumpMonitor builds them; the profile file must have one row per bin.
-  const Simulation sim(spec);
+  const FlumeScene flume = flume_scene(spec);
+  const Simulation sim(spec, flume.scene);
   if (sum) {
     const double nw = io::number_at(sum, {"wall_particles"});
     if (std::isfinite(nw) && nw != static_cast<double>(sim.derived().n_wall))
       throw RunFolderError(fmt::format("summary.json has {} wall particles; the case in resolved.toml builds {}: not one run",
                                        nw, sim.derived().n_wall));
   }
-  const auto& L = *sim.derived().flume;
+  const auto& L = *flume.layout;
   AveragedProfile p;
   p.bins = jump_bins(spec, L.basin_x0, L.basin_x1);
   const RunCsv prof(dir, "jump_profile.csv", "the time-averaged profile, written at the end of a flume run");

@@ -24,6 +24,7 @@
 #include "froude/io/json_read.hpp"
 #include "froude/engine/checkpoint.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_scene.hpp"
 #include "froude/study/study.hpp"
 #include "froude/study/study_table.hpp"
 
@@ -53,7 +54,7 @@ std::string duration(double s) {
 CasePlan plan_case(const CaseSpec& spec) {
   CasePlan p;
   p.spec = spec;
-  Simulation sim(p.spec);
+  Simulation sim = flume_simulation(p.spec);
   const DerivedValues& d = sim.derived();
   p.n_fluid = d.n_fluid;
   p.n_wall = d.n_wall;
@@ -95,7 +96,7 @@ double measure_throughput(const CaseSpec& spec, int threads, std::string& how) {
   int steps = 0;
   double el = 0.0, n = 0.0;
   try {
-    Simulation sim(spec);
+    Simulation sim = flume_simulation(spec);
     sim.step();  // the first step builds the neighbour lists' storage
     const auto t0 = Clock::now();
     while (steps < 400 && (steps < 5 || el < 1.0)) {

@@ -66,9 +66,8 @@ std::string wall_point_key(const WallBlock& w, std::size_t i, const Vec2& p) {
   return fmt::format("wall[{}].{}", i, p[0] == w.min[0] && p[1] == w.min[1] ? "min" : "max");
 }
 
-// Walls (their lines, the surface the fluid sees) and, for a flume with a given domain, the flume's
-// extent must lie inside the domain along its non-periodic axes.
-void check_inside_domain(const CaseSpec& s, std::size_t user_walls, const FlumeLayout* flume) {
+// Walls (their lines, the surface the fluid sees) must lie inside the domain along its non-periodic axes.
+void check_inside_domain(const CaseSpec& s, std::size_t user_walls) {
   const std::array<bool, 2> per = {s.periodic == Periodicity::x || s.periodic == Periodicity::xz,
                                    s.periodic == Periodicity::z || s.periodic == Periodicity::xz};
   const std::string dom = fmt::format("[{:.6g}, {:.6g}] x [{:.6g}, {:.6g}]", s.domain_min[0], s.domain_max[0],
@@ -89,14 +88,6 @@ void check_inside_domain(const CaseSpec& s, std::size_t user_walls, const FlumeL
                         fmt::format("the wall reaches {}, outside the domain {}: fluid along it would leave the domain "
                                     "and be removed; enlarge domain.min / domain.max or shorten the wall",
                                     fmt_xz(p), dom));
-  }
-  if (flume && !s.domain_auto) {
-    const Vec2 lo{{flume->x_min, flume->z_min}}, hi{{flume->x_max, flume->z_max}};
-    if (outside(lo) || outside(hi))
-      throw CaseError(outside(lo) ? "domain.min" : "domain.max",
-                      fmt::format("the flume's extent [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m is not inside the domain {}; "
-                                  "enlarge the domain, or leave [domain] out (the flume's extent)",
-                                  lo[0], hi[0], lo[1], hi[1], dom));
   }
 }
 
@@ -215,52 +206,15 @@ void check_probes(const CaseSpec& s) {
   }
 }
 
-void check_jump_positions(const CaseSpec& s, const FlumeLayout& L) {
-  if (!s.jump) return;
-  const JumpDiagnosticsSpec& j = *s.jump;
-  auto check_x = [&](const std::string& key, double x) {
-    if (!(x >= L.x_min && x <= L.x_max))
-      throw CaseError(key, fmt::format("x = {:.6g} m is outside the flume [{:.6g}, {:.6g}] m", x, L.x_min, L.x_max));
-  };
-  auto check_list = [&](const char* key, const std::vector<double>& xs) {
-    for (std::size_t i = 0; i < xs.size(); ++i) check_x(fmt::format("{}[{}]", key, i), xs[i]);
-  };
-  check_list("jump.gauges", j.gauges);
-  check_list("jump.velocity_stations", j.velocity_stations);
-  check_list("jump.discharge_sections", j.discharge_sections);
-  auto check_pair = [&](const char* key, const std::optional<Point2>& r) {
-    if (!r) return;
-    check_x(fmt::format("{}[0]", key), (*r)[0]);
-    check_x(fmt::format("{}[1]", key), (*r)[1]);
-  };
-  check_pair("jump.x_range", j.x_range);
-  check_pair("jump.y1_section", j.y1_section);
-  check_pair("jump.y2_section", j.y2_section);
-}
-
-void warn_flume(const Flume& f, std::vector<std::string>& warnings) {
-  if (f.reservoir && f.sluice_gate) {
-    const auto& g = *f.sluice_gate;
-    const double opening = g.openings.empty() ? g.opening : g.openings.front();
-    if (opening >= f.reservoir->depth)
-      warnings.push_back(fmt::format("{}: the gate's opening {:.6g} m is at or above the reservoir's depth "
-                                     "flume.reservoir.depth = {:.6g} m: it holds nothing back (the start is a dam break)",
-                                     g.openings.empty() ? "flume.sluice_gate.opening" : "flume.sluice_gate.openings[0]",
-                                     opening, f.reservoir->depth));
-  }
-}
-
 }  // namespace
 
 void check_case_geometry(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls,
-                         const FlumeLayout* flume, std::vector<std::string>& warnings) {
-  check_inside_domain(spec, user_walls, flume);
+                         std::vector<std::string>& warnings) {
+  check_inside_domain(spec, user_walls);
   check_overlaps(spec, user_fluid);
   check_walls_through_fluid(spec, user_fluid, user_walls);
   check_probes(spec);
-  if (flume) check_jump_positions(spec, *flume);
   warn_outside_containers(spec, user_fluid, user_walls, warnings);
-  if (spec.flume) warn_flume(*spec.flume, warnings);
 }
 
 }  // namespace froude::geometry

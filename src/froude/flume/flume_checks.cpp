@@ -1,0 +1,79 @@
+#include "froude/flume/flume_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+#include "froude/core/error.hpp"
+
+namespace froude::geometry {
+
+namespace {
+
+// The flume's extent inside a given domain along its non-periodic axes (by more than a rounding
+// tolerance, 1e-9 of the domain's extent).
+void check_extent(const CaseSpec& s, const FlumeLayout& L) {
+  if (s.domain_auto) return;
+  const std::array<bool, 2> per = {s.periodic == Periodicity::x || s.periodic == Periodicity::xz,
+                                   s.periodic == Periodicity::z || s.periodic == Periodicity::xz};
+  auto outside = [&](const Point2& p) {
+    for (std::size_t d = 0; d < 2; ++d) {
+      const double tol = 1e-9 * (s.domain_max[d] - s.domain_min[d]);
+      if (!per[d] && (p[d] < s.domain_min[d] - tol || p[d] > s.domain_max[d] + tol)) return true;
+    }
+    return false;
+  };
+  const Point2 lo{L.x_min, L.z_min}, hi{L.x_max, L.z_max};
+  if (outside(lo) || outside(hi))
+    throw CaseError(outside(lo) ? "domain.min" : "domain.max",
+                    fmt::format("the flume's extent [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m is not inside the domain "
+                                "[{:.6g}, {:.6g}] x [{:.6g}, {:.6g}]; enlarge the domain, or leave [domain] out (the "
+                                "flume's extent)",
+                                lo[0], hi[0], lo[1], hi[1], s.domain_min[0], s.domain_max[0], s.domain_min[1],
+                                s.domain_max[1]));
+}
+
+void check_jump_positions(const CaseSpec& s, const FlumeLayout& L) {
+  if (!s.jump) return;
+  const JumpDiagnosticsSpec& j = *s.jump;
+  auto check_x = [&](const std::string& key, double x) {
+    if (!(x >= L.x_min && x <= L.x_max))
+      throw CaseError(key, fmt::format("x = {:.6g} m is outside the flume [{:.6g}, {:.6g}] m", x, L.x_min, L.x_max));
+  };
+  auto check_list = [&](const char* key, const std::vector<double>& xs) {
+    for (std::size_t i = 0; i < xs.size(); ++i) check_x(fmt::format("{}[{}]", key, i), xs[i]);
+  };
+  check_list("jump.gauges", j.gauges);
+  check_list("jump.velocity_stations", j.velocity_stations);
+  check_list("jump.discharge_sections", j.discharge_sections);
+  auto check_pair = [&](const char* key, const std::optional<Point2>& r) {
+    if (!r) return;
+    check_x(fmt::format("{}[0]", key), (*r)[0]);
+    check_x(fmt::format("{}[1]", key), (*r)[1]);
+  };
+  check_pair("jump.x_range", j.x_range);
+  check_pair("jump.y1_section", j.y1_section);
+  check_pair("jump.y2_section", j.y2_section);
+}
+
+void warn_flume(const Flume& f, std::vector<std::string>& warnings) {
+  if (f.reservoir && f.sluice_gate) {
+    const auto& g = *f.sluice_gate;
+    const double opening = g.openings.empty() ? g.opening : g.openings.front();
+    if (opening >= f.reservoir->depth)
+      warnings.push_back(fmt::format("{}: the gate's opening {:.6g} m is at or above the reservoir's depth "
+                                     "flume.reservoir.depth = {:.6g} m: it holds nothing back (the start is a dam break)",
+                                     g.openings.empty() ? "flume.sluice_gate.opening" : "flume.sluice_gate.openings[0]",
+                                     opening, f.reservoir->depth));
+  }
+}
+
+}  // namespace
+
+void check_flume_geometry(const CaseSpec& spec, const FlumeLayout& flume, std::vector<std::string>& warnings) {
+  check_extent(spec, flume);
+  check_jump_positions(spec, flume);
+  if (spec.flume) warn_flume(*spec.flume, warnings);
+}
+
+}  // namespace froude::geometry
