@@ -76,6 +76,25 @@ std::vector<std::string> warnings_of(const std::string& text, const std::vector<
 }  // namespace
 
 // The hang of issue 18: series_interval = 1e-20 was accepted and the output schedule never advanced.
+// The engine builds a [flume] only as the Scene the flume layer expands it into: a bare Simulation of
+// a flume case is refused before anything is built, and the flume layer's builds it.
+TEST(CaseChecks, FlumeCaseIsBuiltThroughTheFlumeLayer) {
+  const CaseSpec s = parse_case_string(kGateFlume, {}, "test");
+  try {
+    const Simulation bare(s);
+    ADD_FAILURE() << "expected froude::Error";
+  } catch (const CaseError&) {
+    ADD_FAILURE() << "expected froude::Error, not a CaseError";
+  } catch (const Error& e) {
+    EXPECT_TRUE(has(e.what(), "flume_simulation")) << e.what();
+  }
+  const Simulation sim = flume_simulation(s);
+  const FlumeScene scene = flume_scene(s);
+  ASSERT_TRUE(scene.layout.has_value());
+  EXPECT_EQ(sim.spec().walls_geom.size(), s.walls_geom.size() + scene.layout->walls.size());
+  EXPECT_EQ(sim.spec().fluid.size(), s.fluid.size() + scene.layout->fluid.size());
+}
+
 TEST(CaseChecks, IntervalBelowTheTimeStepFloorIsAnError) {
   const std::string e = case_error(kTank, {"time.series_interval=1e-20"});
   EXPECT_TRUE(has(e, "time.series_interval | ")) << e;
@@ -174,7 +193,7 @@ TEST(CaseChecks, NamedWarnings) {
   EXPECT_TRUE(has(f[0], "fluid[1]: ") && has(f[0], "outside every container")) << f[0];
 }
 
-// The memory estimate (sim/memory_estimate.hpp): the particle counts times the bytes of every array a
+// The memory estimate (engine/memory_estimate.hpp): the particle counts times the bytes of every array a
 // particle carries, plus the neighbour grids. Above numerics.max_memory_gb the case is refused with the
 // key that drives it: dx for the particles, domain.max for a grid over a huge, nearly empty domain.
 TEST(CaseChecks, MemoryBudgetIsCheckedBeforeBuilding) {

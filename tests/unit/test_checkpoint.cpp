@@ -1,4 +1,4 @@
-// Checkpoints (sim/checkpoint.hpp): the binary archive returns every value bit for bit and refuses a
+// Checkpoints (engine/checkpoint.hpp): the binary archive returns every value bit for bit and refuses a
 // short buffer; a Simulation restored from a checkpoint continues exactly as the original (the
 // reference: the uninterrupted Simulation, step for step, compared bit for bit); a CSV series
 // continued from a checkpoint is cut back to its length then.

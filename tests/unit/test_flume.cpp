@@ -1,4 +1,4 @@
-// Flume features ([flume], geometry/flume.hpp) and their particles: inlet parameters against the
+// Flume features ([flume], flume/flume.hpp) and their particles: inlet parameters against the
 // seed's own numbers, buffers and outlet depth, solid bodies without fluid inside, porous arrays, the
 // named bodies, the thin-wall and resolution errors, and the case round trip.
 #include <gtest/gtest.h>
@@ -259,6 +259,12 @@ TEST(Flume, ErrorsNameTheKey) {
   // Unknown keys name their path.
   EXPECT_NE(expect_case_error(kInletFlume, {"flume.outlet.dept=0.3"}).find("flume.outlet.dept"), std::string::npos);
   EXPECT_NE(expect_case_error(kInletFlume, {"flume.end=\"closed\""}).find("flume.end"), std::string::npos);
+  // A steady-stop window longer than the averaging can last; a window of no length.
+  const std::string stop = expect_case_error(kInletFlume + "[jump]\nstop_when_steady = true\n",
+                                             {"time.end=2.0", "time.average_from=1.0", "jump.steady_window=1.5"});
+  EXPECT_NE(stop.find("jump.steady_window"), std::string::npos) << stop;
+  EXPECT_NE(stop.find("time.end - time.average_from"), std::string::npos) << stop;
+  EXPECT_NE(expect_case_error(kInletFlume + "[jump]\nsteady_window = 0.0\n").find("jump.steady_window"), std::string::npos);
 }
 
 TEST(Flume, CaseRoundTrip) {
@@ -288,7 +294,7 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   for (const char* f : {"jump_profile.csv", "bed_shear.csv", "velocity_profiles.csv", "surface_profiles.csv",
                         "series.csv", "summary.json", "wall_forces_mean.csv"})
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
-  // Every file of the folder is one that a rerun clears (sim/output_folder.hpp kRunFiles).
+  // Every file of the folder is one that a rerun clears (engine/output_folder.hpp kRunFiles).
   for (const auto& e : std::filesystem::directory_iterator(o.out_dir)) {
     const std::string name = e.path().filename().string();
     EXPECT_TRUE(name == "frames" || std::find(std::begin(kRunFiles), std::end(kRunFiles), name) != std::end(kRunFiles))

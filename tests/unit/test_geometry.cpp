@@ -1,4 +1,4 @@
-// Plane geometry (geometry/polyline.hpp) and the particle builder (geometry/builder.hpp) against
+// Plane geometry (engine/geometry/polyline.hpp) and the particle builder (engine/geometry/builder.hpp) against
 // hand-computed references: shoelace areas, point-in-polygon on convex and concave shapes, mitred offsets
 // of squares, resampling spacings, chain normals of a tank, and a built tank case (particle counts,
 // hydrostatic pressure P = rho0 g (z_s - z), masses, wall layers and their placement).

@@ -1,4 +1,4 @@
-// Hydraulic-jump diagnostics (diagnostics/jump.hpp) on synthetic particle fields and profiles with analytic answers.
+// Hydraulic-jump diagnostics (flume/jump.hpp) on synthetic particle fields and profiles with analytic answers.
 // References: shared/docs/validation-references.md section 1 (Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2, the oracle
 // table 1.5, E = y + q^2/(2 g y^2), momentum balance 1.8); Welford (1962) for the running statistics.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The SPH force sweep (sim/sph_system.cpp) on free fluid (no walls, no gravity):
+// The SPH force sweep (engine/sph_system.cpp) on free fluid (no walls, no gravity):
 //  - linear and angular momentum conservation of the pairwise-antisymmetric pressure + artificial
 //    viscosity forces (Monaghan 1992, 2005: sum_i m_i dv_i/dt = 0 and sum_i m_i x_i x dv_i/dt = 0 for
 //    central pair forces), and of the XSPH correction (Monaghan 1989: sum_i m_i (dx_i/dt - v_i) = 0);

@@ -1,7 +1,7 @@
 // Stop requests (Ctrl-C, SIGTERM) honoured during set-up: the program registers the flag its signal
 // handler sets; the long loops of the set-up (the particle lattices and the overlap checks, the
 // engine's first sweep, a study's plan, `check --estimate`'s timed steps) call poll_stop(), which
-// throws Interrupted once the flag is set. The time loop reads the flag itself (sim/run.hpp) and
+// throws Interrupted once the flag is set. The time loop reads the flag itself (engine/run.hpp) and
 // stops after writing the current state.
 #pragma once
 #include <atomic>

@@ -29,7 +29,7 @@ class RunObserver;
 inline constexpr std::string_view kCheckpointFile = "checkpoint.bin";
 inline constexpr std::uint32_t kCheckpointFormat = 1;
 
-// The run driver's own state (sim/run.cpp): output schedules, frame counter and the frames so far,
+// The run driver's own state (engine/run.cpp): output schedules, frame counter and the frames so far,
 // the wall-shear averages, the lengths of the row-by-row files at the checkpoint, wall time so far.
 struct RunProgress {
   bool frames = true;  // VTK frames written (the run's --no-frames)

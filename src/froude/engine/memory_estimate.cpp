@@ -51,7 +51,7 @@ MemoryEstimate estimate_memory(const CaseSpec& spec, const geometry::ParticleEst
   m.per_fluid = static_cast<double>(fluid_arrays + big_f + System::kSweepBytesPerFluid) + kCellListPerParticle + kFrameBytes;
   m.per_wall = static_cast<double>(wall_arrays + big_w + System::kSweepBytesPerWall) + kCellListPerParticle + kFrameBytes;
   // The run's grid box: the domain and every wall, with a margin of one support (as Simulation); the
-  // builder's: the walls and the fluid blocks, with a margin of dx (geometry/builder.cpp).
+  // builder's: the walls and the fluid blocks, with a margin of dx (engine/geometry/builder.cpp).
   constexpr double inf = std::numeric_limits<double>::infinity();
   double lo[2] = {inf, inf}, hi[2] = {-inf, -inf};
   auto cover = [&](const Point2& p) {

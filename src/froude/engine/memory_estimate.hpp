@@ -1,5 +1,5 @@
 // The memory a run needs, estimated before anything is built: the estimated particle counts
-// (geometry/estimate.hpp) times the bytes each particle carries (every array of FluidSet / WallSet,
+// (engine/geometry/estimate.hpp) times the bytes each particle carries (every array of FluidSet / WallSet,
 // the sweep's per-particle records, the cell lists' per-particle indices, a re-sort's scratch array
 // and a frame's output arrays), plus the two neighbour grids' per-cell arrays over the grid box. A case
 // above numerics.max_memory_gb is refused with the key that drives the estimate.

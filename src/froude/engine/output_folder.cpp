@@ -19,7 +19,7 @@ bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// A frame's name: frame_ + digits + .vtp (sim/run.cpp writes frame_NNNNN.vtp).
+// A frame's name: frame_ + digits + .vtp (engine/run.cpp writes frame_NNNNN.vtp).
 bool is_frame_name(std::string_view name) {
   constexpr std::string_view pre = "frame_", suf = ".vtp";
   return name.size() > pre.size() + suf.size() && name.starts_with(pre) && name.ends_with(suf) &&

@@ -297,6 +297,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
     io::write_json_file(dir / "summary.json", running);
   };
   if (!cp) outputs_due(true);
+  double steady_stop = std::nan("");  // the time the observer ended the run at (a flume's jump.stop_when_steady)
   try {
     while (sim.time() < spec.t_end) {
       if (opt.stop && opt.stop->load()) {
@@ -306,6 +307,10 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
       }
       sim.step();
       outputs_due(false);
+      if (observer && observer->stop_due()) {  // its goal reached (a flume's jump.stop_when_steady: steady, toe on target)
+        steady_stop = sim.time();
+        break;
+      }
       const auto now = clock::now();
       if (sim.time() < spec.t_end) {
         const bool sim_due = sim.time() >= pg.next_checkpoint - 1e-12;
@@ -374,6 +379,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   if (!res.message.empty()) js["message"] = res.message;
   js["time"] = res.t;
   js["t_end"] = spec.t_end;
+  if (std::isfinite(steady_stop)) js["stopped_when_steady"] = steady_stop;  // before time.end: the observer's stop
   js["steps"] = static_cast<long long>(res.steps);
   js["sweeps"] = static_cast<long long>(res.sweeps);
   js["fluid_particles"] = res.n_fluid;
@@ -405,7 +411,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   }
   ObserverSummary end;
   if (observer) {
-    end = observer->finish(sim, dir, status_name(res.status));
+    end = observer->finish(sim, dir, status_name(res.status), steady_stop);
     js[end.key] = end.block;
     res.report = end.report;
     res.report_detail = end.report_detail;

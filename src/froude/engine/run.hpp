@@ -1,7 +1,7 @@
 // The run driver: a Simulation plus its output folder. Writes resolved.toml (the case echoed with
 // every default, then the derived values), VTK frames and their .pvd collection, series.csv and
 // summary.json (first with "status": "running", again at every checkpoint, then at the end); writes
-// checkpoints (sim/checkpoint.hpp) and continues from one (resume); prints progress lines; stops
+// checkpoints (engine/checkpoint.hpp) and continues from one (resume); prints progress lines; stops
 // cleanly on a stop request (Ctrl-C) or instability, keeping what it wrote. Every file is written
 // atomically or row by row (whole rows only), so nothing is half-written.
 #pragma once
@@ -27,7 +27,7 @@ struct RunOptions {
   // A previous run in out_dir: replaced (its files deleted first) or refused (UsageError, nothing
   // touched; the command line without --overwrite).
   ExistingRun existing = ExistingRun::replace;
-  // Continue the run in out_dir from its checkpoint (sim/checkpoint.hpp) instead of starting: `spec`
+  // Continue the run in out_dir from its checkpoint (engine/checkpoint.hpp) instead of starting: `spec`
   // must be the folder's resolved.toml (resume_run reads it); frames as the checkpoint says.
   bool resume = false;
   // Called with each named warning ("key: text"): the set-up's before the run starts, the run's own

@@ -6,6 +6,8 @@
 //   control            after every sample: set boundary and body velocities through the engine's
 //                      setters (EngineBase::set_inlet_velocity, set_outlet_velocity,
 //                      Simulation::set_body_velocity)
+//   stop_due           after every step's outputs: the run may end before time.end (its goal
+//                      reached: a flume's jump.stop_when_steady); summary.json's stopped_when_steady
 //   output table       rows appended to one CSV file at every output time (time.output_interval)
 //   finish             at the end: its files written into the run folder, its summary block, the
 //                      report lines the command line prints
@@ -41,12 +43,15 @@ class RunObserver {
   virtual std::vector<std::string> columns() const = 0;
   virtual std::vector<double> sample(Simulation& sim, bool average) = 0;
   virtual void control(Simulation& sim) = 0;
+  virtual bool stop_due() const = 0;
   // The file of the rows at every output time ("": none), its columns and the rows now.
   virtual std::string output_file() const = 0;
   virtual std::vector<std::string> output_columns() const = 0;
   virtual std::vector<std::vector<double>> output_rows(const Simulation& sim) const = 0;
-  // `status` is the run's ("completed", "interrupted", "unstable").
-  virtual ObserverSummary finish(Simulation& sim, const std::filesystem::path& dir, std::string_view status) = 0;
+  // `status` is the run's ("completed", "interrupted", "unstable"); `stopped_at` the time stop_due()
+  // ended it (NaN: it did not).
+  virtual ObserverSummary finish(Simulation& sim, const std::filesystem::path& dir, std::string_view status,
+                                 double stopped_at) = 0;
   virtual void save_state(io::BinaryWriter& out) = 0;
   virtual void load_state(io::BinaryReader& in) = 0;
 };

@@ -221,7 +221,7 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
   engine_ = make_engine(spec.kernel, p, opt, std::move(built.fluid), std::move(built.walls));
   poll_stop("set-up (the neighbour search)");
   // Wall particles a kernel support or more inside the inlet buffer (x < in_x_hi) or the outlet
-  // buffer (x > out_x_start) meet only buffer particles (sim/state_check.hpp). Less a quarter
+  // buffer (x > out_x_start) meet only buffer particles (engine/state_check.hpp). Less a quarter
   // spacing: wall particles on the lattice exactly one support in must not depend on round-off.
   const double reach = d.support - 0.25 * spec.dx;
   if (p.open.inlet) felt_x_lo_ = p.open.in_x_hi - reach;

@@ -1,6 +1,6 @@
 // Simulation: a resolved case turned into a running engine. It derives h, c0, B and the particle sets
 // from the CaseSpec (plus the Scene a layer above adds: engine/scene.hpp), advances time step by step with the variable time step, checks every step for
-// instability, and evaluates diagnostics (energies, mass, probes). Output lives in sim/run.hpp.
+// instability, and evaluates diagnostics (energies, mass, probes). Output lives in engine/run.hpp.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -33,10 +33,10 @@ struct DerivedValues {
   double dt_acoustic_bound = 0.0;  // CFL h / c0, s (advisory)
   double dt_initial = 0.0;         // first time step, s
   std::vector<std::string> bodies; // wall body names (WallSet::body indexes this)
-  double particles_estimated = 0.0;  // from the geometry, before building (geometry/estimate.hpp)
-  double memory_estimated = 0.0;     // bytes, before building (sim/memory_estimate.hpp)
+  double particles_estimated = 0.0;  // from the geometry, before building (engine/geometry/estimate.hpp)
+  double memory_estimated = 0.0;     // bytes, before building (engine/memory_estimate.hpp)
   std::string memory_detail;         // its parts, "1.2e+05 fluid particles x 418 B, ..."
-  std::vector<std::string> warnings; // named warnings of the set-up ("key: text", geometry/case_checks.hpp)
+  std::vector<std::string> warnings; // named warnings of the set-up ("key: text", engine/geometry/case_checks.hpp)
 };
 
 class Simulation {
@@ -83,7 +83,7 @@ class Simulation {
   // its range. Throws std::invalid_argument for a body that is not controlled.
   void set_body_velocity(const std::string& name, double w);
 
-  // Checkpoints (sim/checkpoint.hpp): the state between two steps, written and read back bit for bit
+  // Checkpoints (engine/checkpoint.hpp): the state between two steps, written and read back bit for bit
   // into a Simulation built from the same case. load_state throws froude::Error when it does not fit.
   void save_state(io::BinaryWriter& out);
   void load_state(io::BinaryReader& in);
@@ -96,7 +96,7 @@ class Simulation {
   std::vector<MovingBody> moving_;
   std::unique_ptr<EngineBase<2>> engine_;
   double t_ = 0.0, dt_ = 0.0, mass0_ = 0.0;
-  // Wall particles with x outside [felt_x_lo_, felt_x_hi_] meet only buffer particles (sim/state_check.hpp).
+  // Wall particles with x outside [felt_x_lo_, felt_x_hi_] meet only buffer particles (engine/state_check.hpp).
   double felt_x_lo_ = -std::numeric_limits<double>::infinity(), felt_x_hi_ = std::numeric_limits<double>::infinity();
   std::string inlet_key_, outlet_key_;  // the buffers' key paths, for the warning
   BufferWalls buffer_walls_;

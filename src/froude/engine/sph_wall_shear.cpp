@@ -1,4 +1,4 @@
-// The fluid's shear on each wall particle, for the bed-shear diagnostics (sim/jump_monitor.cpp, the
+// The fluid's shear on each wall particle, for the bed-shear diagnostics (flume/jump_monitor.cpp, the
 // channel tests): the laminar viscous force (Lo & Shao, seed eq. 16, with the no-slip factor of Morris
 // et al. 1997) or Monaghan-Kos friction, and what the artificial viscosity (seed eq. 6) transmits.
 #include <cmath>

@@ -1,5 +1,6 @@
 #include "froude/flume/flume_run.hpp"
 
+#include <cmath>
 #include <memory>
 #include <utility>
 
@@ -20,16 +21,19 @@ class FlumeObserver final : public RunObserver {
   std::vector<std::string> columns() const override { return monitor_.columns(); }
   std::vector<double> sample(Simulation& sim, bool average) override { return monitor_.sample(sim, average); }
   void control(Simulation& sim) override { monitor_.control(sim); }
+  bool stop_due() const override { return monitor_.steady_stop_due(); }
   std::string output_file() const override { return "surface_profiles.csv"; }
   std::vector<std::string> output_columns() const override { return {"time", "x", "eta", "depth", "u_surface"}; }
   std::vector<std::vector<double>> output_rows(const Simulation& sim) const override { return monitor_.surface_rows(sim); }
   void save_state(io::BinaryWriter& out) override { monitor_.save_state(out); }
   void load_state(io::BinaryReader& in) override { monitor_.load_state(in); }
 
-  ObserverSummary finish(Simulation& sim, const std::filesystem::path& dir, std::string_view status) override {
+  ObserverSummary finish(Simulation& sim, const std::filesystem::path& dir, std::string_view status,
+                        double stopped_at) override {
     ObserverSummary end;
     end.key = "jump";
     end.block = monitor_.finish(sim, dir, end.report_detail);
+    if (std::isfinite(stopped_at)) end.block["stopped_when_steady"] = stopped_at;
     // The engineer's report and the verdict (steady, warnings); the research lines go to --verbose.
     JumpContext jc = jump_context(sim.spec());
     jc.status = std::string(status);

@@ -1,6 +1,6 @@
 // The flume's controllers, run after each series row (JumpMonitor::control): the tailgate holding a depth
 // or the toe, the outlet's tailwater and the inlet's velocity holding the toe. Their state lives in the
-// JumpMonitor (sim/jump_monitor.hpp) and is saved in its checkpoints.
+// JumpMonitor (flume/jump_monitor.hpp) and is saved in its checkpoints.
 #include <algorithm>
 #include <cmath>
 

@@ -3,7 +3,7 @@
 // study.json, from which scripts/froude_plot.py draws the seed's figures and report.html. It uses the
 // flume layer only through its results: the case layer (parse_case_file, the same overrides and
 // validation as `--set`), `froude run` as a child process per case, and the files a run writes
-// (summary.json, bed_shear.csv). It may include case/, io/, diagnostics/ and sim/simulation.hpp (the
+// (summary.json, bed_shear.csv). It may include every layer (study/LAYER.md): case/, io/, flume/ and engine/ (the
 // plan's particle counts and throughput); nothing below includes it.
 //
 // A study file (TOML):

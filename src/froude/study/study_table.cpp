@@ -151,7 +151,7 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
       const double from = section_end("y1_section", 0, 0.0);
       const double hi = section_end("y2_section", 1, s.flume ? s.flume->length : 1e300);
       const auto& x = t.col("x");
-      // The modelled bed shear (laminar + SPS, sim/jump_monitor.cpp); older runs have only the laminar part.
+      // The modelled bed shear (laminar + SPS, flume/jump_monitor.cpp); older runs have only the laminar part.
       const auto& tau = t.has("tau_model_mean") ? t.col("tau_model_mean") : t.col("tau_b_mean");
       double a_max = 0, a_sum = 0, b_max = 0, b_sum = 0;
       int na = 0, nb = 0;
@@ -185,7 +185,7 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
   const double ws = num(&summary, {"wall_seconds"});
   row["wall_seconds"] = std::isfinite(ws) ? ws : rec.wall_s;
 
-  // Steady or not and the warnings: the same judgement as the run's report (sim/jump_report.hpp).
+  // Steady or not and the warnings: the same judgement as the run's report (flume/jump_report.hpp).
   JumpContext jc = jump_context(s);
   jc.status = rec.status;
   static const io::Json empty = io::Json::object();
