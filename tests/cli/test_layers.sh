@@ -4,7 +4,7 @@
 #   foundations  core/ io/ case/   include only foundations
 #   engine       engine/           includes foundations and engine/ (never flume/ or study/)
 #   flume        flume/            includes foundations, engine/ and flume/ (never study/)
-#   study        study/            includes anything above
+#   study        study/            includes every layer
 # Also: every layer folder opens with its LAYER.md, and no source file is over kMaxLines lines.
 # The check is first run on a small tree with a wrong include, which it must refuse (so this test
 # can fail), then on the source tree.
@@ -41,7 +41,7 @@ check_tree() {
       }
       END { if (prev != "" && lines > max) printf "%s: %d lines (more than %d: split it by concept)\n", prev, lines, max }')
   [ -n "$out" ] && { echo "$out"; bad=1; }
-  for d in engine flume study; do
+  for d in core io case engine flume study; do
     if [ -d "$src/$d" ] && [ ! -f "$src/$d/LAYER.md" ]; then
       echo "$d/: no LAYER.md (what the layer holds and what it may include)"
       bad=1
@@ -50,7 +50,8 @@ check_tree() {
   return $bad
 }
 
-# 1. The check refuses an engine file that includes the flume layer.
+# 1. The check refuses an engine file that includes the flume layer, and a flume file that includes
+#    the study layer.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/engine" "$tmp/flume" "$tmp/study"
@@ -63,6 +64,16 @@ if out=$(check_tree "$tmp"); then
 fi
 case "$out" in
   *"engine/wrong.hpp (engine) includes froude/flume/ok.hpp (flume)"*) ;;
+  *) echo "FAIL: the check's message for a wrong include: $out"; exit 1 ;;
+esac
+rm "$tmp/engine/wrong.hpp"
+printf '#include "froude/study/study.hpp"\n' > "$tmp/flume/wrong.hpp"
+if out=$(check_tree "$tmp"); then
+  echo "FAIL: the check accepted flume/wrong.hpp including froude/study/study.hpp"
+  exit 1
+fi
+case "$out" in
+  *"flume/wrong.hpp (flume) includes froude/study/study.hpp (study)"*) ;;
   *) echo "FAIL: the check's message for a wrong include: $out"; exit 1 ;;
 esac
 
