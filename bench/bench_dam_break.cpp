@@ -17,7 +17,8 @@
 #include <string>
 
 #include "froude/case/parse.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_scene.hpp"
 
 namespace {
 
@@ -79,7 +80,7 @@ void BM_PorousFlume(benchmark::State& state) {
                                                   {"numerics.integrator=" + integrator});
   spec.probes.clear();
   const double rss0 = resident_bytes();
-  froude::Simulation sim(spec);
+  froude::Simulation sim = froude::flume_simulation(spec);
   for (int k = 0; k < 20; ++k) sim.step();
   const double rss_per_particle =
       (resident_bytes() - rss0) / static_cast<double>(sim.engine().fluid().size() + sim.engine().walls().size());

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Checkpoint and restart (sim/checkpoint.hpp, `froude run --resume`). The reference is the
+# Checkpoint and restart (engine/checkpoint.hpp, `froude run --resume`). The reference is the
 # uninterrupted run of the same case (checkpoints written, as in the interrupted one): a run killed
 # with SIGKILL after a checkpoint, resumed, stopped again with SIGINT (the checkpoint at the stop),
 # and resumed again must give the same files, byte for byte: series.csv, frames.pvd and every frame,

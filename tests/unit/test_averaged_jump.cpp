@@ -1,4 +1,4 @@
-// The time-averaged jump's momentum balance (sim/averaged_jump.hpp): the split of the depth form's error
+// The time-averaged jump's momentum balance (flume/averaged_jump.hpp): the split of the depth form's error
 // into the velocity profile's part (the Boussinesq coefficient beta) and the pressure's part, on a
 // synthetic steady jump whose sections' fluxes are integrated from known profiles.
 // References: the power-law velocity profile u = (n + 1)/n U (z/y)^(1/n) has beta = (n + 1)^2 / (n (n + 2))
@@ -9,8 +9,8 @@
 #include <cmath>
 #include <vector>
 
-#include "froude/diagnostics/jump.hpp"
-#include "froude/sim/averaged_jump.hpp"
+#include "froude/flume/jump.hpp"
+#include "froude/flume/averaged_jump.hpp"
 
 using namespace froude;
 

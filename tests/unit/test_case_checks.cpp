@@ -10,8 +10,10 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
-#include "froude/geometry/estimate.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/geometry/estimate.hpp"
+#include "froude/engine/simulation.hpp"
+#include "froude/flume/flume_run.hpp"
+#include "froude/flume/flume_scene.hpp"
 
 using namespace froude;
 
@@ -57,7 +59,7 @@ opening = 0.1
 std::string case_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
     const CaseSpec s = parse_case_string(text, overrides, "test");
-    Simulation sim(s);
+    Simulation sim = flume_simulation(s);
   } catch (const CaseError& e) {
     return e.key + " | " + e.what();
   }
@@ -67,13 +69,32 @@ std::string case_error(const std::string& text, const std::vector<std::string>& 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::vector<std::string> warnings_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const Simulation sim(parse_case_string(text, overrides, "test"));
+  const Simulation sim = flume_simulation(parse_case_string(text, overrides, "test"));
   return sim.derived().warnings;
 }
 
 }  // namespace
 
 // The hang of issue 18: series_interval = 1e-20 was accepted and the output schedule never advanced.
+// The engine builds a [flume] only as the Scene the flume layer expands it into: a bare Simulation of
+// a flume case is refused before anything is built, and the flume layer's builds it.
+TEST(CaseChecks, FlumeCaseIsBuiltThroughTheFlumeLayer) {
+  const CaseSpec s = parse_case_string(kGateFlume, {}, "test");
+  try {
+    const Simulation bare(s);
+    ADD_FAILURE() << "expected froude::Error";
+  } catch (const CaseError&) {
+    ADD_FAILURE() << "expected froude::Error, not a CaseError";
+  } catch (const Error& e) {
+    EXPECT_TRUE(has(e.what(), "flume_simulation")) << e.what();
+  }
+  const Simulation sim = flume_simulation(s);
+  const FlumeScene scene = flume_scene(s);
+  ASSERT_TRUE(scene.layout.has_value());
+  EXPECT_EQ(sim.spec().walls_geom.size(), s.walls_geom.size() + scene.layout->walls.size());
+  EXPECT_EQ(sim.spec().fluid.size(), s.fluid.size() + scene.layout->fluid.size());
+}
+
 TEST(CaseChecks, IntervalBelowTheTimeStepFloorIsAnError) {
   const std::string e = case_error(kTank, {"time.series_interval=1e-20"});
   EXPECT_TRUE(has(e, "time.series_interval | ")) << e;
@@ -105,7 +126,7 @@ TEST(CaseChecks, ParticleBudgetIsCheckedBeforeBuilding) {
   // The limit is a key; the estimate is close to the count built.
   EXPECT_TRUE(has(case_error(kTank, {"numerics.max_particles=100"}), "numerics.dx"));
   EXPECT_TRUE(has(case_error(kTank, {"numerics.max_particles=0"}), "numerics.max_particles"));
-  const Simulation sim(parse_case_string(kTank));
+  const Simulation sim = flume_simulation(parse_case_string(kTank));
   const double built = static_cast<double>(sim.derived().n_fluid + sim.derived().n_wall);
   EXPECT_NEAR(sim.derived().particles_estimated / built, 1.0, 0.1);
   // A flume 1e5 wall heights long: the key is the length.
@@ -172,11 +193,11 @@ TEST(CaseChecks, NamedWarnings) {
   EXPECT_TRUE(has(f[0], "fluid[1]: ") && has(f[0], "outside every container")) << f[0];
 }
 
-// The memory estimate (sim/memory_estimate.hpp): the particle counts times the bytes of every array a
+// The memory estimate (engine/memory_estimate.hpp): the particle counts times the bytes of every array a
 // particle carries, plus the neighbour grids. Above numerics.max_memory_gb the case is refused with the
 // key that drives it: dx for the particles, domain.max for a grid over a huge, nearly empty domain.
 TEST(CaseChecks, MemoryBudgetIsCheckedBeforeBuilding) {
-  const Simulation sim(parse_case_string(kTank));
+  const Simulation sim = flume_simulation(parse_case_string(kTank));
   const DerivedValues& d = sim.derived();
   // The per-particle bytes are at least the FluidSet's own arrays (21 arrays: 9 vectors of 2 doubles,
   // 8 doubles, an int64, an int8, 3 doubles of SPS stress, a double: 249 B) and the whole is the parts.

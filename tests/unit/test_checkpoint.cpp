@@ -1,4 +1,4 @@
-// Checkpoints (sim/checkpoint.hpp): the binary archive returns every value bit for bit and refuses a
+// Checkpoints (engine/checkpoint.hpp): the binary archive returns every value bit for bit and refuses a
 // short buffer; a Simulation restored from a checkpoint continues exactly as the original (the
 // reference: the uninterrupted Simulation, step for step, compared bit for bit); a CSV series
 // continued from a checkpoint is cut back to its length then.
@@ -17,8 +17,8 @@
 #include "froude/core/error.hpp"
 #include "froude/io/binary_archive.hpp"
 #include "froude/io/csv.hpp"
-#include "froude/sim/checkpoint.hpp"
-#include "froude/sim/simulation.hpp"
+#include "froude/engine/checkpoint.hpp"
+#include "froude/engine/simulation.hpp"
 
 namespace fs = std::filesystem;
 using namespace froude;

@@ -1,4 +1,4 @@
-// The engineer's report and its judgement (sim/jump_report.hpp) on a hand-made summary "jump" block:
+// The engineer's report and its judgement (flume/jump_report.hpp) on a hand-made summary "jump" block:
 // the steady criterion at its stated thresholds (outflow/inflow within 3 %, toe drift below
 // 0.05 sqrt(g y1): 0.0495 m/s at y1 = 0.1 m), each warning on its own cause and none on a clean jump,
 // and a report of at most 9 lines plus one per warning.
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "froude/io/json.hpp"
-#include "froude/sim/jump_report.hpp"
+#include "froude/flume/jump_report.hpp"
 
 using namespace froude;
 

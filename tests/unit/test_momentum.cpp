@@ -1,4 +1,4 @@
-// The SPH force sweep (sim/sph_system.cpp) on free fluid (no walls, no gravity):
+// The SPH force sweep (engine/sph_system.cpp) on free fluid (no walls, no gravity):
 //  - linear and angular momentum conservation of the pairwise-antisymmetric pressure + artificial
 //    viscosity forces (Monaghan 1992, 2005: sum_i m_i dv_i/dt = 0 and sum_i m_i x_i x dv_i/dt = 0 for
 //    central pair forces), and of the XSPH correction (Monaghan 1989: sum_i m_i (dx_i/dt - v_i) = 0);
@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "flat_bed.hpp"
-#include "froude/kernels/cubic_spline.hpp"
-#include "froude/kernels/wendland_c2.hpp"
-#include "froude/particles/particle_set.hpp"
-#include "froude/sim/sph_system.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/particles/particle_set.hpp"
+#include "froude/engine/sph_system.hpp"
 
 using namespace froude;
 

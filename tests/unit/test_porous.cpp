@@ -1,4 +1,4 @@
-// The porous obstacle (geometry/porous.hpp): the seed's staggered cylinder array (D = 0.16 m in a
+// The porous obstacle (flume/porous.hpp): the seed's staggered cylinder array (D = 0.16 m in a
 // 4 m x 1 m region, phi = 1 - V_s / V_t, seed eq. 18). References are computed here by hand: the
 // porosity from the counted centres, every clearance by brute force over all pairs and the region's
 // sides, the stagger from the centres' heights, the smallest gaps of named layouts from their pitches,
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "froude/core/error.hpp"
-#include "froude/geometry/polyline.hpp"
-#include "froude/geometry/porous.hpp"
+#include "froude/engine/geometry/polyline.hpp"
+#include "froude/flume/porous.hpp"
 
 using namespace froude;
 using namespace froude::geometry;

@@ -58,7 +58,7 @@ struct Probe {
 };
 
 // ---- hydraulic flume ([flume]): named features that expand into walls, fluid and open boundaries
-// (geometry/flume.hpp). x = 0 is the gate (or the inlet's release plane); the basin runs to x = length.
+// (flume/flume.hpp). x = 0 is the gate (or the inlet's release plane); the basin runs to x = length.
 struct SluiceGate {
   double x = 0.0;                     // m, upstream face of the gate
   double opening = 1.0;               // m, gap between the bed and the gate's lower edge (fixed gate)
@@ -130,7 +130,7 @@ struct JumpDiagnosticsSpec {
   std::vector<double> discharge_sections; // x of discharge sections (series.csv)
   // End the run once the jump is steady over the averaging window (at least steady_window s long):
   // outflow/inflow within kSteadyMass, toe drift below kSteadyToe sqrt(g y1), the toe on its target
-  // (sim/jump_report.hpp); time.end is then the longest the run may take.
+  // (flume/jump_report.hpp); time.end is then the longest the run may take.
   bool stop_when_steady = false;
   double steady_window = 2.0;             // s
 };
@@ -187,7 +187,7 @@ struct CaseSpec {
   // Largest particle count (fluid + walls, estimated from the geometry before anything is built).
   double max_particles = 5e6;
   // Largest memory the run may need, GB (1e9 bytes), estimated from the particle count, the arrays
-  // each particle carries and the neighbour grid before anything is built (sim/memory_estimate.hpp).
+  // each particle carries and the neighbour grid before anything is built (engine/memory_estimate.hpp).
   double max_memory_gb = 8.0;
 
   // [time]
@@ -196,7 +196,7 @@ struct CaseSpec {
   double series_interval = 0.01;     // s between rows of series.csv
   double progress_interval = 2.0;    // s of wall time between progress lines
   double average_from = 0.0;         // s, start of the time-averaging window (wall shear), [0, end]
-  double checkpoint_interval = 0.0;  // s of simulated time between checkpoints (sim/checkpoint.hpp); 0 = none
+  double checkpoint_interval = 0.0;  // s of simulated time between checkpoints (engine/checkpoint.hpp); 0 = none
   double checkpoint_wall_interval = 600.0;  // s of wall time between checkpoints; 0 = none
 
   std::vector<FluidBlock> fluid;     // [[fluid]]

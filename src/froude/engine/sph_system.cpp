@@ -1,0 +1,415 @@
+#include "froude/engine/sph_system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/engine/filters/density_filter.hpp"
+#include "froude/engine/fluid_pair_momentum.hpp"
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+
+namespace froude {
+
+
+template <int Dim, class Kernel>
+SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fluid, WallSet<Dim> walls)
+    : p_(params), kernel_(params.h), fluid_(std::move(fluid)), walls_(std::move(walls)) {
+  const double s = kernel_.support();
+  support2_ = s * s;
+  eta2_ = 0.01 * p_.h * p_.h;
+  av_ = ArtificialViscosity{p_.alpha, p_.h, eta2_};
+  p_.mk.eta2 = eta2_;
+  cells_.configure(p_.grid_lo, p_.grid_hi, s, p_.periodic);
+  wall_cells_.configure(p_.grid_lo, p_.grid_hi, s, p_.periodic);
+  // Walls are fixed: sort them by cell once, for locality, and build their cell list once.
+  wall_cells_.build(walls_.x);
+  walls_.permute(wall_cells_.order());
+  wall_cells_.build(walls_.x);
+  p_.volume.kappa = lattice_kernel_sum<Dim>(kernel_, p_.dx, p_.staggered_lattice);
+  sort_by_cell();
+  update_eos();
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::update_eos() {
+  const TaitEos& eos = p_.eos;
+  const std::size_t n = fluid_.size();
+  p_rho2_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = fluid_.rho[i];
+    fluid_.p[i] = eos.pressure(rho);
+    fluid_.c[i] = eos.sound_speed(rho);
+    p_rho2_[i] = fluid_.p[i] / (rho * rho);
+  }
+  const std::size_t nw = walls_.size();
+  wall_p_rho2_.resize(nw);
+  if (p_.walls == WallKind::dynamic) {
+    for (std::size_t k = 0; k < nw; ++k) {
+      const double rho = walls_.rho[k];
+      walls_.p[k] = eos.pressure(rho);
+      walls_.c[k] = eos.sound_speed(rho);
+      wall_p_rho2_[k] = walls_.p[k] / (rho * rho);
+    }
+  }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::after_density_update() {
+  if (p_.walls != WallKind::dynamic) return;
+  const double rho0 = p_.eos.rho0;
+  for (auto& r : walls_.rho) r = std::max(r, rho0);
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::pack() {
+  update_eos();
+  cells_.build(fluid_.x);
+  const auto& order = cells_.order();
+  const std::size_t n = fluid_.size();
+  // Neighbour data packed in cell order: one contiguous record per particle, read sequentially by
+  // the pair loop (no indirection, one cache line per neighbour).
+  packed_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    const double ir = 1.0 / fluid_.rho[i];
+    const auto& t = fluid_.tau[i];
+    packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i],
+                        {t[0] * ir, t[1] * ir, t[2] * ir}};
+  }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sweep() {
+  const double t0 = omp_get_wtime();
+  pack();
+  const double t1 = omp_get_wtime();
+
+  const auto& order = cells_.order();
+  const std::size_t n = fluid_.size();
+  const Packed* __restrict nb = packed_.data();
+  const double* __restrict m = fluid_.mass.data();
+  const V* __restrict wx = walls_.x.data();
+  const V* __restrict wv = walls_.v.data();
+  const double support2 = support2_, eta2 = eta2_, eps = p_.xsph_eps;
+  const bool xsph = eps > 0.0, dyn = p_.walls == WallKind::dynamic, wall_av = p_.wall_av;
+  const DensityDiffusionTerm diff = p_.diffusion;
+  const bool diffuse = diff.coef > 0.0;
+  const double four_nu = 4.0 * p_.nu;
+  const bool sps = p_.sps;
+  const SpsModel sps_model = p_.sps_model;
+  const bool laminar = four_nu > 0.0;
+  const Kernel K = kernel_;
+  const ArtificialViscosity av = av_;
+  const MonaghanKosWall<Dim> mk = p_.mk;
+  const V g = p_.gravity;
+  const double h = p_.h;
+  const FluidPairMomentum<Dim> mom{av, h, four_nu, laminar, sps};
+  double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
+
+  // Dynamic chunks: a particle's work follows its neighbour count (near walls and in the bulk more than
+  // at the surface), so equal index ranges are unequal work. Each particle's sum is still its own, in a
+  // fixed order, so the result does not depend on the schedule or the thread count.
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : max_acc2, max_mu, max_c)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    const Packed& pi_ = nb[k];
+    const V xi = pi_.x, vi = pi_.v;
+    const double rhoi = pi_.rho, ci = pi_.c, pi = pi_.p_rho2;
+    V a{}, xs{};
+    double dr = 0.0, mu = 0.0;
+    std::array<double, 4> grad{};  // SPS: du/dx, du/dz, dw/dx, dw/dz
+    // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
+    // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
+    typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+    const int nr = cells_.neighbour_ranges(xi, ranges);
+    for (int q = 0; q < nr; ++q) {
+      const V xs_i = xi - ranges[q].shift;  // x_i - (x_j + shift) = (x_i - shift) - x_j
+      for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+        const Packed& pj = nb[kk];
+        const V rij = xs_i - pj.x;
+        const double r2 = norm2(rij);
+        if (r2 >= support2 || kk == k) continue;
+        const double r = std::sqrt(r2);
+        const double F = K.grad_factor(r);
+        const V vij = vi - pj.v;
+        const double vr = dot(vij, rij);
+        const double inv_r2e = 1.0 / (r2 + eta2);
+        a += mom(pi_, pj, rij, vij, F, vr, inv_r2e);
+        dr += continuity_term(pj.m, vr, F);
+        if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
+        if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
+        if constexpr (Dim == 2) if (sps) {  // velocity gradient for the next sweep's SPS stress
+          const V gw = F * rij;
+          const double vol = pj.m / pj.rho;
+          const V du = pj.v - vi;
+          grad[0] += vol * du[0] * gw[0];
+          grad[1] += vol * du[0] * gw[1];
+          grad[2] += vol * du[1] * gw[0];
+          grad[3] += vol * du[1] * gw[1];
+        }
+        mu = std::max(mu, std::abs(vr) * inv_r2e);
+      }
+    }
+    // Fluid-wall pairs.
+    if (dyn) {
+      // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
+      // terms as fluid neighbours, with the wall particle's own density and pressure.
+      const double* __restrict wrho = walls_.rho.data();
+      const double* __restrict wm = walls_.mass.data();
+      const double* __restrict wc = walls_.c.data();
+      const double* __restrict wpr2 = wall_p_rho2_.data();
+      const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
+      for (int q = 0; q < nwr; ++q) {
+        const V xs_i = xi - ranges[q].shift;
+        for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
+          const V rij = xs_i - wx[j];
+          const double r2 = norm2(rij);
+          if (r2 >= support2) continue;
+          const double r = std::sqrt(r2);
+          const double F = K.grad_factor(r);
+          const V vij = vi - wv[j];
+          const double vr = dot(vij, rij);
+          const double inv_r2e = 1.0 / (r2 + eta2);
+          double s = pressure_term(wm[j], pi, wpr2[j]);
+          if (vr < 0.0 && wall_av) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
+          a += (s * F) * rij;
+          if (laminar) {
+            const V& nw = walls_.normal[j];
+            const double d_w = walls_.db_minus[j];
+            const double beta = norm2(nw) > 0.0 ? no_slip_factor(d_w, dot(rij, nw) - d_w) : 1.0;
+            a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F)) * vij;
+          }
+          dr += continuity_term(wm[j], vr, F);
+          mu = std::max(mu, std::abs(vr) * inv_r2e);
+        }
+      }
+    } else {
+      const V* __restrict wn = walls_.normal.data();
+      const double vol_i = m[i] / rhoi;
+      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j, const V& shift) {
+        const V rij = xi - (wx[j] + shift);
+        const double r2 = norm2(rij);
+        if (r2 >= support2) return;
+        a += mk.repulsion(xi, vi, ci, wx[j] + shift, wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
+                          walls_.two_sided[j] != 0);
+        const double r = std::sqrt(r2);
+        const V vij = vi - wv[j];
+        a += mk.friction(vol_i, r2, K.grad_factor(r)) * vij;
+        mu = std::max(mu, dt_mu(dot(vij, rij), r2, eta2));
+      });
+    }
+    a += g;
+    if (fluid_.zone[i] != kZoneFluid) {  // open-boundary buffer: kinematic, rates overridden
+      a = V{};
+      xs = V{};
+      if (fluid_.zone[i] == kZoneInlet) dr = 0.0;  // inlet density held hydrostatic
+    }
+    if constexpr (Dim == 2)
+      if (sps) fluid_.tau[i] = sps_model.stress(grad, fluid_.nu_t[i]);  // read by the next sweep (packed copy)
+    fluid_.acc[i] = a;
+    fluid_.drho[i] = dr;
+    fluid_.vmove[i] = vi + xs;
+    max_acc2 = std::max(max_acc2, norm2(a));
+    max_mu = std::max(max_mu, mu);
+    max_c = std::max(max_c, ci);
+  }
+
+  // Dynamic wall particles: continuity from their fluid neighbours (Crespo et al. 2007), optionally with
+  // the density-diffusion term towards those neighbours (delta-SPH, Molteni & Colagrossi 2009, with
+  // Fourtakas et al. 2019's hydrostatic part; physics.wall_density_diffusion). Without it the wall's
+  // density integrates the fluid's fluctuations, and the floor rho >= rho0 (after_density_update)
+  // rectifies them: under a turbulent roller the bed's pressure drifts to several times hydrostatic
+  // (docs/validation.md, the obstacle case). The term is one-sided: the fluid's continuity is unchanged.
+  if (dyn) {
+    const std::size_t nw = walls_.size();
+    const bool wall_diffuse = diffuse && p_.wall_diffusion;
+    const double* __restrict wrho_k = walls_.rho.data();
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t k = 0; k < nw; ++k) {
+      const V xk = wx[k], vk = wv[k];
+      const double rhok = wrho_k[k];
+      double dr = 0.0;
+      typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+      const int nr = cells_.neighbour_ranges(xk, ranges);
+      for (int q = 0; q < nr; ++q) {
+        const V xs_k = xk - ranges[q].shift;
+        for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+          const Packed& pj = nb[kk];
+          const V rkj = xs_k - pj.x;
+          const double r2 = norm2(rkj);
+          if (r2 >= support2) continue;
+          const double F = K.grad_factor(std::sqrt(r2));
+          dr += continuity_term(pj.m, dot(vk - pj.v, rkj), F);
+          if (wall_diffuse) dr += diff(rhok, pj.rho, pj.m, g, rkj, F, r2, 1.0 / (r2 + eta2));
+        }
+      }
+      // Walls under an open boundary's buffer hold their density: the buffer's particles move
+      // kinematically and leave (or enter) abruptly at its end, so the continuity sum there measures
+      // the particles' removal, not a compression, and integrated it drove the outlet bed's density
+      // to many times rho0. The buffer's fluid feels no wall force, and the basin's fluid within 2h
+      // of the buffer sees these walls at the start's (hydrostatic) density.
+      const double xw = xk[0];
+      if ((p_.open.outlet && xw >= p_.open.out_x_start) || (p_.open.inlet && xw < p_.open.in_x_hi)) dr = 0.0;
+      walls_.drho[k] = dr;
+    }
+  }
+
+  stats_ = SweepStats{std::sqrt(max_acc2), max_mu, max_c};
+  const double dt_f = stats_.max_acc > 0.0 ? std::sqrt(h / stats_.max_acc) : 1e300;
+  const double dt_cv = h / (stats_.max_c + h * stats_.max_mu);
+  double dt = p_.cfl * std::min(dt_f, dt_cv);
+  // Viscous diffusion limit (Morris, Fox & Zhu 1997): dt <= 0.125 h^2 / nu, tightened for the verlet
+  // scheme (viscous_dt_factor, engine/simulation.cpp).
+  if (p_.nu > 0.0) dt = std::min(dt, p_.viscous_dt_factor * 0.125 * h * h / p_.nu);
+  if (p_.dt_max) dt = std::min(dt, *p_.dt_max);
+  if (!(dt == dt)) dt = 0.0;  // NaN: reported as unstable by the caller
+  dt_est_ = std::min(dt_est_, dt);
+  ++sweeps_;
+  const double t2 = omp_get_wtime();
+  t_neigh_ += t1 - t0;
+  t_sweep_ += t2 - t0;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::dt_estimate() const {
+  return dt_est_;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::set_body_velocity(int body, const V& v) {
+  if (body < 0) return;
+  const auto b = static_cast<std::size_t>(body);
+  if (body_v_.size() <= b) body_v_.resize(b + 1, V{});
+  body_v_[b] = v;
+  moving_ = false;
+  for (const V& u : body_v_) moving_ = moving_ || norm2(u) > 0.0;
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if (walls_.body[k] == body) walls_.v[k] = v;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::move_walls(double dt) {
+  if (!moving_ || dt == 0.0) return;
+  const double t0 = omp_get_wtime();
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const auto b = walls_.body[k];
+    if (b >= 0 && static_cast<std::size_t>(b) < body_v_.size()) walls_.x[k] += dt * body_v_[static_cast<std::size_t>(b)];
+  }
+  wall_cells_.build(walls_.x);
+  walls_.permute(wall_cells_.order());
+  wall_cells_.build(walls_.x);
+  t_neigh_ += omp_get_wtime() - t0;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::sort_by_cell() {
+  const double t0 = omp_get_wtime();
+  cells_.build(fluid_.x);
+  fluid_.permute(cells_.order());
+  cells_.build(fluid_.x);
+  t_neigh_ += omp_get_wtime() - t0;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass) {
+  return remove_outside(mass, nullptr);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>& loss) {
+  return remove_outside(mass, &loss);
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>* loss) {
+  const std::size_t n = fluid_.size();
+  std::vector<char> keep(n, 1);
+  std::size_t removed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : removed)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < Dim; ++d) {
+      const double xd = fluid_.x[i][d];
+      if (p_.periodic[static_cast<std::size_t>(d)]) continue;
+      if (xd < p_.domain_lo[d] || xd > p_.domain_hi[d]) keep[i] = 0;  // NaN stays: check_state reports it
+    }
+    removed += keep[i] ? 0 : 1;
+  }
+  if (removed == 0) return 0;
+  if (loss) record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
+  mass += remove(keep);
+  return removed;
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::remove(const std::vector<char>& keep) {
+  double mass = 0.0;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (!keep[i]) mass += fluid_.mass[i];
+  fluid_.compact(keep);
+  cells_.build(fluid_.x);
+  p_rho2_.resize(fluid_.size());
+  return mass;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::append(std::size_t n) {
+  const std::size_t first = fluid_.size();
+  fluid_.resize(first + n);
+  p_rho2_.resize(fluid_.size());
+  return first;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::filter_density(DensityFilterKind kind) {
+  if (kind == DensityFilterKind::none) return 0;
+  cells_.build(fluid_.x);
+  const DensityFilterStats st =
+      kind == DensityFilterKind::shepard ? shepard_filter(fluid_, cells_, kernel_) : mls_filter(fluid_, cells_, kernel_);
+  update_eos();
+  return st.singular;
+}
+
+template <int Dim, class Kernel>
+VolumeCorrectionStats SphSystem<Dim, Kernel>::correct_volume() {
+  cells_.build(fluid_.x);
+  const bool dyn = p_.walls == WallKind::dynamic;  // dynamic wall particles fill the support by the walls
+  const VolumeCorrectionStats st =
+      froude::correct_volume(fluid_, cells_, dyn ? &walls_ : nullptr, dyn ? &wall_cells_ : nullptr, kernel_, p_.volume);
+  update_eos();
+  return st;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::wrap_periodic() {
+  for (int d = 0; d < Dim; ++d) {
+    if (!p_.periodic[static_cast<std::size_t>(d)]) continue;
+    const double lo = p_.domain_lo[d], L = p_.domain_hi[d] - p_.domain_lo[d];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < fluid_.size(); ++i) {
+      double& xd = fluid_.x[i][d];
+      if (xd < lo || xd >= lo + L) xd -= L * std::floor((xd - lo) / L);
+    }
+  }
+}
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::pressure_at(const V& x) const {
+  double num = 0.0, den = 0.0;
+  cells_.for_each_candidate(x, [&](std::uint32_t j, const V& shift) {
+    const double r2 = norm2(x - (fluid_.x[j] + shift));
+    if (r2 >= support2_) return;
+    const double w = kernel_.w(std::sqrt(r2)) * fluid_.mass[j] / fluid_.rho[j];
+    num += fluid_.p[j] * w;
+    den += w;
+  });
+  return den > 0.0 ? num / den : 0.0;
+}
+
+template class SphSystem<2, WendlandC2<2>>;
+template class SphSystem<2, CubicSpline<2>>;
+
+}  // namespace froude
