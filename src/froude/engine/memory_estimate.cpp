@@ -94,7 +94,7 @@ std::string memory_parts(const geometry::ParticleEstimate& e, const MemoryEstima
 
 void check_memory_budget(const CaseSpec& spec, const geometry::ParticleEstimate& e, const MemoryEstimate& m) {
   if (std::max(m.cells, m.build_cells) > static_cast<double>(CellList<2>::kMaxCells))
-    throw CaseError(spec.domain_auto ? geometry::particle_count_key(spec) : "domain.max",
+    throw CaseError(spec.domain_auto ? e.size_key.c_str() : "domain.max",
                     fmt::format("the neighbour grid over the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m and the "
                                 "walls, with cells of one kernel support ({:.4g} m; of dx while the particles are built), "
                                 "would have {:.3g} cells, above the {:.3g} a grid may hold; shrink the domain or the "
@@ -106,21 +106,22 @@ void check_memory_budget(const CaseSpec& spec, const geometry::ParticleEstimate&
   const std::string detail = fmt::format("an estimated {:.3g} GB ({}) is above numerics.max_memory_gb = {:.6g}",
                                          m.total() / 1e9, memory_parts(e, m), spec.max_memory_gb);
   if (m.grid > m.fluid + m.walls) {
-    const char* key = spec.domain_auto ? geometry::particle_count_key(spec) : "domain.max";
+    const char* key = spec.domain_auto ? e.size_key.c_str() : "domain.max";
     throw CaseError(key, fmt::format("the neighbour grid over the domain [{:.6g}, {:.6g}] x [{:.6g}, {:.6g}] m with "
                                      "cells of one kernel support gives {}; shrink the domain, or raise "
                                      "numerics.max_memory_gb",
                                      spec.domain_min[0], spec.domain_max[0], spec.domain_min[1], spec.domain_max[1],
                                      detail));
   }
-  const char* key = geometry::particle_count_key(spec);
+  const char* key = e.size_key.c_str();
   // The fluid's bytes go as 1/dx^2: the spacing that fits.
   const double dx_fit = spec.dx * std::sqrt(m.total() / limit);
   if (std::string(key) == "numerics.dx")
     throw CaseError(key, fmt::format("value {:.6g} m gives {}; allowed numerics.dx >= about {:.3g} m for this geometry, "
                                      "or raise numerics.max_memory_gb",
                                      spec.dx, detail, dx_fit));
-  throw CaseError(key, fmt::format("gives {}; shorten it, or raise numerics.dx or numerics.max_memory_gb", detail));
+  throw CaseError(key, fmt::format("{} gives {}; shorten it, or raise numerics.dx or numerics.max_memory_gb",
+                                   e.size_detail, detail));
 }
 
 }  // namespace froude

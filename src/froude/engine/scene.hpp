@@ -33,6 +33,13 @@ struct Scene {
   OpenBoundaryParams open;
   // Key paths that name the inlet and outlet buffers in warnings ("flume.inlet").
   std::string inlet_key = "inlet", outlet_key = "outlet";
+  // How the particle estimate names the scene's shapes ("the flume": "the flume's water", "the flume's
+  // channel"); and the key an over-budget case should change when the layer finds one of its lengths
+  // out of proportion (size_key, with size_detail: "value 1e+05 m (1e+05 wall heights)"); empty:
+  // numerics.dx.
+  std::string label = "the scene";
+  std::string key = "scene";  // the case key its shapes come from, for errors ("flume")
+  std::string size_key, size_detail;
   // Called with the case as built (the scene's shapes appended, the domain set) after the engine's
   // own geometry checks; throws CaseError, appends named warnings ("key: text").
   std::function<void(const CaseSpec&, std::vector<std::string>&)> check;

@@ -75,7 +75,8 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
   // Bounded set-up: the particle count from the geometry, before anything is built; then the
   // geometry checks (fluid or walls outside the domain, overlaps, probes and sections).
   const std::size_t user_fluid = in.fluid.size(), user_walls = in.walls_geom.size();
-  const geometry::ParticleEstimate estimate = geometry::estimate_particles(spec, user_fluid, user_walls, d.h);
+  const geometry::ParticleEstimate estimate = geometry::estimate_particles(spec, user_fluid, user_walls, d.h, scene.label,
+                                                                                 scene.size_key, scene.size_detail);
   geometry::check_particle_budget(spec, estimate);
   d.particles_estimated = estimate.total();
   const MemoryEstimate memory = estimate_memory(spec, estimate, d.support, spec.dx);
@@ -83,7 +84,7 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
   d.memory_estimated = memory.total();
   d.memory_detail = memory_parts(estimate, memory);
   poll_stop("set-up");
-  geometry::check_case_geometry(spec, user_fluid, user_walls, d.warnings);
+  geometry::check_case_geometry(spec, user_fluid, user_walls, d.warnings, scene.key);
   if (scene.check) scene.check(spec, d.warnings);
   d.h_swl = geometry::reference_depth(spec);
   if (!(d.h_swl > 0.0)) throw CaseError("physics.h_swl", "reference depth is zero; give physics.h_swl > 0");

@@ -8,6 +8,11 @@
 #include "froude/flume/flume_checks.hpp"
 
 namespace froude {
+namespace {
+// A basin (or reservoir) longer than this many wall heights is taken for a mistyped length (the seed's
+// basin is 125 m under 10 m walls: 12.5 wall heights).
+constexpr double kMaxLengthOverHeight = 1000.0;
+}  // namespace
 
 FlumeScene flume_scene(const CaseSpec& in) {
   FlumeScene out;
@@ -42,6 +47,18 @@ FlumeScene flume_scene(const CaseSpec& in) {
   s.open.out_velocity = L.out_velocity;
   s.inlet_key = "flume.inlet";
   s.outlet_key = "flume.outlet";
+  s.label = "the flume";
+  s.key = "flume";
+  // A length out of proportion: an over-budget case names it, not numerics.dx.
+  const Flume& f = *in.flume;
+  const double reservoir = f.reservoir ? f.reservoir->length : 0.0;
+  if (f.length > kMaxLengthOverHeight * f.wall_height || reservoir > kMaxLengthOverHeight * f.wall_height) {
+    const bool basin = f.length > kMaxLengthOverHeight * f.wall_height;
+    const double len = basin ? f.length : reservoir;
+    s.size_key = basin ? "flume.length" : "flume.reservoir.length";
+    s.size_detail = fmt::format("value {:.6g} m ({:.3g} wall heights; a flume is rarely more than a few tens)", len,
+                                len / f.wall_height);
+  }
   auto layout = std::make_shared<const geometry::FlumeLayout>(L);
   s.check = [layout](const CaseSpec& built, std::vector<std::string>& warnings) {
     geometry::check_flume_geometry(built, *layout, warnings);

@@ -91,13 +91,13 @@ void check_inside_domain(const CaseSpec& s, std::size_t user_walls) {
   }
 }
 
-std::string fluid_key(std::size_t i, std::size_t user_fluid) {
-  return i < user_fluid ? fmt::format("fluid[{}]", i) : std::string("flume");
+std::string fluid_key(std::size_t i, std::size_t user_fluid, const std::string& scene_key) {
+  return i < user_fluid ? fmt::format("fluid[{}]", i) : scene_key;
 }
 
 // Lattice points of block j (the builder's: (i + o) dx from the block's lower-left corner) that lie
 // inside block i, more than dx/4 from its outline: particles that would coincide or interleave.
-void check_overlaps(const CaseSpec& s, std::size_t user_fluid) {
+void check_overlaps(const CaseSpec& s, std::size_t user_fluid, const std::string& scene_key) {
   const double dx = s.dx;
   std::vector<std::vector<Vec2>> outlines;
   std::vector<Box> boxes;
@@ -128,11 +128,11 @@ void check_overlaps(const CaseSpec& s, std::size_t user_fluid) {
             if (count++ == 0) first = p;
           }
       if (count > 0)
-        throw CaseError(fluid_key(j, user_fluid),
+        throw CaseError(fluid_key(j, user_fluid, scene_key),
                         fmt::format("overlaps {}: {} of its particles would start inside it (the first at {}), "
                                     "coincident with or between that block's particles, adding their mass twice; "
                                     "make the blocks adjoin without overlapping",
-                                    fluid_key(i, user_fluid), count, fmt_xz(first)));
+                                    fluid_key(i, user_fluid, scene_key), count, fmt_xz(first)));
     }
   }
 }
@@ -209,9 +209,9 @@ void check_probes(const CaseSpec& s) {
 }  // namespace
 
 void check_case_geometry(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls,
-                         std::vector<std::string>& warnings) {
+                         std::vector<std::string>& warnings, const std::string& scene_key) {
   check_inside_domain(spec, user_walls);
-  check_overlaps(spec, user_fluid);
+  check_overlaps(spec, user_fluid, scene_key);
   check_walls_through_fluid(spec, user_fluid, user_walls);
   check_probes(spec);
   warn_outside_containers(spec, user_fluid, user_walls, warnings);

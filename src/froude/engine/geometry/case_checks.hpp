@@ -19,8 +19,9 @@
 namespace froude::geometry {
 
 // `spec` as built (a scene's shapes appended: its first `user_fluid` fluid blocks and `user_walls`
-// walls are the case file's). Throws CaseError; appends warnings.
+// walls are the case file's; errors in the scene's name `scene_key`, Scene::key). Throws CaseError;
+// appends warnings.
 void check_case_geometry(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls,
-                         std::vector<std::string>& warnings);
+                         std::vector<std::string>& warnings, const std::string& scene_key = "scene");
 
 }  // namespace froude::geometry

@@ -11,9 +11,6 @@ namespace froude::geometry {
 
 namespace {
 
-// A flume longer than this many wall heights is taken for a mistyped length (the seed's longest
-// basin is about 10 wall heights).
-constexpr double kMaxLengthOverHeight = 1000.0;
 
 double segment_length(const Point2& a, const Point2& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
 
@@ -41,14 +38,19 @@ double fluid_area(const FluidBlock& b) {
   return 0.5 * std::abs(twice);
 }
 
-std::string flume_wall_name(const WallBlock& w) {
-  return w.body.empty() ? std::string("a flume wall") : fmt::format("the flume's {}", w.body);
+std::string scene_wall_name(const WallBlock& w, const std::string& label) {
+  return w.body.empty() ? fmt::format("a wall of {}", label) : fmt::format("{}'s {}", label, w.body);
 }
 
 }  // namespace
 
-ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls, double h) {
+ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls, double h,
+                                    const std::string& label, const std::string& size_key, const std::string& size_detail) {
   ParticleEstimate e;
+  if (!size_key.empty()) {
+    e.size_key = size_key;
+    e.size_detail = size_detail;
+  }
   const double dx = spec.dx;
   // Dynamic walls: numerics.wall_layers, or enough to cover the kernel support 2h (as the builder).
   const double layers = spec.walls == WallKind::monaghan_kos ? 1.0
@@ -59,23 +61,15 @@ ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid
     const double per_cell = b.lattice == Lattice::staggered ? 2.0 : 1.0;  // particles per dx^2
     const double n = per_cell * fluid_area(b) / (dx * dx);
     e.fluid += n;
-    e.parts.push_back({i < user_fluid ? fmt::format("fluid[{}]", i) : std::string("the flume's water"), n});
+    e.parts.push_back({i < user_fluid ? fmt::format("fluid[{}]", i) : label + "'s water", n});
   }
   for (std::size_t i = 0; i < spec.walls_geom.size(); ++i) {
     const WallBlock& w = spec.walls_geom[i];
     const double n = layers * (wall_length(w) / dx + 1.0);  // each layer: one particle per dx, plus an end
     e.walls += n;
-    e.parts.push_back({i < user_walls ? fmt::format("wall[{}]", i) : flume_wall_name(w), n});
+    e.parts.push_back({i < user_walls ? fmt::format("wall[{}]", i) : scene_wall_name(w, label), n});
   }
   return e;
-}
-
-const char* particle_count_key(const CaseSpec& spec) {
-  if (!spec.flume) return "numerics.dx";
-  const Flume& f = *spec.flume;
-  if (f.length > kMaxLengthOverHeight * f.wall_height) return "flume.length";
-  if (f.reservoir && f.reservoir->length > kMaxLengthOverHeight * f.wall_height) return "flume.reservoir.length";
-  return "numerics.dx";
 }
 
 void check_particle_budget(const CaseSpec& spec, const ParticleEstimate& e) {
@@ -89,19 +83,9 @@ void check_particle_budget(const CaseSpec& spec, const ParticleEstimate& e) {
       largest == e.parts.end() ? 0.0 : largest->count, spec.max_particles);
   // The fluid count goes as 1/dx^2: the spacing that fits the budget (walls, as 1/dx, fit then too).
   const double dx_fit = spec.dx * std::sqrt(e.total() / spec.max_particles);
-  if (spec.flume) {
-    const Flume& f = *spec.flume;
-    const double reservoir = f.reservoir ? f.reservoir->length : 0.0;
-    const bool basin_long = f.length > kMaxLengthOverHeight * f.wall_height;
-    if (basin_long || reservoir > kMaxLengthOverHeight * f.wall_height) {
-      const char* key = basin_long ? "flume.length" : "flume.reservoir.length";
-      const double len = basin_long ? f.length : reservoir;
-      throw CaseError(key, fmt::format("value {:.6g} m ({:.3g} wall heights) gives {}; shorten it (a flume is "
-                                       "rarely more than a few tens of wall heights long), or raise numerics.dx or "
-                                       "numerics.max_particles",
-                                       len, len / f.wall_height, detail));
-    }
-  }
+  if (e.size_key != "numerics.dx")
+    throw CaseError(e.size_key, fmt::format("{} gives {}; shorten it, or raise numerics.dx or numerics.max_particles",
+                                            e.size_detail, detail));
   throw CaseError("numerics.dx", fmt::format("value {:.6g} m gives {}; allowed numerics.dx >= about {:.3g} m for this "
                                              "geometry, or raise numerics.max_particles",
                                              spec.dx, detail, dx_fit));

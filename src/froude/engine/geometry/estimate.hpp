@@ -18,20 +18,21 @@ struct ParticleEstimate {
   };
   double fluid = 0.0, walls = 0.0;  // particles
   std::vector<Part> parts;          // every block and wall, in case order
+  // The key that drives the particle count: numerics.dx, or a length the layer above found out of
+  // proportion (Scene::size_key, with its value in size_detail).
+  std::string size_key = "numerics.dx", size_detail;
   double total() const { return fluid + walls; }
 };
 
-// `spec` with its flume expanded (Simulation's spec): its first `user_fluid` fluid blocks and
-// `user_walls` walls are the case file's [[fluid]] and [[wall]], the rest the flume's. `h` is the
-// smoothing length (the default dynamic-wall layers cover 2h).
-ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls, double h);
+// `spec` with its scene appended (Simulation's spec): its first `user_fluid` fluid blocks and
+// `user_walls` walls are the case file's [[fluid]] and [[wall]], the rest the scene's, named after
+// `label` ("the flume"). `h` is the smoothing length (the default dynamic-wall layers cover 2h).
+// size_key / size_detail: Scene's (empty: numerics.dx).
+ParticleEstimate estimate_particles(const CaseSpec& spec, std::size_t user_fluid, std::size_t user_walls, double h,
+                                    const std::string& label = "the scene", const std::string& size_key = "",
+                                    const std::string& size_detail = "");
 
-// Throws CaseError when the estimate is above spec.max_particles. The key is numerics.dx, or for a
-// flume more than 1000 wall heights long, the length key (flume.length, flume.reservoir.length).
+// Throws CaseError when the estimate is above spec.max_particles, naming the estimate's size_key.
 void check_particle_budget(const CaseSpec& spec, const ParticleEstimate& estimate);
-
-// The key that drives the particle count: a flume length above 1000 wall heights (flume.length, then
-// flume.reservoir.length), else numerics.dx.
-const char* particle_count_key(const CaseSpec& spec);
 
 }  // namespace froude::geometry
