@@ -32,8 +32,9 @@ class JumpMonitor {
   std::vector<double> sample(Simulation& sim, bool average);
   std::size_t averaged_samples() const { return samples_; }
   // jump.stop_when_steady: the averaging window, at least jump.steady_window long and with kMinSamples
-  // samples, is steady by the report's own test (judge_jump: outflow/inflow, toe drift) and the toe
-  // is on its target; the run may end.
+  // samples, is steady by the report's own thresholds (judge_jump: outflow/inflow, toe drift against
+  // sqrt(g y1), here with the window's mean instantaneous y1 as the averaged profile's is not yet
+  // analysed) and the toe is on its target; the run may end. The final verdict is judge_jump's.
   bool steady_stop_due() const;
   // Outlet control after each sample. The held depth y_t: fixed, or with flume.outlet.hold_toe_at
   // y_t = y_t0 + K e, e = x_toe - x_target (toe low-pass filtered over tau/2).
