@@ -328,14 +328,12 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
 bool JumpMonitor::steady_stop_due() const {
   if (!spec_.stop_when_steady || samples_ < static_cast<std::size_t>(kMinSamples)) return false;
   if (t_last_ - t_first_ < spec_.steady_window * (1.0 - 1e-9)) return false;
-  // The report's test (judge_jump) on the window so far: outflow/inflow and the toe's drift against
-  // sqrt(g y1); and the toe within kToeTolerance_y1 y1 of a toe control's target.
-  const double din = mass_in_last_ - mass_in_first_, dout = mass_out_last_ - mass_out_first_;
-  if (!(din > 0.0) || std::abs(dout / din - 1.0) > kSteadyMass) return false;
+  // The report's test (steady_window) on the window so far, and the toe within kToeTolerance_y1 y1 of a
+  // toe control's target.
   if (toe_.count() < static_cast<std::size_t>(kMinSamples) || y1_.count() == 0) return false;
-  const double y1 = y1_.mean(), drift = toe_trend_.slope();
-  if (!std::isfinite(y1) || !(y1 > 0.0) || !std::isfinite(drift) || std::abs(drift) > kSteadyToe * std::sqrt(g_ * y1))
-    return false;
+  const double din = mass_in_last_ - mass_in_first_, dout = mass_out_last_ - mass_out_first_;
+  const double y1 = y1_.mean();
+  if (!(din > 0.0) || !steady_window(dout / din, toe_trend_.slope(), y1, g_)) return false;
   return !std::isfinite(toe_target_) || std::abs(toe_.mean() - toe_target_) <= kToeTolerance_y1 * y1;
 }
 

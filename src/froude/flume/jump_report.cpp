@@ -44,8 +44,7 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
   JumpVerdict v;
   const double y1 = num(&j, {"y1"}), F1 = num(&j, {"F1"}), x_toe = num(&j, {"x_toe"});
   const double out_in = num(&j, {"mass_balance", "window_out_over_in"}), drift = num(&j, {"toe_velocity"});
-  v.steady = c.status == "completed" && std::isfinite(out_in) && std::abs(out_in - 1.0) <= kSteadyMass &&
-             std::isfinite(drift) && std::isfinite(y1) && std::abs(drift) <= kSteadyToe * std::sqrt(c.g * y1);
+  v.steady = c.status == "completed" && steady_window(out_in, drift, y1, c.g);
   auto& w = v.warnings;
   if (c.status != "completed") w.push_back("run " + c.status);
   const double samples = num(&j, {"samples"});

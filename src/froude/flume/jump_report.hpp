@@ -18,6 +18,12 @@ namespace froude {
 // toe drifts less than kSteadyToe sqrt(g y1) (a drift c shifts Belanger's ratio by about c / sqrt(g y1)).
 inline constexpr double kSteadyMass = 0.03;
 inline constexpr double kSteadyToe = 0.05;
+// That test, on a window's outflow/inflow, the toe's drift (m/s) and y1 (m): false where any is not
+// finite. judge_jump's verdict and jump.stop_when_steady (JumpMonitor::steady_stop_due) both use it.
+inline bool steady_window(double out_in, double drift, double y1, double g) {
+  return std::isfinite(out_in) && std::abs(out_in - 1.0) <= kSteadyMass && std::isfinite(drift) &&
+         std::isfinite(y1) && y1 > 0.0 && std::abs(drift) <= kSteadyToe * std::sqrt(g * y1);
+}
 // Warnings: the measured F1 this far from the asked one (relative); the toe this many y1 from its
 // target; fewer samples than this in the window; the y1 section outside uniform supercritical flow
 // (Boussinesq beta1 above, or the pressure's part below this fraction of hydrostatic).
