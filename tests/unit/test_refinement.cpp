@@ -182,5 +182,36 @@ TEST(Refinement, SurfaceOverTheCoarseReach) {
   EXPECT_NEAR(diagnostics::depth_gauge(x, v, 0.5, spec).depth, 0.4, 1e-9);
 }
 
+// The coarse reach of a flume holds a lattice whose rows came through the coupling's buffer as straight
+// columns and were then stretched (accelerating water) and sheared (a velocity profile): a column one
+// spacing wide, or one whose gap and top are the fine spacing's, misses rows and stops short of the
+// surface (the refined free jump read 0.05-0.3 m over a 0.42 m tailwater, which moved its toe
+// reference and so its toe). Rows stretched by 8 % and sheared by 0.05 dx per row must still give the
+// lattice's depth everywhere in the coarse reach.
+TEST(Refinement, SurfaceOverAShearedCoarseLattice) {
+  std::vector<Vec2> x, v;
+  const double dc = 0.04;
+  for (double px = 0.01; px < 1.0; px += 0.02)
+    for (double pz = 0.01; pz < 0.4; pz += 0.02) x.push_back(Vec2{{px, pz}}), v.push_back(Vec2{{1.0, 0.0}});
+  for (int k = 0; k < 26; ++k)
+    for (int row = 0; row < 10; ++row) {
+      const double pz = (row + 0.5) * dc;
+      x.push_back(Vec2{{1.0 + 0.5 * dc + 1.08 * dc * k + 0.05 * dc * row, pz}});
+      v.push_back(Vec2{{1.0, 0.0}});
+    }
+  diagnostics::SurfaceSpec spec{0.02, diagnostics::Bed{}};
+  spec.coarse_dx = dc;
+  spec.fine_lo = -1e300;
+  spec.fine_hi = 1.0;
+  for (double width : {0.02, 0.04}) {  // the fine spacing, and a flume's bins (2 dx: the coarse spacing)
+    const auto bins = diagnostics::Bins::cover(0.0, 2.0, width);
+    const auto p = diagnostics::surface_profile(x, v, bins, spec);
+    for (std::size_t b = 0; b < bins.n; ++b) {
+      if (p.x[b] >= 2.0 - dc) continue;  // the lattice's last column
+      EXPECT_NEAR(p.depth[b], 0.4, 1e-9) << "bins " << width << " m, x = " << p.x[b];
+    }
+  }
+}
+
 }  // namespace
 }  // namespace froude

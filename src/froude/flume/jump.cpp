@@ -149,19 +149,24 @@ SurfaceProfile surface_profile(std::span<const Vec2> positions, std::span<const 
   };
   std::vector<Sample> wide;
   for (std::size_t b = 0; b < bins.n; ++b) {
-    // Where the spacing is coarser than the bin, the column is the particles within half a spacing.
+    // In a reach of another spacing (variable resolution's coarse reach) the column's gap and top are that
+    // spacing's, and the column is the particles within one spacing of the bin's centre (the depth gauge's
+    // window), or the bin itself where it is wider: a window only one spacing wide holds one particle of
+    // each row only while the rows keep their spacing, and a stretched or sheared lattice (rows entering
+    // from the coupling's buffer as straight columns) leaves rows out of it, which cut the column short.
     const double s_dx = spec.dx_at(out.x[b]);
-    if (s_dx > bins.width * (1.0 + 1e-9)) {
+    if (s_dx != spec.dx) {
       SurfaceSpec local = spec;
       local.dx = s_dx;
       local.coarse_dx = 0.0;
-      const auto reach = static_cast<std::ptrdiff_t>(std::ceil(0.5 * s_dx / bins.width));
+      const double half = std::max(s_dx, 0.5 * bins.width);
+      const auto reach = static_cast<std::ptrdiff_t>(std::ceil(half / bins.width));
       wide.clear();
       for (std::ptrdiff_t k = -reach; k <= reach; ++k) {
         const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(b) + k;
         if (j < 0 || j >= static_cast<std::ptrdiff_t>(bins.n)) continue;
         for (const Sample& c : col[static_cast<std::size_t>(j)])
-          if (std::abs(c.x - out.x[b]) < 0.5 * s_dx && spec.dx_at(c.x) == s_dx) wide.push_back(c);  // this reach's only
+          if (std::abs(c.x - out.x[b]) < half && spec.dx_at(c.x) == s_dx) wide.push_back(c);  // this reach's only
       }
       put(column_surface(wide, spec.bed.z(out.x[b]), local));
       continue;

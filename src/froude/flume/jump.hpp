@@ -65,8 +65,9 @@ struct SurfaceSpec {
   double top_band = 1.5;  // surface-velocity layer below the top particle, in units of dx
   std::span<const Vec2> solids{};  // wall particles of obstacles in the water (bridge the column)
   // Variable resolution (numerics.refinement): the particle spacing is `coarse_dx` outside the fine
-  // window [fine_lo, fine_hi); there a bin's column gathers the particles within half that spacing of
-  // its centre and the gap and the top's half spacing are that spacing's. coarse_dx = 0: uniform.
+  // window [fine_lo, fine_hi); there a bin's column gathers the particles within that spacing of
+  // its centre (or the bin, if wider) and the gap and the top's half spacing are that spacing's.
+  // coarse_dx = 0: uniform.
   double coarse_dx = 0.0, fine_lo = 0.0, fine_hi = 0.0;
   double dx_at(double x) const { return coarse_dx > 0.0 && !(x >= fine_lo && x < fine_hi) ? coarse_dx : dx; }
 };
