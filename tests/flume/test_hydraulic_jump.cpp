@@ -95,3 +95,45 @@ TEST(HydraulicJump, TailgateHoldsDepth) {
   EXPECT_NEAR(H_run / H, 1.0, 0.10);
   EXPECT_NEAR(num(obj(j, "mass_balance"), {"window_out_over_in"}), 1.0, 0.02);
 }
+
+// The free jump with variable resolution (numerics.refinement: dx = 0.02 m for x < 4.5 m, 0.04 m in the
+// tailwater beyond; the inlet, the jump and the y1 section in the window, the outlet outside it), its
+// first 3 s, averaged over 1-3 s. References and tolerances:
+//  - mass: held = initial + in - out - lost + created at the interface, to round-off; the interface
+//    creates at most a particle of debt per coarse row (the exchange hands whole particles over:
+//    engine/refinement/coupled_engine.cpp), so |interface| <= rows x the coarse particle's mass;
+//  - the subcritical tailwater is gradually varied (dy/dx = S0 - Sf over 1 - F^2, about 0 on this
+//    frictionless horizontal bed, F2 = 0.4): the time-averaged depth on either side of the interface
+//    (the 0.2 m on each side) agrees within 5 % (a broken coarse-reach surface read 0.05-0.3 m there);
+//  - the toe stays in the window and no water leaves but through the outlet.
+// The long run against the uniform run is tests/validation (HydraulicJump.RefinedFreeJumpAgainstUniform).
+TEST(HydraulicJump, RefinedFreeJumpKeepsItsBooks) {
+  const CaseSpec spec = test::load_case("free_jump_inlet.toml", {"numerics.refinement.coarse_ratio=2",
+                                                                 "numerics.refinement.x_max=4.5", "time.end=3.0",
+                                                                 "time.average_from=1.0"});
+  RunResult r;
+  const io::Json s = run(spec, "refined_free", &r);
+  const io::Json& j = obj(s, "jump");
+  const io::Json& m = obj(j, "mass_balance");
+  const double held = num(m, {"held"});
+  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * held);
+  const double dc = 0.04, rows = std::ceil(spec.flume->wall_height / dc);
+  EXPECT_LE(std::abs(num(m, {"interface"})), rows * spec.rho0 * dc * dc * 1.01) << num(m, {"interface"});
+  EXPECT_EQ(num(m, {"lost"}), 0.0);
+  EXPECT_LT(num(j, {"x_toe"}), 4.5);
+  const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
+  const auto& x = t.col("x");
+  const auto& d = t.col("depth_mean");
+  double up = 0.0, down = 0.0;
+  int nu = 0, nd = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(d[i])) continue;
+    if (x[i] > 4.3 && x[i] < 4.48) up += d[i], ++nu;
+    if (x[i] > 4.52 && x[i] < 4.7) down += d[i], ++nd;
+  }
+  ASSERT_GT(nu, 0);
+  ASSERT_GT(nd, 0);
+  std::printf("depth either side of the interface: %.4f m / %.4f m (%+.1f %%)\n", up / nu, down / nd,
+              100.0 * (down / nd / (up / nu) - 1.0));
+  EXPECT_NEAR(down / nd / (up / nu), 1.0, 0.05);
+}

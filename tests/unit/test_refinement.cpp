@@ -80,10 +80,27 @@ froude = 3.5
 [flume.outlet]
 depth = 0.0
 )";
-  // Not yet through a flume's inlet and outlet (the free jump draws down at the interface).
-  const std::string msg = case_error(flume, {r + "coarse_ratio=2", r + "x_max=3.0"});
-  EXPECT_EQ(msg.rfind(r + "coarse_ratio", 0), 0u) << msg;
-  EXPECT_NE(msg.find("inlet and an outlet"), std::string::npos) << msg;
+  // An interface within the coupling's buffers of the inlet's buffer, or through a wall body (here a
+  // block on the bed at 2.0-2.3 m): each must lie wholly in one domain.
+  std::string msg = case_error(flume, {r + "coarse_ratio=2", r + "x_min=0.05", r + "x_max=3.0"});
+  EXPECT_EQ(msg.rfind(r + "x_min", 0), 0u) << msg;
+  EXPECT_NE(msg.find("inlet buffer"), std::string::npos) << msg;
+  // An inlet in the coarse reach with a depth (0.1 m) that is not a whole number of coarse spacings (0.04 m).
+  msg = case_error(flume, {r + "coarse_ratio=2", r + "x_min=0.6", r + "x_max=3.0"});
+  EXPECT_EQ(msg.rfind(r + "x_min", 0), 0u) << msg;
+  EXPECT_NE(msg.find("whole number of coarse spacings"), std::string::npos) << msg;
+  const std::vector<std::string> block = {"flume.obstacle.x=2.0", "flume.obstacle.thickness=0.3",
+                                          "flume.obstacle.height=0.1"};
+  std::vector<std::string> over = block;
+  over.insert(over.end(), {r + "coarse_ratio=2", r + "x_min=1.0", r + "x_max=2.2"});
+  msg = case_error(flume, over);
+  EXPECT_EQ(msg.rfind(r + "x_max", 0), 0u) << msg;
+  EXPECT_NE(msg.find("wall body \"obstacle\""), std::string::npos) << msg;
+  // Clear of both, the same flume builds: the inlet and the block in the window, the outlet outside it.
+  over = block;
+  over.insert(over.end(), {r + "coarse_ratio=2", r + "x_max=3.0"});
+  const CaseSpec s = parse_case_string(flume, over, "test");
+  EXPECT_NO_THROW(flume_simulation(s));
 }
 
 // The buffers' interpolation (EngineBase::sample_fluid) on the hydrostatic start, p = rho0 g (H - z):

@@ -150,3 +150,43 @@ TEST(HydraulicJump, TailgateHoldsToe) {
 // The one-sweep verlet scheme (integrators/integrators.hpp) on the volume-corrected free jump of
 // tests/flume, against the same references (measured: y2/y1 -3.7 % from Belanger; -3.5 % symplectic).
 TEST(HydraulicJump, VolumeCorrectedFreeJumpVerlet) { test::volume_corrected_free_jump("verlet"); }
+
+// Variable resolution on the free jump of cases/free_jump_inlet.toml: the same case uniformly at
+// dx = 0.02 m and with numerics.refinement (dx = 0.02 m for x < 4.5 m, coarse_ratio 2: 0.04 m in the
+// tailwater beyond, where the outlet is), each to 24 s, averaged over 12-24 s, 2 threads.
+// References and tolerances (the issue's, against the uniform fine run):
+//  - y2/y1 within 1 % of the uniform run's;
+//  - the refined jump against Belanger within 5 %, as the uniform one (FreeJumpInletAgainstBelanger);
+//  - mass: held = initial + in - out - lost + created at the interface, to round-off, with |interface|
+//    at most a particle of debt per coarse row; outflow/inflow over the window within 3 % (steady).
+// Printed: both runs' V1 (the inflow the toe control settles at: the jump's own momentum balance),
+// the toe, the wall time and the particle counts.
+TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
+  const CaseSpec uni = test::load_case("free_jump_inlet.toml");
+  const CaseSpec ref = test::load_case("free_jump_inlet.toml", {"numerics.refinement.coarse_ratio=2",
+                                                                "numerics.refinement.x_max=4.5"});
+  RunResult ru, rr;
+  const io::Json su = run(uni, "free_uniform", &ru);
+  const io::Json sr = run(ref, "free_refined", &rr);
+  const io::Json& ju = obj(su, "jump");
+  const io::Json& jr = obj(sr, "jump");
+  const double Yu = num(ju, {"y2_over_y1"}), Yr = num(jr, {"y2_over_y1"});
+  const double F1 = num(jr, {"F1"}), B = diagnostics::belanger_ratio(F1);
+  measured("RefinedFreeJumpAgainstUniform", "y2/y1 refined / uniform - 1", Yr / Yu - 1.0, "within 0.01");
+  measured("RefinedFreeJumpAgainstUniform", "y2/y1 refined over Belanger - 1", Yr / B - 1.0, "within 0.05");
+  measured("RefinedFreeJumpAgainstUniform", "V1 refined / uniform - 1",
+           num(jr, {"inlet_velocity_mean"}) / num(ju, {"inlet_velocity_mean"}) - 1.0, "printed");
+  measured("RefinedFreeJumpAgainstUniform", "toe refined - uniform (m)", num(jr, {"x_toe"}) - num(ju, {"x_toe"}),
+           "printed");
+  measured("RefinedFreeJumpAgainstUniform", "wall time refined / uniform", num(sr, {"wall_seconds"}) / num(su, {"wall_seconds"}),
+           "printed");
+  measured("RefinedFreeJumpAgainstUniform", "fluid particles refined / uniform",
+           num(sr, {"fluid_particles_initial"}) / num(su, {"fluid_particles_initial"}), "printed");
+  EXPECT_NEAR(Yr / Yu, 1.0, 0.01) << "refined " << Yr << ", uniform " << Yu;
+  EXPECT_NEAR(Yr / B - 1.0, 0.0, 0.05) << "y2/y1 = " << Yr << ", Belanger " << B;
+  const io::Json& m = obj(jr, "mass_balance");
+  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
+  const double dc = 0.04, rows = std::ceil(ref.flume->wall_height / dc);
+  EXPECT_LE(std::abs(num(m, {"interface"})), rows * ref.rho0 * dc * dc * 1.01);
+  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
+}

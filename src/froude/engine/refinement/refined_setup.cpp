@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -56,36 +57,50 @@ std::unique_ptr<EngineBase<2>> build_refined_engine(const CaseSpec& spec, const 
   SphParams<2> pf = p_fine;
   const double Lf = coupling_buffer_depth(spec.dx, 2.0 * pf.h), Lc = coupling_buffer_depth(cs.dx, 2.0 * h_c);
 
-  // Not yet through an inlet and outlet: on the free jump of cases/free_jump_inlet.toml with the
-  // window's end in the tailwater (x = 4.5 m, ratio 2) the basin follows the uniform run for 3 s and
-  // then drains through the coarse reach's outlet (at 24 s 1,059 kg/m held against 1,775, y2 0.18 m
-  // against 0.42 m). docs/validation.md, variable resolution.
-  if (p_fine.open.inlet || p_fine.open.outlet)
-    throw CaseError("numerics.refinement.coarse_ratio",
-                    "variable resolution is verified for water at rest and slow channel flow (a still tank, "
-                    "Poiseuille flow), not yet for a flume's through-flow between an inlet and an outlet "
-                    "(docs/performance.md, variable resolution); use coarse_ratio = 1");
   {
     // The inlet and the outlet belong to the domain that holds their whole buffer, clear of the
     // coupling's buffers on both sides.
     const OpenBoundaryParams& ob = p_fine.open;
     const double clear = coupling_buffer_depth(spec.dx, 2.0 * pf.h) + coupling_buffer_depth(dx_c, 2.0 * h_c);
-    auto check_clear = [&](bool on, double lo, double hi, const char* what) {
+    auto check_clear = [&](bool on, double lo, double hi, const std::string& what) {
       if (!on) return;
       for (const auto& [X, key] : {std::pair{x_min, key_min}, std::pair{x_max, key_max}})
         if (std::isfinite(X) && X > lo - clear && X < hi + clear)
           throw CaseError(key, fmt::format("the window's end at {:.6g} m is within {:.4g} m (both coupling buffers) "
-                                           "of the {} buffer [{:.6g}, {:.6g}] m; move it clear",
+                                           "of the {} [{:.6g}, {:.6g}] m; move it clear",
                                            X, clear, what, lo, hi));
     };
-    check_clear(ob.inlet, ob.in_x_lo, ob.in_x_hi, "inlet");
-    check_clear(ob.outlet, ob.out_x_start, std::min(ob.out_x_end, spec.domain_max[0]), "outlet");
+    check_clear(ob.inlet, ob.in_x_lo, ob.in_x_hi, "inlet buffer");
+    check_clear(ob.outlet, ob.out_x_start, std::min(ob.out_x_end, spec.domain_max[0]), "outlet buffer");
+    // Every named wall body but the channel (its bed and side walls run through both domains) lies in
+    // one domain: a body cut by an interface would be two bodies, each moved and loaded apart.
+    for (std::size_t b = 0; b < fine.bodies.size(); ++b) {
+      if (fine.bodies[b].empty() || fine.bodies[b] == "channel") continue;
+      double lo = inf, hi = -inf;
+      for (std::size_t k = 0; k < fine.walls.size(); ++k)
+        if (fine.walls.body[k] == static_cast<std::int32_t>(b)) {
+          lo = std::min(lo, fine.walls.x[k][0]);
+          hi = std::max(hi, fine.walls.x[k][0]);
+        }
+      check_clear(lo <= hi, lo, hi, fmt::format("wall body \"{}\"", fine.bodies[b]));
+    }
     const bool in_fine = ob.in_x_lo >= x_min && ob.in_x_hi <= x_max;
     const bool out_fine = ob.out_x_start >= x_min && ob.out_x_start <= x_max;
     pf.open.inlet = ob.inlet && in_fine;
     pc.open.inlet = ob.inlet && !in_fine;
     pf.open.outlet = ob.outlet && out_fine;
     pc.open.outlet = ob.outlet && !out_fine;
+    // An inlet in the coarse reach feeds rows of the coarse spacing (engine.cpp rounds its depth to
+    // them): a depth that is not a whole number of them would change the inflow's discharge unsaid.
+    const double rows = ob.in_depth / dx_c;
+    if (pc.open.inlet && std::abs(rows - std::round(rows)) > 1e-6) {
+      const bool upstream = ob.in_x_hi <= x_min;
+      throw CaseError(upstream ? key_min : key_max,
+                      fmt::format("the inlet's buffer lies in the coarse reach, where its depth {:.6g} m is not a whole "
+                                  "number of coarse spacings ({:.6g} m): let the window hold the inlet (leave {} out) "
+                                  "or choose a coarse_ratio whose spacing divides the depth",
+                                  ob.in_depth, dx_c, upstream ? "x_min" : "x_max"));
+    }
   }
   for (auto* p : {&pf, &pc}) {
     p->open.coupled = true;

@@ -1,6 +1,6 @@
 // Variable resolution's set-up (numerics.refinement): the case built twice, at numerics.dx and at
-// coarse_ratio x dx, each set cut to its domain (the window, or the rest) and its buffers, the open
-// boundaries refused (not yet verified through them), two engines coupled (coupled_engine.hpp).
+// coarse_ratio x dx, each set cut to its domain (the window, or the rest) and its buffers, the inlet and
+// the outlet given to the domain that holds them, two engines coupled (coupled_engine.hpp).
 #pragma once
 #include <functional>
 #include <memory>
@@ -16,10 +16,13 @@ using MakeParams = std::function<SphParams<2>(double dx, double h, const WallSet
 
 // `fine` is the case built at numerics.dx with `p_fine` its parameters; `build` and `make_params`
 // build and parameterise the coarse one. Throws CaseError naming numerics.refinement's keys for a
-// window with no interface inside the domain, no fluid in it, or a case with an inlet or outlet.
+// window with no interface inside the domain or no fluid in it, and for an interface within the coupling's
+// buffers of an inlet's or outlet's buffer or of a named wall body other than the channel (a gate, weir,
+// tailgate, block or porous array: each must lie wholly in one domain).
 // The window's ends move to the nearest cell boundary of the coarse lattice there (a fine lattice
 // shares them): an interface through a column of particles would remove them as having crossed it,
-// and the buffers' innermost columns must stand half a spacing from it. `info` gets the window as built and each domain's fluid count.
+// and the buffers' innermost columns must stand half a spacing from it. `info` gets the window as built
+// and each domain's fluid count.
 struct RefinedInfo {
   double x_min = 0.0, x_max = 0.0, dx_coarse = 0.0;
   std::size_t n_fine = 0, n_coarse = 0;
