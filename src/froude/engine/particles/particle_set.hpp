@@ -55,6 +55,19 @@ struct ParticleArrays {
       a.insert(a.end(), b.begin(), b.end());
     });
   }
+  // Append the particles i of `other` with keep[i] != 0 (other's fields are only read; a field that is
+  // empty there, unused, is left as it is).
+  void append_kept(const Derived& other, const std::vector<char>& keep) {
+    std::vector<const void*> src;
+    const_cast<Derived&>(other).for_each_field([&](auto& a) { src.push_back(&a); });
+    std::size_t k = 0;
+    self().for_each_field([&](auto& a) {
+      const auto& b = *static_cast<const std::remove_reference_t<decltype(a)>*>(src[k++]);
+      if (b.empty()) return;
+      for (std::size_t i = 0; i < b.size(); ++i)
+        if (keep[i]) a.push_back(b[i]);
+    });
+  }
 
  private:
   Derived& self() { return static_cast<Derived&>(*this); }

@@ -434,26 +434,28 @@ class CoupledEngine final : public EngineBase<2> {
     d.engine->coupling_done();
   }
 
-  // The merged view: each domain's particles inside its own interior.
+  // The merged view: each domain's particles inside its own interior, appended into the view's
+  // storage (kept from step to step: no allocation once it has grown).
   void build_view() const {
     view_fluid_.resize(0);
     view_walls_.resize(0);
+    std::vector<char>& keep = view_keep_;
     for (const auto& d : d_) {
       const auto& f = d.engine->fluid();
-      std::vector<char> keep(f.size());
+      keep.resize(f.size());
       for (std::size_t i = 0; i < f.size(); ++i) keep[i] = !is_coupling_buffer(f.zone[i]);
-      FluidSet<2> part = f;
-      part.compact(keep);
+      const std::size_t first = view_fluid_.size();
+      view_fluid_.append_kept(f, keep);
       if (!d.fine)
-        for (auto& id : part.id) id += kCoarseIdOffset;
-      view_fluid_.append(part);
+        for (std::size_t i = first; i < view_fluid_.size(); ++i) view_fluid_.id[i] += kCoarseIdOffset;
       const auto& w = d.engine->walls();
-      keep.assign(w.size(), 0);
+      keep.resize(w.size());
       for (std::size_t k = 0; k < w.size(); ++k) keep[k] = d.interior(w.x[k][0]);
-      WallSet<2> wp = w;
-      wp.compact(keep);
-      for (auto& id : wp.id) id = wall_view_id_[d.fine ? 0 : 1][static_cast<std::size_t>(id)];
-      view_walls_.append(wp);
+      const std::size_t first_wall = view_walls_.size();
+      view_walls_.append_kept(w, keep);
+      const auto& ids = wall_view_id_[d.fine ? 0 : 1];
+      for (std::size_t k = first_wall; k < view_walls_.size(); ++k)
+        view_walls_.id[k] = ids[static_cast<std::size_t>(view_walls_.id[k])];
     }
     view_step_ = steps_;
   }
@@ -477,6 +479,7 @@ class CoupledEngine final : public EngineBase<2> {
   mutable std::int64_t view_step_ = -1;
   mutable FluidSet<2> view_fluid_;
   mutable WallSet<2> view_walls_;
+  mutable std::vector<char> view_keep_;
   mutable SweepStats stats_;
   mutable DomainLoss<2> loss_;
 };
