@@ -4,7 +4,7 @@
 // time: the time to solution, both schemes taking the same dt here) and particle-sweeps per second
 // (symplectic makes two force sweeps a step, verlet one) at 1 and 2 threads, and the share of the
 // time spent in the neighbour search (cell-list builds and re-sorting).
-// BM_PorousFlume: the seed's porous flume (below).
+// BM_PorousFlume: the seed's porous flume (below), uniform and with variable resolution.
 // Run: build/froude_bench   (FROUDE_CASE_DIR overrides where cases/ is found; --benchmark_filter=DamBreak
 // or =PorousFlume for one of them)
 #include <benchmark/benchmark.h>
@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "froude/case/parse.hpp"
 #include "froude/engine/simulation.hpp"
@@ -75,9 +76,15 @@ void BM_PorousFlume(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   omp_set_num_threads(threads);
   const std::string integrator = state.range(1) == 0 ? "symplectic" : "verlet";
+  const int ratio = static_cast<int>(state.range(2));
   const char* dir = std::getenv("FROUDE_CASE_DIR");
-  froude::CaseSpec spec = froude::parse_case_file(std::string(dir ? dir : FROUDE_CASE_DIR) + "/porous_jump.toml",
-                                                  {"numerics.integrator=" + integrator});
+  std::vector<std::string> over = {"numerics.integrator=" + integrator};
+  // Variable resolution: fine (dx = 0.024 m) up to 25 m (the inlet's stream, the array at 13.88-17.88 m
+  // and the jump), coarse_ratio x dx in the tailwater beyond.
+  if (ratio > 1) over.insert(over.end(), {"numerics.refinement.coarse_ratio=" + std::to_string(ratio),
+                                          "numerics.refinement.x_max=25"});
+  froude::CaseSpec spec =
+      froude::parse_case_file(std::string(dir ? dir : FROUDE_CASE_DIR) + "/porous_jump.toml", over);
   spec.probes.clear();
   const double rss0 = resident_bytes();
   froude::Simulation sim = froude::flume_simulation(spec);
@@ -99,13 +106,14 @@ void BM_PorousFlume(benchmark::State& state) {
   state.counters["neighbour_share_%"] = 100.0 * (sim.engine().neighbour_seconds() - neigh0) / wall;
   // Wall hours for the seed's 30 s at this pace (the time step as in these steps).
   state.counters["hours_for_30s"] = (30.0 / ((sim.time() - t_sim0) / steps)) * (wall / steps) / 3600.0;
-  state.SetLabel(integrator + ", " + std::to_string(threads) + " thread(s)");
+  state.SetLabel(integrator + (ratio > 1 ? ", refined x" + std::to_string(ratio) : std::string()) + ", " +
+                 std::to_string(threads) + " thread(s)");
 }
 
 }  // namespace
 
 BENCHMARK(BM_PorousFlume)
-    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgsProduct({{1, 2}, {0, 1}, {1, 4}})
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

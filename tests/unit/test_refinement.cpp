@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/io/binary_archive.hpp"
 #include "froude/flume/flume_scene.hpp"
 #include "froude/flume/jump.hpp"
 
@@ -50,20 +52,8 @@ std::string case_error(const std::string& text, const std::vector<std::string>& 
   return {};
 }
 
-TEST(Refinement, ErrorsNameTheKey) {
-  const std::string r = "numerics.refinement.";
-  auto names = [&](const std::vector<std::string>& over, const std::string& key) {
-    const std::string msg = case_error(kTank, over);
-    EXPECT_EQ(msg.rfind(key, 0), 0u) << msg;
-  };
-  names({r + "coarse_ratio=5"}, r + "coarse_ratio");                    // [1, 4]
-  names({r + "coarse_ratio=2"}, r + "x_min");                           // no window
-  names({r + "x_min=0.5"}, r + "x_min");                                // a window at ratio 1
-  names({r + "coarse_ratio=2", r + "x_min=0.5", r + "x_max=0.9"}, r + "x_max");  // < 8 coarse supports
-  names({r + "coarse_ratio=2", r + "x_max=2.05"}, r + "x_max");         // an interface at the domain's end
-  names({r + "coarse_ratio=2", r + "x_min=-5.0"}, r + "x_min");         // outside the domain
-  names({r + "coarse_ratio=2", r + "x_max=1.0", "numerics.walls=\"monaghan_kos\""}, r + "coarse_ratio");
-  const std::string flume = R"(
+// A free jump between an inlet and an outlet, 4 m long (y1 = 0.1 m, F1 = 3.5; tailwater Belanger's).
+const char* const kFlume = R"(
 [case]
 name = "t"
 [numerics]
@@ -80,26 +70,40 @@ froude = 3.5
 [flume.outlet]
 depth = 0.0
 )";
+
+TEST(Refinement, ErrorsNameTheKey) {
+  const std::string r = "numerics.refinement.";
+  auto names = [&](const std::vector<std::string>& over, const std::string& key) {
+    const std::string msg = case_error(kTank, over);
+    EXPECT_EQ(msg.rfind(key, 0), 0u) << msg;
+  };
+  names({r + "coarse_ratio=5"}, r + "coarse_ratio");                    // [1, 4]
+  names({r + "coarse_ratio=2"}, r + "x_min");                           // no window
+  names({r + "x_min=0.5"}, r + "x_min");                                // a window at ratio 1
+  names({r + "coarse_ratio=2", r + "x_min=0.5", r + "x_max=0.9"}, r + "x_max");  // < 8 coarse supports
+  names({r + "coarse_ratio=2", r + "x_max=2.05"}, r + "x_max");         // an interface at the domain's end
+  names({r + "coarse_ratio=2", r + "x_min=-5.0"}, r + "x_min");         // outside the domain
+  names({r + "coarse_ratio=2", r + "x_max=1.0", "numerics.walls=\"monaghan_kos\""}, r + "coarse_ratio");
   // An interface within the coupling's buffers of the inlet's buffer, or through a wall body (here a
   // block on the bed at 2.0-2.3 m): each must lie wholly in one domain.
-  std::string msg = case_error(flume, {r + "coarse_ratio=2", r + "x_min=0.05", r + "x_max=3.0"});
+  std::string msg = case_error(kFlume, {r + "coarse_ratio=2", r + "x_min=0.05", r + "x_max=3.0"});
   EXPECT_EQ(msg.rfind(r + "x_min", 0), 0u) << msg;
   EXPECT_NE(msg.find("inlet buffer"), std::string::npos) << msg;
   // An inlet in the coarse reach with a depth (0.1 m) that is not a whole number of coarse spacings (0.04 m).
-  msg = case_error(flume, {r + "coarse_ratio=2", r + "x_min=0.6", r + "x_max=3.0"});
+  msg = case_error(kFlume, {r + "coarse_ratio=2", r + "x_min=0.6", r + "x_max=3.0"});
   EXPECT_EQ(msg.rfind(r + "x_min", 0), 0u) << msg;
   EXPECT_NE(msg.find("whole number of coarse spacings"), std::string::npos) << msg;
   const std::vector<std::string> block = {"flume.obstacle.x=2.0", "flume.obstacle.thickness=0.3",
                                           "flume.obstacle.height=0.1"};
   std::vector<std::string> over = block;
   over.insert(over.end(), {r + "coarse_ratio=2", r + "x_min=1.0", r + "x_max=2.2"});
-  msg = case_error(flume, over);
+  msg = case_error(kFlume, over);
   EXPECT_EQ(msg.rfind(r + "x_max", 0), 0u) << msg;
   EXPECT_NE(msg.find("wall body \"obstacle\""), std::string::npos) << msg;
   // Clear of both, the same flume builds: the inlet and the block in the window, the outlet outside it.
   over = block;
   over.insert(over.end(), {r + "coarse_ratio=2", r + "x_max=3.0"});
-  const CaseSpec s = parse_case_string(flume, over, "test");
+  const CaseSpec s = parse_case_string(kFlume, over, "test");
   EXPECT_NO_THROW(flume_simulation(s));
 }
 
@@ -228,6 +232,39 @@ TEST(Refinement, SurfaceOverAShearedCoarseLattice) {
       EXPECT_NEAR(p.depth[b], 0.4, 1e-9) << "bins " << width << " m, x = " << p.x[b];
     }
   }
+}
+
+// A refined flume restored from a checkpoint continues as the uninterrupted run, bit for bit (the
+// reference: that run, step for step): the two engines' states, the coupling rows' mass stores and
+// the interface's books travel in the checkpoint (checkpoint_state of coupled_engine.cpp).
+TEST(Refinement, CheckpointContinuesBitForBit) {
+  const CaseSpec s = parse_case_string(kFlume, {"numerics.refinement.coarse_ratio=2", "numerics.refinement.x_max=3.0"},
+                                       "test");
+  Simulation a = flume_simulation(s);
+  for (int k = 0; k < 60; ++k) a.step();
+  io::BinaryWriter w;
+  a.save_state(w);
+  Simulation b = flume_simulation(s);
+  io::BinaryReader r(w.bytes());
+  b.load_state(r);
+  EXPECT_TRUE(r.at_end());
+  for (int k = 0; k < 60; ++k) {
+    a.step();
+    b.step();
+  }
+  auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  ASSERT_EQ(a.steps(), b.steps());
+  EXPECT_TRUE(same(a.time(), b.time()));
+  const auto& fa = a.engine().fluid();
+  const auto& fb = b.engine().fluid();
+  ASSERT_EQ(fa.size(), fb.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < fa.size(); ++i)
+    differ += fa.id[i] != fb.id[i] || !same(fa.x[i][0], fb.x[i][0]) || !same(fa.x[i][1], fb.x[i][1]) ||
+              !same(fa.v[i][0], fb.v[i][0]) || !same(fa.rho[i], fb.rho[i]) || !same(fa.mass[i], fb.mass[i]);
+  EXPECT_EQ(differ, 0u);
+  EXPECT_TRUE(same(a.engine().mass_interface(), b.engine().mass_interface()));
+  EXPECT_TRUE(same(a.total_mass(), b.total_mass()));
 }
 
 }  // namespace

@@ -30,6 +30,13 @@ void compact_array(std::vector<T>& a, const std::vector<char>& keep) {
   a.resize(n);
 }
 
+template <class T>
+void append_kept_array(std::vector<T>& a, const std::vector<T>& b, const std::vector<char>& keep) {
+  if (b.empty()) return;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (keep[i]) a.push_back(b[i]);
+}
+
 // Whole-set operations, over every array a set lists in for_each_field (FluidSet, WallSet).
 template <class Derived>
 struct ParticleArrays {
@@ -62,11 +69,12 @@ struct ParticleArrays {
     const_cast<Derived&>(other).for_each_field([&](auto& a) { src.push_back(&a); });
     std::size_t k = 0;
     self().for_each_field([&](auto& a) {
-      const auto& b = *static_cast<const std::remove_reference_t<decltype(a)>*>(src[k++]);
-      if (b.empty()) return;
-      for (std::size_t i = 0; i < b.size(); ++i)
-        if (keep[i]) a.push_back(b[i]);
+      append_kept_array(a, *static_cast<const std::remove_reference_t<decltype(a)>*>(src[k++]), keep);
     });
+  }
+  // Release the capacity beyond the size (after a set was cut down to a part of itself).
+  void shrink() {
+    self().for_each_field([](auto& a) { a.shrink_to_fit(); });
   }
 
  private:
@@ -103,6 +111,16 @@ struct FluidSet : detail::ParticleArrays<FluidSet<Dim>> {
     f(x); f(v); f(acc); f(vmove); f(x_n); f(v_n); f(acc_n); f(acc_prev); f(vmove_n);
     f(rho); f(mass); f(p); f(c); f(drho); f(rho_n); f(drho_n); f(drho_prev);
     f(id); f(zone); f(tau); f(nu_t);
+  }
+  // Append the state and the rates (no integrator storage, which stays empty) of the particles i of `o`
+  // with keep[i] != 0: a set to read, never to integrate (variable resolution's merged view).
+  void append_kept_state(const FluidSet& o, const std::vector<char>& keep) {
+    using detail::append_kept_array;
+    append_kept_array(x, o.x, keep), append_kept_array(v, o.v, keep), append_kept_array(acc, o.acc, keep);
+    append_kept_array(vmove, o.vmove, keep), append_kept_array(rho, o.rho, keep), append_kept_array(mass, o.mass, keep);
+    append_kept_array(p, o.p, keep), append_kept_array(c, o.c, keep), append_kept_array(drho, o.drho, keep);
+    append_kept_array(id, o.id, keep), append_kept_array(zone, o.zone, keep), append_kept_array(tau, o.tau, keep);
+    append_kept_array(nu_t, o.nu_t, keep);
   }
 };
 

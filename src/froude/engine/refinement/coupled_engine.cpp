@@ -435,7 +435,8 @@ class CoupledEngine final : public EngineBase<2> {
   }
 
   // The merged view: each domain's particles inside its own interior, appended into the view's
-  // storage (kept from step to step: no allocation once it has grown).
+  // storage (kept from step to step: no allocation once it has grown); the fluid's state and rates,
+  // not its integrator storage.
   void build_view() const {
     view_fluid_.resize(0);
     view_walls_.resize(0);
@@ -445,7 +446,7 @@ class CoupledEngine final : public EngineBase<2> {
       keep.resize(f.size());
       for (std::size_t i = 0; i < f.size(); ++i) keep[i] = !is_coupling_buffer(f.zone[i]);
       const std::size_t first = view_fluid_.size();
-      view_fluid_.append_kept(f, keep);
+      view_fluid_.append_kept_state(f, keep);
       if (!d.fine)
         for (std::size_t i = first; i < view_fluid_.size(); ++i) view_fluid_.id[i] += kCoarseIdOffset;
       const auto& w = d.engine->walls();

@@ -118,6 +118,8 @@ std::unique_ptr<EngineBase<2>> build_refined_engine(const CaseSpec& spec, const 
   clip(coarse.walls, [&](double x) { return x < x_min + Lc + sc || x >= x_max - Lc - sc; });
   for (auto* w : {&fine.walls, &coarse.walls})
     for (std::size_t k = 0; k < w->size(); ++k) w->id[k] = static_cast<std::int64_t>(k);
+  // The sets were built for the whole domain: give back what the cut left unused.
+  fine.fluid.shrink(), fine.walls.shrink(), coarse.fluid.shrink(), coarse.walls.shrink();
   // The fine domain lies inside the window: its grid covers only that reach, never periodic in x.
   pf.periodic[0] = false;
   pf.grid_lo[0] = std::max(pf.grid_lo[0], x_min - Lf - 2.0 * sf);
