@@ -149,11 +149,9 @@ SurfaceProfile surface_profile(std::span<const Vec2> positions, std::span<const 
   };
   std::vector<Sample> wide;
   for (std::size_t b = 0; b < bins.n; ++b) {
-    // In a reach of another spacing (variable resolution's coarse reach) the column's gap and top are that
-    // spacing's, and the column is the particles within one spacing of the bin's centre (the depth gauge's
-    // window), or the bin itself where it is wider: a window only one spacing wide holds one particle of
-    // each row only while the rows keep their spacing, and a stretched or sheared lattice (rows entering
-    // from the coupling's buffer as straight columns) leaves rows out of it, which cut the column short.
+    // In a reach of another spacing (variable resolution's coarse reach): that spacing's gap and top, and
+    // the particles within one spacing of the bin's centre (or the bin, if wider): a window one spacing
+    // wide misses rows of a stretched or sheared lattice, which cut the column short.
     const double s_dx = spec.dx_at(out.x[b]);
     if (s_dx != spec.dx) {
       SurfaceSpec local = spec;
