@@ -122,6 +122,17 @@ TEST(JumpReport, EachWarningOnItsCause) {
   JumpContext c = context();
   c.bed_shear_modelled = false;
   EXPECT_TRUE(has(judge_jump(clean_jump(), c), "bed shear unavailable"));
+  // Variable resolution: the clean jump's roller ends at 1.62 + 1.4 = 3.02 m; the window must reach
+  // 2 y2 (0.88 m) beyond it, to 3.90 m; the toe (1.62 +- 0.05 m) must stand inside its start.
+  c = context();
+  c.fine_x_max = 3.8;
+  EXPECT_TRUE(has(judge_jump(clean_jump(), c), "the roller reaches 3.02 m"));
+  c.fine_x_max = 4.0;
+  EXPECT_FALSE(has(judge_jump(clean_jump(), c), "the roller reaches"));
+  c.fine_x_min = 1.6;
+  EXPECT_TRUE(has(judge_jump(clean_jump(), c), "wanders upstream of the fine window"));
+  c.fine_x_min = 1.5;
+  EXPECT_FALSE(has(judge_jump(clean_jump(), c), "wanders upstream of the fine window"));
   // No obstacle: the toe's place relative to the array is not judged.
   c = context();
   c.porosity_asked = 1.0;

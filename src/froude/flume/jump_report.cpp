@@ -22,6 +22,10 @@ JumpContext jump_context(const CaseSpec& s) {
   // Laminar viscosity at the wall, Monaghan-Kos wall friction, or the SPS stress next to the bed.
   c.bed_shear_modelled =
       s.laminar_viscosity > 0.0 || s.walls == WallKind::monaghan_kos || s.turbulence == Turbulence::sps;
+  if (s.refine_coarse_ratio > 1) {
+    if (s.refine_x_min) c.fine_x_min = *s.refine_x_min;
+    if (s.refine_x_max) c.fine_x_max = *s.refine_x_max;
+  }
   if (!s.flume) return c;
   const Flume& f = *s.flume;
   if (f.inlet) c.F1_asked = f.inlet->velocity / std::sqrt(c.g * f.inlet->depth);
@@ -70,6 +74,20 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
     w.push_back(fmt::format("the y1 section is not in uniform supercritical flow (beta1 = {}, pressure {} of hydrostatic): "
                             "y1 and F1 are unreliable; set jump.y1_section upstream of the toe",
                             f3(beta1), f3(p1)));
+  // The jump outside the window where variable resolution is verified: the roller's end (else the jump's)
+  // kRollerMargin_y2 y2 short of the window's downstream end, the toe's wander inside its upstream end.
+  const double y2 = num(&j, {"y2"}), spread = num(&j, {"x_toe_spread"});
+  const double Lr = num(&j, {"roller_length"}), Lj = num(&j, {"jump_length"});
+  const double reach = x_toe + (std::isfinite(Lr) ? Lr : Lj);
+  if (std::isfinite(c.fine_x_max) && std::isfinite(reach) && std::isfinite(y2) &&
+      reach + kRollerMargin_y2 * y2 > c.fine_x_max)
+    w.push_back(fmt::format("the roller reaches {} m, within {} y2 of the fine window's end at {} m "
+                            "(numerics.refinement.x_max): variable resolution is verified with the roller inside it",
+                            f3(reach), f3(kRollerMargin_y2), f3(c.fine_x_max)));
+  if (std::isfinite(c.fine_x_min) && std::isfinite(x_toe) && x_toe - (std::isfinite(spread) ? spread : 0.0) < c.fine_x_min)
+    w.push_back(fmt::format("the toe ({} m) wanders upstream of the fine window's start at {} m "
+                            "(numerics.refinement.x_min): variable resolution is verified with the toe inside it",
+                            f3(x_toe), f3(c.fine_x_min)));
   if (!c.bed_shear_modelled)
     w.push_back("bed shear unavailable: no modelled stress (physics.laminar_viscosity, physics.turbulence = \"sps\"); "
                 "bed_shear.csv's tau_av_mean is what the artificial viscosity transmits (numerical)");

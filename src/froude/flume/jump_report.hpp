@@ -47,7 +47,12 @@ struct JumpContext {
   double array_x = std::nan(""), array_length = std::nan("");  // porous array or solid block (m)
   double porosity_asked = 1.0;          // 1 no obstacle, 0 solid block
   bool bed_shear_modelled = true;       // laminar viscosity on: the bed's shear stress is computed
+  // Variable resolution's fine window (numerics.refinement; NaN: that end is the domain's, or uniform).
+  double fine_x_min = std::nan(""), fine_x_max = std::nan("");
 };
+// Variable resolution is verified with the toe, the roller and kRollerMargin_y2 y2 beyond it inside the
+// fine window (docs/validation.md: the free jump's interface stood 2 y2 past its roller's end).
+inline constexpr double kRollerMargin_y2 = 2.0;
 JumpContext jump_context(const CaseSpec& spec);
 
 struct JumpVerdict {
