@@ -61,6 +61,17 @@ inline void measured(const char* test, const char* what, double value, const cha
 }
 
 
+// The books of a refined flume (numerics.refinement): held = initial + in - out - lost + created at the
+// interface, to round-off; and the interface creates at most a particle of debt per coarse row (the
+// exchange hands whole particles over: engine/refinement/coupled_engine.cpp), |interface| <= rows x the
+// coarse particle's mass, rows = wall_height / dx_coarse.
+inline void expect_refined_books(const io::Json& mass_balance, const CaseSpec& spec, double dx_coarse) {
+  EXPECT_NEAR(num(mass_balance, {"identity_error"}), 0.0, 1e-9 * num(mass_balance, {"held"}));
+  const double rows = std::ceil(spec.flume->wall_height / dx_coarse);
+  EXPECT_LE(std::abs(num(mass_balance, {"interface"})), rows * spec.rho0 * dx_coarse * dx_coarse * 1.01)
+      << num(mass_balance, {"interface"});
+}
+
 // The volume-corrected free jump at dx = 1/30 m with the given integrator, against the references of
 // tests/flume (HydraulicJump.VolumeCorrectionKeepsTheTailwaterCompact, where they are stated).
 inline void volume_corrected_free_jump(const std::string& integrator) {

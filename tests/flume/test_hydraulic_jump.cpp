@@ -115,10 +115,7 @@ TEST(HydraulicJump, RefinedFreeJumpKeepsItsBooks) {
   const io::Json s = run(spec, "refined_free", &r);
   const io::Json& j = obj(s, "jump");
   const io::Json& m = obj(j, "mass_balance");
-  const double held = num(m, {"held"});
-  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * held);
-  const double dc = 0.04, rows = std::ceil(spec.flume->wall_height / dc);
-  EXPECT_LE(std::abs(num(m, {"interface"})), rows * spec.rho0 * dc * dc * 1.01) << num(m, {"interface"});
+  test::expect_refined_books(m, spec, 0.04);
   EXPECT_EQ(num(m, {"lost"}), 0.0);
   EXPECT_LT(num(j, {"x_toe"}), 4.5);
   const auto t = io::read_csv(r.out_dir / "jump_profile.csv");

@@ -19,6 +19,7 @@
 #include "froude/io/csv.hpp"
 #include "froude/engine/checkpoint.hpp"
 #include "froude/engine/simulation.hpp"
+#include "continue_bit_for_bit.hpp"
 
 namespace fs = std::filesystem;
 using namespace froude;
@@ -34,7 +35,7 @@ struct Inner {
   }
 };
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using test::same_bits;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -95,25 +96,8 @@ TEST(Checkpoint, RestoredSimulationContinuesBitForBit) {
   io::BinaryWriter w;
   a.save_state(w);
   Simulation b(spec);
-  io::BinaryReader r(w.bytes());
-  b.load_state(r);
-  EXPECT_TRUE(r.at_end());
-  for (int k = 0; k < 40; ++k) {
-    a.step();
-    b.step();
-  }
-  ASSERT_EQ(a.steps(), b.steps());
-  EXPECT_TRUE(same_bits(a.time(), b.time()));
+  EXPECT_EQ(test::restore_and_count_differences(a, b, 40), 0u);
   EXPECT_TRUE(same_bits(a.dt(), b.dt()));
-  const auto& fa = a.engine().fluid();
-  const auto& fb = b.engine().fluid();
-  ASSERT_EQ(fa.size(), fb.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < fa.size(); ++i)
-    if (fa.id[i] != fb.id[i] || !same_bits(fa.x[i][0], fb.x[i][0]) || !same_bits(fa.x[i][1], fb.x[i][1]) ||
-        !same_bits(fa.v[i][0], fb.v[i][0]) || !same_bits(fa.rho[i], fb.rho[i]))
-      ++differ;
-  EXPECT_EQ(differ, 0u);
   EXPECT_TRUE(same_bits(a.kinetic_energy(), b.kinetic_energy()));
   // A state of another case does not fit: a clear error, not a crash.
   CaseSpec other = spec;

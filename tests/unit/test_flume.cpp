@@ -111,6 +111,28 @@ TEST(Flume, InletVelocityAndBuffers) {
     }
 }
 
+// flume.outlet.belanger_fraction: the tailwater starts at that fraction of Belanger's conjugate depth
+// (validation-references 1.1: y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 = 4.475 at F1 = 3.5), rounded to whole dx:
+// 0.7 x 0.4475 = 0.313 m -> 16 dx = 0.32 m, and the basin is filled to it. With a depth given, the
+// fraction is refused by name.
+TEST(Flume, TailwaterStartsAtAFractionOfBelanger) {
+  const CaseSpec s = parse_case_string(kInletFlume, {"flume.outlet.belanger_fraction=0.7"}, "test");
+  const FlumeScene scene = flume_scene(s);
+  EXPECT_NEAR(scene.layout->out_depth, 0.32, 1e-12);
+  EXPECT_NEAR(scene.layout->out_velocity, scene.layout->q / 0.32, 1e-12);
+  Simulation sim = flume_simulation(s);
+  double top = 0.0;
+  const auto& f = sim.engine().fluid();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.x[i][0] > 1.0) top = std::max(top, f.x[i][1]);
+  EXPECT_NEAR(top, 0.32 - 0.01, 1e-9);  // the top row's centres stand dx/2 below the surface
+  const std::string e = expect_case_error(kInletFlume, {"flume.outlet.depth=0.3", "flume.outlet.belanger_fraction=0.7"});
+  EXPECT_NE(e.find("flume.outlet.belanger_fraction"), std::string::npos) << e;
+  const std::string r = expect_case_error(kInletFlume, {"flume.outlet.belanger_fraction=0.2"});
+  EXPECT_NE(r.find("flume.outlet.belanger_fraction"), std::string::npos) << r;
+  EXPECT_NE(r.find("[0.3, 1.5]"), std::string::npos) << r;
+}
+
 TEST(Flume, InletInsertsColumnsAndCountsMass) {
   // After the buffer has moved n dx, n new columns have been created: mass_in = n * rows * rho dx^2,
   // and held = initial + in - out - lost exactly (a conservation identity of the bookkeeping).

@@ -129,6 +129,10 @@ TEST(JumpReport, EachWarningOnItsCause) {
   EXPECT_TRUE(has(judge_jump(clean_jump(), c), "the roller reaches 3.02 m"));
   c.fine_x_max = 4.0;
   EXPECT_FALSE(has(judge_jump(clean_jump(), c), "the roller reaches"));
+  // No roller found: the jump's end, 1.62 + 2.6 = 4.22 m, stands for it, and the warning says so.
+  io::Json nr = clean_jump();
+  nr["roller_length"] = nullptr;
+  EXPECT_TRUE(has(judge_jump(nr, c), "the jump (no roller found) reaches 4.22 m"));
   c.fine_x_min = 1.6;
   EXPECT_TRUE(has(judge_jump(clean_jump(), c), "wanders upstream of the fine window"));
   c.fine_x_min = 1.5;

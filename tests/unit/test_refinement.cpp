@@ -15,6 +15,7 @@
 #include "froude/io/binary_archive.hpp"
 #include "froude/flume/flume_scene.hpp"
 #include "froude/flume/jump.hpp"
+#include "continue_bit_for_bit.hpp"
 
 namespace froude {
 namespace {
@@ -242,27 +243,9 @@ TEST(Refinement, CheckpointContinuesBitForBit) {
                                        "test");
   Simulation a = flume_simulation(s);
   for (int k = 0; k < 60; ++k) a.step();
-  io::BinaryWriter w;
-  a.save_state(w);
   Simulation b = flume_simulation(s);
-  io::BinaryReader r(w.bytes());
-  b.load_state(r);
-  EXPECT_TRUE(r.at_end());
-  for (int k = 0; k < 60; ++k) {
-    a.step();
-    b.step();
-  }
-  auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-  ASSERT_EQ(a.steps(), b.steps());
-  EXPECT_TRUE(same(a.time(), b.time()));
-  const auto& fa = a.engine().fluid();
-  const auto& fb = b.engine().fluid();
-  ASSERT_EQ(fa.size(), fb.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < fa.size(); ++i)
-    differ += fa.id[i] != fb.id[i] || !same(fa.x[i][0], fb.x[i][0]) || !same(fa.x[i][1], fb.x[i][1]) ||
-              !same(fa.v[i][0], fb.v[i][0]) || !same(fa.rho[i], fb.rho[i]) || !same(fa.mass[i], fb.mass[i]);
-  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(test::restore_and_count_differences(a, b, 60), 0u);
+  const auto same = test::same_bits;
   EXPECT_TRUE(same(a.engine().mass_interface(), b.engine().mass_interface()));
   EXPECT_TRUE(same(a.total_mass(), b.total_mass()));
 }

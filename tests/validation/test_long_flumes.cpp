@@ -185,8 +185,6 @@ TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
   EXPECT_NEAR(Yr / Yu, 1.0, 0.01) << "refined " << Yr << ", uniform " << Yu;
   EXPECT_NEAR(Yr / B - 1.0, 0.0, 0.05) << "y2/y1 = " << Yr << ", Belanger " << B;
   const io::Json& m = obj(jr, "mass_balance");
-  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
-  const double dc = 0.04, rows = std::ceil(ref.flume->wall_height / dc);
-  EXPECT_LE(std::abs(num(m, {"interface"})), rows * ref.rho0 * dc * dc * 1.01);
+  test::expect_refined_books(m, ref, 0.04);
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
 }

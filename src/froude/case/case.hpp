@@ -97,6 +97,7 @@ struct Inlet {                         // prescribed supercritical inflow: depth
 };
 struct Outlet {                        // downstream end: the flow leaves through a buffer moving at q / y_t
   double depth = 0.0;                  // m, tailwater depth y_t held; 0 = Belanger's conjugate of the inlet
+  double belanger_fraction = 1.0;      // with depth 0: y_t starts at this fraction of Belanger's conjugate depth
   double length = 0.0;                 // m, buffer length; 0 = 2h + dx
   std::optional<double> hold_toe_at;   // m: y_t is adjusted to keep the jump toe here (proportional control)
   double toe_response_time = 2.0;      // s, time scale of that control

@@ -43,6 +43,7 @@ inline constexpr Range refine_coarse_ratio = closed(1, 4);  // coarse dx / fine 
 
 inline constexpr Range bed_slope = closed(-1.0, 1.0);
 inline constexpr Range porous_rows = closed(0, 200);
+inline constexpr Range belanger_fraction = closed(0.3, 1.5);  // tailwater start / Belanger's y2
 inline constexpr Range porosity_tolerance = {0.0, 0.5, true, false};  // (0, 0.5]
 inline constexpr Range inlet_froude = {1.0, 20.0, true, false};  // supercritical inflow
 inline constexpr Range porosity = {0.0, 1.0, false, false};    // 0 solid block, 1 no obstacle

@@ -264,6 +264,7 @@ std::string case_to_toml(const CaseSpec& s) {
     if (f.outlet) {
       w.table("flume.outlet");
       w.num("depth", f.outlet->depth);
+      w.num("belanger_fraction", f.outlet->belanger_fraction);
       w.num("length", f.outlet->length);
       w.num("hold_toe_at", f.outlet->hold_toe_at);
       w.num("toe_response_time", f.outlet->toe_response_time);

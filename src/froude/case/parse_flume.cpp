@@ -139,6 +139,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
   });
   read_feature(r, "outlet", kOutletKeys, f.outlet, [](const Reader& t, Outlet& v) {
     t.read("depth", v.depth);
+    t.read("belanger_fraction", v.belanger_fraction);
     t.read("length", v.length);
     t.read("hold_toe_at", v.hold_toe_at);
     t.read("toe_response_time", v.toe_response_time);

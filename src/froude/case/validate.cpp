@@ -223,6 +223,11 @@ void check_flume(const CaseSpec& s) {
   }
   if (f.outlet) {
     check_range("flume.outlet.depth", f.outlet->depth, case_detail::closed(0.0, f.wall_height));
+    check_range("flume.outlet.belanger_fraction", f.outlet->belanger_fraction, lim::belanger_fraction);
+    if (f.outlet->depth > 0.0 && f.outlet->belanger_fraction != 1.0)
+      throw CaseError("flume.outlet.belanger_fraction",
+                      "sets the start of a tailwater taken from Belanger's depth (flume.outlet.depth = 0); "
+                      "with flume.outlet.depth given, leave it out");
     check_range("flume.outlet.length", f.outlet->length, nonneg);
     if (f.outlet->hold_toe_at) check_range("flume.outlet.hold_toe_at", *f.outlet->hold_toe_at, case_detail::closed(0.0, f.length));
     check_range("flume.outlet.toe_response_time", f.outlet->toe_response_time, pos);

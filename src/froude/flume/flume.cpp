@@ -287,7 +287,10 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     const double y1 = f.inlet->depth, V1 = f.inlet->velocity;
     L.q = y1 * V1;
     const double F1 = V1 / std::sqrt(g * y1);
-    double yt = f.outlet && f.outlet->depth > 0.0 ? f.outlet->depth : y1 * diagnostics::belanger_ratio(F1);
+    // The tailwater: given, or Belanger's conjugate depth (validation-references 1.1) times the
+    // case's fraction (an obstacle at the toe takes part of the momentum that depth would hold back).
+    double yt = f.outlet && f.outlet->depth > 0.0 ? f.outlet->depth
+                : y1 * diagnostics::belanger_ratio(F1) * (f.outlet ? f.outlet->belanger_fraction : 1.0);
     const double x_jump = f.jump_start ? *f.jump_start : 0.3 * f.length;
     if (!(x_jump >= 0.0 && x_jump <= f.length))
       throw CaseError("flume.jump_start", fmt::format("value {:.4g} m is outside the basin [0, {:.4g}] m", x_jump, f.length));

@@ -72,7 +72,7 @@ std::string flume_derived_toml(const CaseSpec& spec, const FlumeScene& flume) {
   std::string s;
   if (flume.layout && flume.layout->outlet)
     s += fmt::format("outlet_depth = {:.10g}  # m, the tailwater built: flume.outlet.depth (0: Belanger's conjugate of "
-                     "the inflow) rounded to whole dx\n", flume.layout->out_depth);
+                     "the inflow x flume.outlet.belanger_fraction) rounded to whole dx\n", flume.layout->out_depth);
   if (spec.flume && spec.flume->inlet) {
     const auto& in = *spec.flume->inlet;
     const double g = std::hypot(spec.gravity[0], spec.gravity[1]);

@@ -81,9 +81,10 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
   const double reach = x_toe + (std::isfinite(Lr) ? Lr : Lj);
   if (std::isfinite(c.fine_x_max) && std::isfinite(reach) && std::isfinite(y2) &&
       reach + kRollerMargin_y2 * y2 > c.fine_x_max)
-    w.push_back(fmt::format("the roller reaches {} m, within {} y2 of the fine window's end at {} m "
+    w.push_back(fmt::format("the {} reaches {} m, within {} y2 of the fine window's end at {} m "
                             "(numerics.refinement.x_max): variable resolution is verified with the roller inside it",
-                            f3(reach), f3(kRollerMargin_y2), f3(c.fine_x_max)));
+                            std::isfinite(Lr) ? "roller" : "jump (no roller found)", f3(reach), f3(kRollerMargin_y2),
+                            f3(c.fine_x_max)));
   if (std::isfinite(c.fine_x_min) && std::isfinite(x_toe) && x_toe - (std::isfinite(spread) ? spread : 0.0) < c.fine_x_min)
     w.push_back(fmt::format("the toe ({} m) wanders upstream of the fine window's start at {} m "
                             "(numerics.refinement.x_min): variable resolution is verified with the toe inside it",
