@@ -1149,8 +1149,8 @@ def seed_claims(study):
                 "(difference from it): " + "; ".join(rows),
                 f"{'agrees' if hits == total else 'does not agree'} (every obstacle/array case at every F1)")
 
-    # Table 1: the solid block's E_L/E1
-    solid = _group_mean(cs, "EL_over_E1", 0.0, lambda f: True)
+    # Table 1: the solid block's E_L/E1 (with SPS turbulence, where the study varies the model)
+    solid = _group_mean([c for c in cs if _turbulence(c) in ("sps", "")], "EL_over_E1", 0.0, lambda f: True)
     geo = ""
     for c in cs:
         if c.pkey == 0.0:
@@ -1202,6 +1202,43 @@ td.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.85em;color:#444}
 .warn{color:#8a4b00}.small{font-size:.85em;color:#555}
 """
+
+
+def _turbulence(case):
+    """The case's physics.turbulence where the study varies it ("sps", "none"), else ""."""
+    return (case.row.get("physics.turbulence") or "").strip().strip('"').lower()
+
+
+def table1_rows(study):
+    """The seed's Table 1 with froude's columns beside it: for each of its F1, the solid-block cases
+    (porosity 0) that ran, by turbulence model ("sps": the seed's SPS column; "none": its artificial
+    viscosity column; a study that does not vary the model: its cases under "sps"). Each froude entry:
+    (E_L/E1 of the jump, the basin's loss from the inflow to the tailwater, status text) in percent."""
+    rows = []
+    for F, exp, sps, av in SEED_TABLE1:
+        cols = {}
+        for c in study.cases:
+            if not c.plotted or c.pkey is None or abs(c.pkey) > 1e-3 or c.fkey is None or abs(c.fkey - F) > 0.05:
+                continue
+            model = _turbulence(c) or "sps"
+            notes = []
+            if c.steady.lower() not in ("yes", "true", "1"):
+                notes.append("not steady")
+            if not math.isfinite(c.n("EL_over_E1")):
+                notes.append("no free jump found")
+            cols.setdefault(model, []).append((100.0 * c.n("EL_over_E1"), 100.0 * c.n("basin_EL_over_E_in"),
+                                               ", ".join(notes) or "steady"))
+        rows.append((F, exp, sps, av, cols))
+    return rows
+
+
+def _table1_cell(entries):
+    if not entries:
+        return "<td>not run</td>"
+    parts = []
+    for jump, basin, note in entries:
+        parts.append(f"jump {fmt(jump, 3)} %, basin {fmt(basin, 3)} % ({html.escape(note)})")
+    return "<td>" + "<br>".join(parts) + "</td>"
 
 
 def _data_uri(path):
@@ -1292,6 +1329,23 @@ def write_report(study, figdir):
         out.append(f'<tr id="{e(cl["id"])}"><td>{e(cl["source"])}</td><td>{e(cl["claim"])}{note}</td>'
                    f'<td class="n">{e(cl["seed"])}</td><td>{e(cl["froude"])}</td><td class="{cls}">{e(v)}</td></tr>')
     out.append("</tbody></table>")
+
+    # the seed's Table 1, where the study has solid-block cases at its F1
+    t1 = table1_rows(study)
+    if any(cols for *_, cols in t1):
+        out.append("<h2 id=\"table1\">The seed's Table 1 (the solid block) beside froude's</h2>")
+        out.append("<p class=\"small\">E_L/E1 in %. The experiment (Habibzadeh et al. 2011) and the seed's SPH columns as "
+                   "the seed prints them. froude: the jump's loss (E1 - E2)/E1 between its y1 and y2 sections, and the "
+                   "basin's, from the inflow to the tailwater at the outlet's gauge (the experiment's jumps are submerged: "
+                   "with no toe, only the basin's loss is defined).</p>")
+        out.append('<table id="table1-compare"><thead><tr><th>F1</th><th>experiment</th><th>seed, SPS</th>'
+                   "<th>froude, SPS</th><th>seed, artificial viscosity</th><th>froude, artificial viscosity</th>"
+                   "</tr></thead><tbody>")
+        for F, exp, sps, av, cols in t1:
+            out.append(f'<tr id="table1-F{F:g}"><td class="n">{F:g}</td><td class="n">{exp:.2f}</td>'
+                       f'<td class="n">{sps:.2f}</td>{_table1_cell(cols.get("sps"))}<td class="n">{av:.2f}</td>'
+                       f'{_table1_cell(cols.get("none"))}</tr>')
+        out.append("</tbody></table>")
 
     # per case
     out.append("<h2 id=\"cases\">Cases</h2>")

@@ -100,6 +100,13 @@ inline void volume_corrected_free_jump(const std::string& integrator) {
   measured(("VolumeCorrectedFreeJump/" + integrator).c_str(), "y2/y1 / Belanger - 1",
                  num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, "0 +- 0.05");
   EXPECT_NEAR(num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, 0.0, 0.05);
+  // The basin's energy loss, inflow to tailwater (specific energy y + q^2/(2 g y^2) at the inlet and at
+  // the outlet's gauge), on this frictionless bed is the free jump's: Belanger's loss at the window's
+  // mean inflow Froude number, within 3 points (y2 within 5 % moves E2 by about 0.9 x 5 % of y2/E1).
+  const double F_in = num(j, {"inlet_velocity_mean"}) / std::sqrt(9.81 * spec.flume->inlet->depth);
+  measured(("VolumeCorrectedFreeJump/" + integrator).c_str(), "basin E_L/E_in - Belanger's loss",
+           num(j, {"basin_EL_over_E_in"}) - diagnostics::belanger_loss_ratio(F_in), "0 +- 0.03");
+  EXPECT_NEAR(num(j, {"basin_EL_over_E_in"}), diagnostics::belanger_loss_ratio(F_in), 0.03);
   // The correction's own account: it reached the tailwater (most of the fluid) and left a small gap.
   const io::Json& vc = obj(s, "volume_correction");
   EXPECT_GT(num(vc, {"mean_corrected"}), 0.5 * num(s, {"fluid_particles"}));

@@ -187,7 +187,7 @@ def write_case(folder, cid, phi, f1, ratio, loss, frames):
 STUDY_COLUMNS = ["case", "status", "steady", "flume.porous.porosity", "flume.inlet.froude", "porosity_asked",
                  "porosity_built", "porosity_fluid", "F1_asked", "F1", "F1_spread", "y1", "y2", "y2_over_y1",
                  "y2_over_y1_spread", "y2_over_y1_belanger", "EL_over_E1", "EL_over_E1_spread",
-                 "EL_over_E1_belanger", "jump_length", "roller_length", "Lj_over_y2", "x_toe", "x_toe_spread",
+                 "EL_over_E1_belanger", "basin_EL_over_E_in", "jump_length", "roller_length", "Lj_over_y2", "x_toe", "x_toe_spread",
                  "toe_target", "array_x", "array_length", "tau_up_max", "tau_up_mean", "tau_down_max",
                  "tau_down_mean", "wall_seconds", "warnings"]
 UNITS = {"y1": "m", "y2": "m", "jump_length": "m", "roller_length": "m", "x_toe": "m", "x_toe_spread": "m",
@@ -203,7 +203,8 @@ def write_study(root):
             bel = (math.sqrt(1 + 8 * f1 * f1) - 1) / 2
             vals = {"F1": f1 * 0.98, "F1_spread": 0.05, "y1": Y1, "y2": Y1 * ratio, "y2_over_y1": ratio,
                     "y2_over_y1_spread": 0.1, "y2_over_y1_belanger": bel, "EL_over_E1": loss,
-                    "EL_over_E1_spread": 0.01, "EL_over_E1_belanger": float("nan"), "jump_length": 6.0,
+                    "EL_over_E1_spread": 0.01, "EL_over_E1_belanger": float("nan"),
+                    "basin_EL_over_E_in": loss + 0.02, "jump_length": 6.0,
                     "roller_length": float("nan"), "Lj_over_y2": 6.0 / (Y1 * ratio), "x_toe": 5.0,
                     "x_toe_spread": 0.3, "toe_target": 5.0, "array_x": ARRAY_X, "array_length": ARRAY_L,
                     "tau_up_max": float("nan"), "tau_up_mean": float("nan"),   # computed from bed_shear.csv
@@ -428,6 +429,16 @@ class StudyReportTest(unittest.TestCase):
         self.assertIn("not run in this study", row("claim-tau-068"))   # 0.78 failed, 0.85 pending
         self.assertIn("not run in this study", row("claim-table1-F4"))
         self.assertIn("not run in this study", row("claim-table1-F7"))
+
+    def test_table1_section(self):
+        # The block (porosity 0) at F1 = 5: the jump's 45.0 % and the basin's 47.0 % beside the seed's
+        # 53.49 % (experiment) and 46.97 % (SPS); no block case at F1 = 4; the study does not vary the
+        # turbulence model, so its cases stand in the SPS column and the AV column is not run.
+        self.assertIn("table1", self.parser.ids)
+        r = self.parser.rows.get("table1-F5", "")
+        for text in ("53.49", "46.97", "jump 45 %", "basin 47 %", "not run"):
+            self.assertIn(text, r)
+        self.assertIn("not run", self.parser.rows.get("table1-F4", ""))
 
     def test_time(self):
         self.assertLess(self.seconds, 60.0, "froude_plot.py study took too long")

@@ -165,6 +165,25 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   auto spread = [](const d::RunningStats& st) { return st.count() ? json_num(st.stddev()) : std::nan(""); };
   std::string lines;
   jump_summary(aj, q, ap.toe_spread, toe_trend_.slope(), g_, js, lines);
+  // The basin's energy loss, from the inflow to the tailwater, whether or not a free jump stands between
+  // them (a submerged or drowned jump has no toe): E = y + q^2/(2 g y^2) (specific energy, Chow 1959,
+  // section 3-1), E_in at the inlet's y1 and the window's mean V1, E_t at the time-averaged depth over
+  // one tailwater depth centred on the outlet's gauge (2 y_t upstream of its buffer). It is the loss a
+  // submerged jump's experiments report (E1 at the vena contracta, E2 downstream).
+  if (q_inlet_ > 0.0 && outlet_ && q > 0.0) {
+    const double E_in = in_depth_ + std::pow(q / in_depth_, 2) / (2.0 * g_);
+    d::RunningStats yt;
+    for (std::size_t i = 0; i < bins_.n; ++i)
+      if (std::abs(bins_.centre(i) - x_out_gauge_) <= 0.5 * yt_ && std::isfinite(depth[i]) && depth[i] > 0.0) yt.add(depth[i]);
+    if (yt.count()) {
+      const double y = yt.mean(), E_t = y + q * q / (2.0 * g_ * y * y);
+      js["basin_E_in"] = E_in;
+      js["basin_tailwater_x"] = x_out_gauge_;
+      js["basin_tailwater_depth"] = y;
+      js["basin_E_tailwater"] = E_t;
+      js["basin_EL_over_E_in"] = 1.0 - E_t / E_in;
+    }
+  }
   js["y1_spread"] = spread(y1_);
   js["y2_spread"] = spread(y2_);
   js["q_source"] = q_inlet_ > 0.0 ? (in_control_ ? "inlet (mean over the window; V1 adjusted to hold the toe)" : "inlet")

@@ -108,8 +108,10 @@ std::string engineer_report(const io::Json& j, const JumpContext& c, const JumpV
                    f3(c.F1_asked), f4(num(&j, {"y1"})), f3(num(&j, {"V1"})), f3(num(&j, {"q"})));
   r += fmt::format("  depths   y2 = {} m, y2/y1 = {} (Belanger {}: {})\n", f4(y2), f3(ratio), f3(YB),
                    std::isfinite(ratio / YB) ? fmt::format("{:+.1f} %", 100.0 * (ratio / YB - 1.0)) : "n/a");
-  r += fmt::format("  energy   E_L/E1 = {} (a free jump at this F1: {})\n", f3(num(&j, {"EL_over_E1"})),
-                   f3(num(&j, {"EL_over_E1_belanger"})));
+  const double basin = num(&j, {"basin_EL_over_E_in"});
+  r += fmt::format("  energy   E_L/E1 = {} (a free jump at this F1: {}){}\n", f3(num(&j, {"EL_over_E1"})),
+                   f3(num(&j, {"EL_over_E1_belanger"})),
+                   std::isfinite(basin) ? fmt::format("; the basin, inflow to tailwater: {}", f3(basin)) : std::string());
   const double Lj = num(&j, {"jump_length"});
   r += fmt::format("  length   L_j = {} m = {} y2 (classical free jump about 6 y2); roller {} m\n", f3(Lj), f3(Lj / y2),
                    f3(num(&j, {"roller_length"})));

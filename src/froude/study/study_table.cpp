@@ -65,6 +65,8 @@ std::vector<Column> study_columns(const StudySpec& study) {
       {"EL_over_E1", "-", "energy loss (E1 - E2)/E1, E = y + V^2/(2g)"},
       {"EL_over_E1_spread", "-", "its standard deviation over the window"},
       {"EL_over_E1_belanger", "-", "the free jump's loss at Belanger's ratio"},
+      {"basin_EL_over_E_in", "-", "the basin's loss (E_in - E_t)/E_in from the inlet to the tailwater at the outlet's gauge, "
+                                  "with or without a free jump (a submerged or drowned one too)"},
       {"jump_length", "m", "jump length L_j (toe to the end of the surface's rise)"},
       {"roller_length", "m", "roller length L_r"},
       {"Lj_over_y2", "-", "L_j / y2 (about 6 for a classical free jump)"},
@@ -128,7 +130,7 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
   row["porosity_fluid"] = plan.porosity_fluid;
   row["F1_asked"] = F1_asked;
   for (const char* k : {"F1", "F1_spread", "y1", "y2", "y2_over_y1", "y2_over_y1_spread", "y2_over_y1_belanger", "EL_over_E1",
-                        "EL_over_E1_spread", "EL_over_E1_belanger", "jump_length", "roller_length"})
+                        "EL_over_E1_spread", "EL_over_E1_belanger", "basin_EL_over_E_in", "jump_length", "roller_length"})
     row[k] = num(j, {k});
   row["Lj_over_y2"] = num(j, {"jump_length"}) / y2;
   row["x_toe"] = x_toe;
