@@ -129,6 +129,22 @@ TEST(JumpReport, EachWarningOnItsCause) {
   EXPECT_TRUE(has(judge_jump(clean_jump(), c), "the roller reaches 3.02 m"));
   c.fine_x_max = 4.0;
   EXPECT_FALSE(has(judge_jump(clean_jump(), c), "the roller reaches"));
+  // No jump found in the averaged profile: not steady, whatever the window's books (a roller drowned
+  // at the gate can hold outflow = inflow and a still "toe").
+  io::Json none = clean_jump();
+  none["depths_found"] = false;
+  EXPECT_FALSE(judge_jump(none, context()).steady);
+  EXPECT_TRUE(judge_jump(clean_jump(), context()).steady);
+  // A toe control at a limit of its range for more than half the window: reported, with the side.
+  io::Json lim = clean_jump();
+  lim["toe_control"] = "outlet";
+  lim["toe_control_at_low_limit"] = 0.8;
+  lim["toe_control_at_high_limit"] = 0.0;
+  EXPECT_TRUE(has(judge_jump(lim, context()), "lower limit for 80 % of the window (tailwater 0.5 of its start)"));
+  lim["toe_control_at_low_limit"] = 0.4;
+  EXPECT_FALSE(has(judge_jump(lim, context()), "limit for"));
+  lim["toe_control_at_high_limit"] = 0.6;
+  EXPECT_TRUE(has(judge_jump(lim, context()), "upper limit for 60 %"));
   // No roller found: the jump's end, 1.62 + 2.6 = 4.22 m, stands for it, and the warning says so.
   io::Json nr = clean_jump();
   nr["roller_length"] = nullptr;

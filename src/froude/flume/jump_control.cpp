@@ -93,6 +93,20 @@ void JumpMonitor::control_inlet(Simulation& sim) {
   q_inlet_ = v * in_depth_;
 }
 
+int JumpMonitor::control_limit() const {
+  constexpr double eps = 1e-9;
+  if (control_) {
+    if (yt_ <= 0.5 * yt0_ * (1.0 + eps)) return -1;
+    if (yt_ >= 1.5 * yt0_ * (1.0 - eps)) return 1;
+  }
+  if (in_control_ && in_depth_ > 0.0) {
+    const double v = q_inlet_ / in_depth_;
+    if (v <= 0.7 * in_v0_ * (1.0 + eps)) return -1;
+    if (v >= 1.3 * in_v0_ * (1.0 - eps)) return 1;
+  }
+  return 0;
+}
+
 void JumpMonitor::control(Simulation& sim) {
   control_tailgate(sim);
   control_inlet(sim);

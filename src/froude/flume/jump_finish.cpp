@@ -192,6 +192,11 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
     js["inlet_velocity_mean"] = json_num(v_in_.mean());
     js["inlet_velocity_spread"] = spread(v_in_);
   }
+  if (control_ || in_control_) {
+    js["toe_control"] = control_ ? "outlet" : "inlet";
+    js["toe_control_at_low_limit"] = static_cast<double>(at_low_limit_) / static_cast<double>(samples_);
+    js["toe_control_at_high_limit"] = static_cast<double>(at_high_limit_) / static_cast<double>(samples_);
+  }
   js["F1_spread"] = spread(F1_);
   js["y2_over_y1_spread"] = spread(ratio_);
   js["EL_over_E1_spread"] = spread(loss_);

@@ -209,6 +209,8 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   if (outlet_) h_out_ = d::depth_gauge(f.x, f.v, x_out_gauge_, surface_spec(sim), mask).depth;
 
   if (average) {
+    if (const int lim = control_limit(); lim < 0) ++at_low_limit_;
+    else if (lim > 0) ++at_high_limit_;
     if (samples_ == 0) {
       mass_held_first_ = sim.total_mass();
       mass_in_first_ = e.mass_in();
@@ -355,6 +357,7 @@ void JumpMonitor::checkpoint_state(Ar& ar) {
   ar(last_toe_, toe_filtered_, last_time_, yt_, h_out_, h_filtered_, q_inlet_, in_toe_filtered_, in_last_time_, v_in_);
   ar(tailgate_h_, tailgate_depth_, tailgate_target_, tg_h_, tg_h_filtered_, tg_toe_filtered_, tg_last_time_, last_y1_,
      tg_integral_, tg_y_ff_, tg_y_star_, tg_toe_speed_, tg_trim_, tg_q_, tg_q_filtered_);
+  ar(at_low_limit_, at_high_limit_);
 }
 
 void JumpMonitor::save_state(io::BinaryWriter& out) { checkpoint_state(out); }

@@ -106,6 +106,10 @@ class JumpMonitor {
   double yt0_ = 0.0, yt_ = 0.0, gain_ = 0.0, target_ = 0.0, tau_ = 0.0;
   double x_out_gauge_ = 0.0, h_out_ = std::nan(""), h_filtered_ = std::nan("");
   bool outlet_ = false, control_ = false;
+  // Samples of the window with a toe control at a limit of its range (-1 low, +1 high: the outlet's y_t
+  // at 0.5 or 1.5 times its start, the inlet's V1 at 0.7 or 1.3 times the case's).
+  std::size_t at_low_limit_ = 0, at_high_limit_ = 0;
+  int control_limit() const;
   // flume.inlet.hold_toe_at: the inflow velocity V1 = V1_0 - e / tau_in holds the toe; q_inlet_ follows
   // it, and the analysis uses the window's mean inflow (v_in_ times the inlet depth).
   bool in_control_ = false;

@@ -48,7 +48,11 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
   JumpVerdict v;
   const double y1 = num(&j, {"y1"}), F1 = num(&j, {"F1"}), x_toe = num(&j, {"x_toe"});
   const double out_in = num(&j, {"mass_balance", "window_out_over_in"}), drift = num(&j, {"toe_velocity"});
-  v.steady = c.status == "completed" && steady_window(out_in, drift, y1, c.g);
+  // No jump found in the averaged profile (summary's depths_found false): nothing stands to be steady,
+  // whatever the window's books say (a roller drowned at the gate can hold them).
+  const io::Json* found = j.find("depths_found");
+  const bool jump_found = !found || found->kind() != io::Json::Kind::Bool || found->as_bool();
+  v.steady = jump_found && c.status == "completed" && steady_window(out_in, drift, y1, c.g);
   auto& w = v.warnings;
   if (c.status != "completed") w.push_back("run " + c.status);
   const double samples = num(&j, {"samples"});
@@ -56,7 +60,7 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
     w.push_back(fmt::format("only {} samples in the averaging window (at least {}: time.average_from, time.series_interval)",
                             f3(samples), kMinSamples));
   if (const io::Json* m = j.find("message"); m && m->kind() == io::Json::Kind::String) w.push_back(m->as_string());
-  if (!v.steady && c.status == "completed")
+  if (!v.steady && jump_found && c.status == "completed")
     w.push_back(fmt::format("not steady: outflow/inflow {} over the window, toe drift {} m/s (run longer or average later)",
                             f4(out_in), f3(drift)));
   if (std::isfinite(c.toe_target) && std::isfinite(x_toe) && std::isfinite(y1) &&
@@ -89,6 +93,21 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
     w.push_back(fmt::format("the toe ({} m) wanders upstream of the fine window's start at {} m "
                             "(numerics.refinement.x_min): variable resolution is verified with the toe inside it",
                             f3(x_toe), f3(c.fine_x_min)));
+  // A toe control held at a limit of its range for most of the window cannot bring the toe to its
+  // target: at the low end with an obstacle, the obstacle (not the tailwater) sets where the jump stands.
+  const double lo = num(&j, {"toe_control_at_low_limit"}), hi = num(&j, {"toe_control_at_high_limit"});
+  const io::Json* tc = j.find("toe_control");
+  const bool outlet = tc && tc->kind() == io::Json::Kind::String && tc->as_string() == "outlet";
+  if (std::isfinite(lo) && lo > kControlLimitShare)
+    w.push_back(fmt::format("the toe control stayed at its lower limit for {:.0f} % of the window ({}): the {} cannot "
+                            "bring the toe to its target{}",
+                            100.0 * lo, outlet ? "tailwater 0.5 of its start" : "V1 0.7 of the case's",
+                            outlet ? "tailwater" : "inflow",
+                            c.porosity_asked < 1.0 ? "; the obstacle forces the jump upstream of it (docs/study-results.md)" : ""));
+  if (std::isfinite(hi) && hi > kControlLimitShare)
+    w.push_back(fmt::format("the toe control stayed at its upper limit for {:.0f} % of the window ({}): start it {}",
+                            100.0 * hi, outlet ? "tailwater 1.5 of its start" : "V1 1.3 of the case's",
+                            outlet ? "higher (flume.outlet.depth or belanger_fraction)" : "from a higher flume.inlet.froude"));
   if (!c.bed_shear_modelled)
     w.push_back("bed shear unavailable: no modelled stress (physics.laminar_viscosity, physics.turbulence = \"sps\"); "
                 "bed_shear.csv's tau_av_mean is what the artificial viscosity transmits (numerical)");

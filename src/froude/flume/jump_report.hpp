@@ -53,6 +53,8 @@ struct JumpContext {
 // Variable resolution is verified with the toe, the roller and kRollerMargin_y2 y2 beyond it inside the
 // fine window (docs/validation.md: the free jump's interface stood 2 y2 past its roller's end).
 inline constexpr double kRollerMargin_y2 = 2.0;
+// A toe control at a limit of its range for more than this share of the window is reported.
+inline constexpr double kControlLimitShare = 0.5;
 JumpContext jump_context(const CaseSpec& spec);
 
 struct JumpVerdict {
