@@ -367,6 +367,17 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   EXPECT_NEAR(m->find("identity_error")->as_number(), 0.0, 1e-9 * m->find("held")->as_number());
   EXPECT_GT(m->find("in")->as_number(), 0.0);
   EXPECT_NE(r.report.find("hydraulic jump"), std::string::npos);
+  // The basin's energy: at the inlet E_in = y1 + V1^2/(2 g) = y1 (1 + F1^2/2) = 0.1 x 7.125 m (the inlet's
+  // own y1 and V1, no toe control of the inflow here); at the outlet's gauge, 2 y_t = 0.88 m upstream of its
+  // buffer (x = 3.8 - 0.88 = 2.92 m), the tailwater after 0.02 s is still the built 0.44 m, within a dx.
+  EXPECT_NEAR(j->find("basin_E_in")->as_number(), 0.1 * (1.0 + 3.5 * 3.5 / 2.0), 1e-9);
+  EXPECT_NEAR(j->find("basin_tailwater_x")->as_number(), 2.92, 1e-9);
+  const double yt = j->find("basin_tailwater_depth")->as_number();
+  EXPECT_NEAR(yt, 0.44, 0.02);
+  const double q = 0.1 * 3.5 * std::sqrt(9.81 * 0.1);
+  EXPECT_NEAR(j->find("basin_E_tailwater")->as_number(), yt + q * q / (2.0 * 9.81 * yt * yt), 1e-9);
+  EXPECT_NEAR(j->find("basin_EL_over_E_in")->as_number(),
+              1.0 - j->find("basin_E_tailwater")->as_number() / j->find("basin_E_in")->as_number(), 1e-12);
 }
 
 TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {

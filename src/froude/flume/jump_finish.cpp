@@ -171,7 +171,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   // one tailwater depth centred on the outlet's gauge (2 y_t upstream of its buffer). It is the loss a
   // submerged jump's experiments report (E1 at the vena contracta, E2 downstream).
   if (q_inlet_ > 0.0 && outlet_ && q > 0.0) {
-    const double E_in = in_depth_ + std::pow(q / in_depth_, 2) / (2.0 * g_);
+    const double y_in = layout_.in_depth, E_in = y_in + std::pow(q / y_in, 2) / (2.0 * g_);
     d::RunningStats yt;
     for (std::size_t i = 0; i < bins_.n; ++i)
       if (std::abs(bins_.centre(i) - x_out_gauge_) <= 0.5 * yt_ && std::isfinite(depth[i]) && depth[i] > 0.0) yt.add(depth[i]);
