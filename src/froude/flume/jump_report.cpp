@@ -103,7 +103,8 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
                             "bring the toe to its target{}",
                             100.0 * lo, outlet ? "tailwater 0.5 of its start" : "V1 0.7 of the case's",
                             outlet ? "tailwater" : "inflow",
-                            c.porosity_asked < 1.0 ? "; the obstacle forces the jump upstream of it (docs/study-results.md)" : ""));
+                            outlet && c.porosity_asked < 1.0 ? "; the obstacle forces the jump upstream of it (docs/study-results.md)"
+                                                             : ""));
   if (std::isfinite(hi) && hi > kControlLimitShare)
     w.push_back(fmt::format("the toe control stayed at its upper limit for {:.0f} % of the window ({}): start it {}",
                             100.0 * hi, outlet ? "tailwater 1.5 of its start" : "V1 1.3 of the case's",

@@ -277,9 +277,10 @@ CaseSpec case_spec(const StudySpec& study, const StudyCase& c) {
   if (study.toe != ToeTarget::case_value && spec.flume) {
     // The seed's set-up: the tailgate is adjusted so that the jump forms on the array. The tailwater
     // starts from the base case's flume.outlet.depth, or where that is 0 from Belanger's conjugate
-    // depth of the inflow times flume.outlet.belanger_fraction (settable per case), and the toe control holds the toe at the target: the array's upstream face
-    // (or the solid block's), or the study's x. (An obstacle takes part of the momentum Belanger's
-    // depth would hold back: from that depth its roller is pushed up to the inflow.)
+    // depth of the inflow times flume.outlet.belanger_fraction (settable per case), and the toe control
+    // holds the toe at the target: the array's upstream face (or the solid block's), or the study's x.
+    // (An obstacle takes part of the momentum Belanger's depth would hold back: from that depth its
+    // roller is pushed up to the inflow.)
     double x = study.toe_x;
     if (study.toe == ToeTarget::array_face) {
       if (spec.flume->porous) x = spec.flume->porous->x;
