@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "froude/flume/jump_monitor.hpp"
+#include "froude/flume/jump_report.hpp"
 
 namespace froude {
 
@@ -88,7 +89,7 @@ void JumpMonitor::control_inlet(Simulation& sim) {
   if (!std::isfinite(last_toe_)) return;  // no toe in this sample: keep the setting
   low_pass(in_toe_filtered_, last_toe_, dt, 0.5 * in_tau_);
   const double e = in_toe_filtered_ - in_target_;
-  const double v = std::clamp(in_v0_ - e / in_tau_, 0.7 * in_v0_, 1.3 * in_v0_);
+  const double v = std::clamp(in_v0_ - e / in_tau_, kInletVelocityMin * in_v0_, kInletVelocityMax * in_v0_);
   sim.engine().set_inlet_velocity(v);
   q_inlet_ = v * in_depth_;
 }
@@ -96,13 +97,13 @@ void JumpMonitor::control_inlet(Simulation& sim) {
 int JumpMonitor::control_limit() const {
   constexpr double eps = 1e-9;
   if (control_) {
-    if (yt_ <= 0.5 * yt0_ * (1.0 + eps)) return -1;
-    if (yt_ >= 1.5 * yt0_ * (1.0 - eps)) return 1;
+    if (yt_ <= kOutletDepthMin * yt0_ * (1.0 + eps)) return -1;
+    if (yt_ >= kOutletDepthMax * yt0_ * (1.0 - eps)) return 1;
   }
   if (in_control_ && in_depth_ > 0.0) {
     const double v = q_inlet_ / in_depth_;
-    if (v <= 0.7 * in_v0_ * (1.0 + eps)) return -1;
-    if (v >= 1.3 * in_v0_ * (1.0 - eps)) return 1;
+    if (v <= kInletVelocityMin * in_v0_ * (1.0 + eps)) return -1;
+    if (v >= kInletVelocityMax * in_v0_ * (1.0 - eps)) return 1;
   }
   return 0;
 }
@@ -116,7 +117,7 @@ void JumpMonitor::control(Simulation& sim) {
   if (control_ && std::isfinite(last_toe_)) {  // no toe in this sample: keep the setting
     low_pass(toe_filtered_, last_toe_, dt, 0.5 * tau_);
     const double e = toe_filtered_ - target_;
-    yt_ = std::clamp(yt0_ + gain_ * e, 0.5 * yt0_, 1.5 * yt0_);
+    yt_ = std::clamp(yt0_ + gain_ * e, kOutletDepthMin * yt0_, kOutletDepthMax * yt0_);
   }
   // The outlet drains like a weir: u = (q / y_t) (h / y_t)^4, h the depth 2 y_t upstream of the outlet
   // (filtered over 0.25 s). Its outflow q (h/y_t)^5 equals the inflow only at h = y_t, and the basin

@@ -101,13 +101,17 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
   if (std::isfinite(lo) && lo > kControlLimitShare)
     w.push_back(fmt::format("the toe control stayed at its lower limit for {:.0f} % of the window ({}): the {} cannot "
                             "bring the toe to its target{}",
-                            100.0 * lo, outlet ? "tailwater 0.5 of its start" : "V1 0.7 of the case's",
+                            100.0 * lo,
+                            outlet ? fmt::format("tailwater {} of its start", f3(kOutletDepthMin))
+                                   : fmt::format("V1 {} of the case's", f3(kInletVelocityMin)),
                             outlet ? "tailwater" : "inflow",
                             outlet && c.porosity_asked < 1.0 ? "; the obstacle forces the jump upstream of it (docs/study-results.md)"
                                                              : ""));
   if (std::isfinite(hi) && hi > kControlLimitShare)
     w.push_back(fmt::format("the toe control stayed at its upper limit for {:.0f} % of the window ({}): start it {}",
-                            100.0 * hi, outlet ? "tailwater 1.5 of its start" : "V1 1.3 of the case's",
+                            100.0 * hi,
+                            outlet ? fmt::format("tailwater {} of its start", f3(kOutletDepthMax))
+                                   : fmt::format("V1 {} of the case's", f3(kInletVelocityMax)),
                             outlet ? "higher (flume.outlet.depth or belanger_fraction)" : "from a higher flume.inlet.froude"));
   if (!c.bed_shear_modelled)
     w.push_back("bed shear unavailable: no modelled stress (physics.laminar_viscosity, physics.turbulence = \"sps\"); "

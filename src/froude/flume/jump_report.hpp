@@ -53,6 +53,10 @@ struct JumpContext {
 // Variable resolution is verified with the toe, the roller and kRollerMargin_y2 y2 beyond it inside the
 // fine window (docs/validation.md: the free jump's interface stood 2 y2 past its roller's end).
 inline constexpr double kRollerMargin_y2 = 2.0;
+// The toe controls' ranges (flume/jump_control.cpp): the outlet's y_t within these times its start,
+// the inlet's V1 within these times the case's.
+inline constexpr double kOutletDepthMin = 0.5, kOutletDepthMax = 1.5;
+inline constexpr double kInletVelocityMin = 0.7, kInletVelocityMax = 1.3;
 // A toe control at a limit of its range for more than this share of the window is reported.
 inline constexpr double kControlLimitShare = 0.5;
 JumpContext jump_context(const CaseSpec& spec);
