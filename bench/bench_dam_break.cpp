@@ -40,9 +40,10 @@ void BM_DamBreakSweeps(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   omp_set_num_threads(threads);
   const std::string integrator = state.range(1) == 0 ? "symplectic" : state.range(1) == 1 ? "beeman" : "verlet";
+  const std::string precision = state.range(2) == 0 ? "double" : "mixed";
   froude::CaseSpec spec = froude::parse_case_file(
       case_path(), {"numerics.dx=0.01", "numerics.h_over_dx=1.41", "numerics.integrator=" + integrator,
-                    "physics.artificial_viscosity=0.05"});
+                    "physics.artificial_viscosity=0.05", "numerics.precision=" + precision});
   spec.probes.clear();
   const double rss0 = resident_bytes();
   froude::Simulation sim(spec);
@@ -65,7 +66,7 @@ void BM_DamBreakSweeps(benchmark::State& state) {
   state.counters["per_thread"] = benchmark::Counter(n * sweeps / wall / threads);
   state.counters["resident_B_per_particle"] = rss_per_particle;
   state.counters["neighbour_share_%"] = 100.0 * (sim.engine().neighbour_seconds() - neigh0) / wall;
-  state.SetLabel(integrator + ", " + std::to_string(threads) + " thread(s)");
+  state.SetLabel(integrator + ", " + precision + ", " + std::to_string(threads) + " thread(s)");
 }
 
 // The seed's porous flume (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5, the porosity-0.85 array of
@@ -77,8 +78,9 @@ void BM_PorousFlume(benchmark::State& state) {
   omp_set_num_threads(threads);
   const std::string integrator = state.range(1) == 0 ? "symplectic" : "verlet";
   const int ratio = static_cast<int>(state.range(2));
+  const std::string precision = state.range(3) == 0 ? "double" : "mixed";
   const char* dir = std::getenv("FROUDE_CASE_DIR");
-  std::vector<std::string> over = {"numerics.integrator=" + integrator};
+  std::vector<std::string> over = {"numerics.integrator=" + integrator, "numerics.precision=" + precision};
   // Variable resolution: fine (dx = 0.024 m) up to 25 m (the inlet's stream, the array at 13.88-17.88 m
   // and the jump), coarse_ratio x dx in the tailwater beyond.
   if (ratio > 1) over.insert(over.end(), {"numerics.refinement.coarse_ratio=" + std::to_string(ratio),
@@ -106,20 +108,20 @@ void BM_PorousFlume(benchmark::State& state) {
   state.counters["neighbour_share_%"] = 100.0 * (sim.engine().neighbour_seconds() - neigh0) / wall;
   // Wall hours for the seed's 30 s at this pace (the time step as in these steps).
   state.counters["hours_for_30s"] = (30.0 / ((sim.time() - t_sim0) / steps)) * (wall / steps) / 3600.0;
-  state.SetLabel(integrator + (ratio > 1 ? ", refined x" + std::to_string(ratio) : std::string()) + ", " +
-                 std::to_string(threads) + " thread(s)");
+  state.SetLabel(integrator + (ratio > 1 ? ", refined x" + std::to_string(ratio) : std::string()) + ", " + precision +
+                 ", " + std::to_string(threads) + " thread(s)");
 }
 
 }  // namespace
 
 BENCHMARK(BM_PorousFlume)
-    ->ArgsProduct({{1, 2}, {0, 1}, {1, 4}})
+    ->ArgsProduct({{1, 2}, {0, 1}, {1, 4}, {0, 1}})
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 BENCHMARK(BM_DamBreakSweeps)
-    ->ArgsProduct({{1, 2}, {0, 2}})
+    ->ArgsProduct({{1, 2}, {0, 2}, {0, 1}})
     ->Iterations(400)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -100,9 +100,13 @@ void check_conservation(double xsph) {
 //   Pi_ij = -alpha cbar mu / rhobar for v_ij.r_ij < 0, mu = h v_ij.r_ij / (r^2 + 0.01 h^2),
 //   drho_i/dt = sum_j m_j v_ij . grad_i W_ij,  dx_i/dt = v_i + eps sum_j m_j / rhobar (v_j - v_i) W_ij,
 // over all pairs j != i with r < 2h, grad_i W = (dW/dr) r_ij / r.
+// mixed: the sweep in mixed precision (numerics.precision = "mixed", engine/mixed_pairs.hpp), whose pair
+// arithmetic is in float: tolerance 5e-6 of the largest rate instead of 1e-10 (float's 6e-8 over the
+// sums of about 25 pair terms with their cancellation; measured: below 4e-7).
 template <class Kernel>
-void check_against_brute_force(double xsph) {
-  const SphParams<2> prm = make_params(0.1, xsph);
+void check_against_brute_force(double xsph, bool mixed = false) {
+  SphParams<2> prm = make_params(0.1, xsph);
+  prm.mixed_precision = mixed;
   SphSystem<2, Kernel> sys(prm, make_lattice(16, 18, 0.15, 0.5, 0.01, kRho0, 9u), WallSet<2>{});
   sys.sweep();
   const auto& f = sys.fluid();
@@ -141,11 +145,15 @@ void check_against_brute_force(double xsph) {
   ASSERT_GT(amax, 0.0);
   ASSERT_GT(dmax, 0.0);
   // Tolerance 1e-10 of the largest rate (summation order and rounding differ).
+  const double tol = mixed ? 5e-6 : 1e-10;
+  double worst = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    EXPECT_LT(norm(f.acc[i] - a[i]), 1e-10 * amax) << Kernel::name << " particle " << i;
-    EXPECT_NEAR(f.drho[i], dr[i], 1e-10 * dmax) << Kernel::name << " particle " << i;
-    EXPECT_LE(norm(f.vmove[i] - (f.v[i] + xs[i])), 1e-10 * xmax) << Kernel::name << " particle " << i;
+    EXPECT_LT(norm(f.acc[i] - a[i]), tol * amax) << Kernel::name << " particle " << i;
+    EXPECT_NEAR(f.drho[i], dr[i], tol * dmax) << Kernel::name << " particle " << i;
+    EXPECT_LE(norm(f.vmove[i] - (f.v[i] + xs[i])), tol * std::max(xmax, 1e-300)) << Kernel::name << " particle " << i;
+    worst = std::max({worst, norm(f.acc[i] - a[i]) / amax, std::abs(f.drho[i] - dr[i]) / dmax});
   }
+  if (mixed) ::testing::Test::RecordProperty(std::string("worst_relative_") + Kernel::name, std::to_string(worst * 1e6) + "e-6");
   EXPECT_EQ(sys.sweeps(), 1);
 }
 
@@ -195,6 +203,59 @@ TEST(Momentum, SweepMatchesBruteForce) {
   check_against_brute_force<WendlandC2<2>>(0.0);
   check_against_brute_force<CubicSpline<2>>(0.0);
   check_against_brute_force<WendlandC2<2>>(0.5);
+}
+
+TEST(Momentum, MixedPrecisionSweepMatchesBruteForce) {
+  check_against_brute_force<WendlandC2<2>>(0.0, true);
+  check_against_brute_force<CubicSpline<2>>(0.0, true);
+  check_against_brute_force<WendlandC2<2>>(0.5, true);
+}
+
+// The mixed-precision sweep against the double one with every fluid-fluid term on (pressure, artificial
+// and laminar viscosity, SPS stress and its velocity gradient, delta-SPH with the hydrostatic term, XSPH)
+// and gravity, over a dynamic bed, on a disordered moving lattice: two sweeps (the second reads the SPS
+// stress of the first). The double sweep is the reference (checked above against the brute force and
+// the method of planes). Tolerance 5e-6 of the largest rate of each kind (float pair arithmetic; measured:
+// below 4e-7).
+TEST(Momentum, MixedPrecisionMatchesDoubleWithEveryTerm) {
+  auto build = [](bool mixed) {
+    SphParams<2> prm = make_params(0.1, 0.3);
+    prm.gravity = Vec2{{0.0, -9.81}};
+    prm.nu = 1e-3;
+    prm.sps = true;
+    prm.sps_model = SpsModel(kDx);
+    prm.diffusion = DensityDiffusionTerm{2.0 * 0.1 * 1.3 * kDx * kC0, kRho0 / (kC0 * kC0)};
+    prm.mixed_precision = mixed;
+    return SphSystem<2, WendlandC2<2>>(prm, make_lattice(18, 16, 0.15, 0.5, 0.01, kRho0, 11u),
+                                       test::flat_bed(-5, 23, 3, kDx, kRho0, kC0, [](const Vec2&) { return kRho0; }));
+  };
+  auto d = build(false), m = build(true);
+  for (int k = 0; k < 2; ++k) {
+    d.sweep();
+    m.sweep();
+  }
+  const auto& fd = d.fluid();
+  const auto& fm = m.fluid();
+  ASSERT_EQ(fd.size(), fm.size());
+  double amax = 0.0, dmax = 0.0, xmax = 0.0, tmax = 0.0;
+  for (std::size_t i = 0; i < fd.size(); ++i) {
+    amax = std::max(amax, norm(fd.acc[i]));
+    dmax = std::max(dmax, std::abs(fd.drho[i]));
+    xmax = std::max(xmax, norm(fd.vmove[i] - fd.v[i]));
+    for (double t : fd.tau[i]) tmax = std::max(tmax, std::abs(t));
+  }
+  ASSERT_GT(amax * dmax * xmax * tmax, 0.0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fd.size(); ++i) {
+    ASSERT_EQ(fd.id[i], fm.id[i]);
+    EXPECT_LT(norm(fd.acc[i] - fm.acc[i]), 5e-6 * amax) << "particle " << i;
+    EXPECT_NEAR(fd.drho[i], fm.drho[i], 5e-6 * dmax) << "particle " << i;
+    EXPECT_LT(norm(fd.vmove[i] - fm.vmove[i]), 5e-6 * xmax) << "particle " << i;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(fd.tau[i][c], fm.tau[i][c], 5e-6 * tmax) << "particle " << i;
+    worst = std::max({worst, norm(fd.acc[i] - fm.acc[i]) / amax, std::abs(fd.drho[i] - fm.drho[i]) / dmax,
+                      norm(fd.vmove[i] - fm.vmove[i]) / xmax});
+  }
+  ::testing::Test::RecordProperty("worst_relative", std::to_string(worst * 1e6) + "e-6");
 }
 
 TEST(Momentum, UniformLatticeInteriorFeelsNoPressureForce) {

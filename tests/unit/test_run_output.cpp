@@ -219,7 +219,10 @@ TEST(RunOutput, WallParticlesAreInTheInstabilityCheck) {
 // diagnosis now names the particle with the largest acceleration and where it is.
 TEST(RunOutput, TimeStepCollapseNamesAParticle) {
   const fs::path dir = fresh_dir("dtmin");
-  const RunResult r = run_case(parse_case_string(kTank, {"fluid[0].velocity=[1e300,0]"}), quiet(dir));
+  // In double: a speed of 1e300 m/s overflows the mixed-precision sweep's float (stopped there as a
+  // non-finite velocity of the same particle), not its time step.
+  const RunResult r =
+      run_case(parse_case_string(kTank, {"fluid[0].velocity=[1e300,0]", "numerics.precision=double"}), quiet(dir));
   ASSERT_EQ(r.status, RunStatus::unstable);
   EXPECT_TRUE(has(r.message, "numerics.dt_min") && has(r.message, "fluid particle id") && has(r.message, "(x, z) = "))
       << r.message;

@@ -145,8 +145,10 @@ TEST(DamBreak, WallPressureImpactTimeAgainstBuchner) {
   }
 }
 
-TEST(DamBreak, OneAndTwoThreadsBitIdentical) {
-  const CaseSpec spec = test::load_case("dam_break_2d.toml", {"numerics.sort_every=7"});
+// Each particle's sums are its own and in a fixed order, in double and in mixed precision (the float
+// pair loop vectorised over a cell's particles, engine/mixed_pairs.hpp) alike.
+void expect_one_and_two_threads_bit_identical(const std::string& precision) {
+  const CaseSpec spec = test::load_case("dam_break_2d.toml", {"numerics.sort_every=7", "numerics.precision=" + precision});
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     Simulation sim(spec);
@@ -165,6 +167,9 @@ TEST(DamBreak, OneAndTwoThreadsBitIdentical) {
     ASSERT_EQ(a.rho[i], b.rho[i]) << "particle " << i;
   }
 }
+
+TEST(DamBreak, OneAndTwoThreadsBitIdentical) { expect_one_and_two_threads_bit_identical("double"); }
+TEST(DamBreak, OneAndTwoThreadsBitIdenticalMixedPrecision) { expect_one_and_two_threads_bit_identical("mixed"); }
 
 }  // namespace
 }  // namespace froude

@@ -11,6 +11,7 @@ namespace froude {
 
 enum class KernelKind { wendland_c2, cubic_spline };           // "wendland_c2" (alias "quintic"), "cubic_spline"
 enum class IntegratorKind { symplectic, predictor_corrector, beeman, verlet };
+enum class Precision { double_, mixed };  // the sweep's fluid-fluid pair arithmetic (numerics.precision)
 enum class BeemanPosition { sphysics, textbook };                // corrector uses V* (SPHysics) or V^n (textbook)
 enum class BeemanStart { priming_step, copy_rates };             // zero-length first step, or F^{-1} := F^0
 enum class WallKind { dynamic, monaghan_kos };
@@ -168,6 +169,7 @@ struct CaseSpec {
   double h_over_dx = 1.3;            // h = h_over_dx * dx, [0.5, 3]
   KernelKind kernel = KernelKind::wendland_c2;
   IntegratorKind integrator = IntegratorKind::symplectic;
+  Precision precision = Precision::mixed;
   BeemanPosition beeman_position = BeemanPosition::sphysics;
   BeemanStart beeman_start = BeemanStart::priming_step;
   WallKind walls = WallKind::dynamic;

@@ -127,6 +127,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.num("h_over_dx", s.h_over_dx);
   w.str("kernel", to_string(s.kernel));
   w.str("integrator", to_string(s.integrator));
+  w.str("precision", to_string(s.precision));
   w.str("walls", to_string(s.walls));
   w.num("cfl", s.cfl);
   w.num("dt_max", s.dt_max);

@@ -30,6 +30,10 @@ inline constexpr std::array<EnumName<IntegratorKind>, 4> integrator{{
     {"beeman", IntegratorKind::beeman},
     {"verlet", IntegratorKind::verlet},
 }};
+inline constexpr std::array<EnumName<Precision>, 2> precision{{
+    {"double", Precision::double_},
+    {"mixed", Precision::mixed},
+}};
 inline constexpr std::array<EnumName<BeemanPosition>, 2> beeman_position{{
     {"sphysics", BeemanPosition::sphysics},
     {"textbook", BeemanPosition::textbook},
@@ -119,6 +123,7 @@ constexpr std::span<const EnumName<KernelKind>> enum_names(KernelKind) { return 
 constexpr std::span<const EnumName<IntegratorKind>> enum_names(IntegratorKind) {
   return enum_tables::integrator;
 }
+constexpr std::span<const EnumName<Precision>> enum_names(Precision) { return enum_tables::precision; }
 constexpr std::span<const EnumName<BeemanPosition>> enum_names(BeemanPosition) {
   return enum_tables::beeman_position;
 }
@@ -177,6 +182,7 @@ std::string enum_name_list(std::span<const EnumName<E>> table) {
 
 constexpr std::string_view to_string(KernelKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(IntegratorKind v) { return enum_to_string(v); }
+constexpr std::string_view to_string(Precision v) { return enum_to_string(v); }
 constexpr std::string_view to_string(BeemanPosition v) { return enum_to_string(v); }
 constexpr std::string_view to_string(BeemanStart v) { return enum_to_string(v); }
 constexpr std::string_view to_string(WallKind v) { return enum_to_string(v); }

@@ -187,6 +187,7 @@ void read_numerics(const Reader& top, CaseSpec& s) {
   r.read("h_over_dx", s.h_over_dx);
   r.read_enum("kernel", s.kernel);
   r.read_enum("integrator", s.integrator);
+  r.read_enum("precision", s.precision);
   r.read_enum("walls", s.walls);
   r.read("cfl", s.cfl);
   r.read("dt_max", s.dt_max);

@@ -149,6 +149,9 @@ inline constexpr KeyDef kNumericsKeys[] = {
     {.name = "integrator", .type = "string", .def = "\"symplectic\"", .choices = names_of<enum_tables::integrator>,
      .meaning = "time stepping: symplectic, predictor_corrector and beeman take two force sweeps a step, verlet one "
                 "(docs/models.md)"},
+    {.name = "precision", .type = "string", .def = "\"mixed\"", .choices = names_of<enum_tables::precision>,
+     .meaning = "the force sweep's fluid-fluid pair arithmetic: mixed (positions and integration in double, each "
+                "pair's terms in float, vectorised: about 1.8 times as fast) or double (docs/models.md)"},
     {.name = "walls", .type = "string", .def = "\"dynamic\"", .choices = names_of<enum_tables::walls>,
      .meaning = "dynamic boundary particles (Crespo et al. 2007) or repulsive walls (Monaghan & Kos 1999, seed eq. 7)"},
     {.name = "cfl", .type = "float", .def = "0.2", .range = &lim::cfl,

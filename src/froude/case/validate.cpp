@@ -336,6 +336,7 @@ void check_numerics_rest(const CaseSpec& s) {
   // Enums built in code from out-of-range integers.
   if (to_string(s.kernel) == "<invalid>") throw CaseError("numerics.kernel", "invalid enum value");
   if (to_string(s.integrator) == "<invalid>") throw CaseError("numerics.integrator", "invalid enum value");
+  if (to_string(s.precision) == "<invalid>") throw CaseError("numerics.precision", "invalid enum value");
   if (to_string(s.walls) == "<invalid>") throw CaseError("numerics.walls", "invalid enum value");
   if (to_string(s.density_diffusion) == "<invalid>")
     throw CaseError("physics.density_diffusion", "invalid enum value");

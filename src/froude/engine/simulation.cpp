@@ -217,6 +217,7 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
     p.grid_lo = lo;
     p.grid_hi = hi;
     p.open = scene.open;
+    p.mixed_precision = spec.precision == Precision::mixed;
 
     // Volume correction: kappa is the lattice sum of the start lattice, one for every fluid block.
     p.volume_correction = spec.volume_correction == VolumeCorrection::summation;

@@ -28,6 +28,23 @@ SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fl
   walls_.permute(wall_cells_.order());
   wall_cells_.build(walls_.x);
   p_.volume.kappa = lattice_kernel_sum<Dim>(kernel_, p_.dx, p_.staggered_lattice);
+  if (p_.mixed_precision) {
+    if constexpr (Dim != 2) throw Error("numerics.precision = \"mixed\" is implemented in 2D only");
+    MixedPairParams& mp = mixed_params_;
+    mp.kernel = std::is_same_v<Kernel, WendlandC2<Dim>> ? MixedPairParams::KernelShape::wendland_c2
+                                                         : MixedPairParams::KernelShape::cubic_spline;
+    mp.h = p_.h;
+    mp.support2 = support2_;
+    mp.eta2 = eta2_;
+    mp.alpha = p_.alpha;
+    mp.four_nu = 4.0 * p_.nu;
+    mp.sps = p_.sps;
+    mp.diff_coef = p_.diffusion.coef;
+    mp.diff_hydro = p_.diffusion.hydro_coef;
+    mp.xsph_eps = p_.xsph_eps;
+    mp.gx = p_.gravity[0];
+    mp.gz = p_.gravity[Dim - 1];
+  }
   sort_by_cell();
   update_eos();
 }
@@ -80,6 +97,28 @@ void SphSystem<Dim, Kernel>::pack() {
     packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i],
                         {t[0] * ir, t[1] * ir, t[2] * ir}};
   }
+  if constexpr (Dim == 2)
+    if (p_.mixed_precision) {
+      MixedNeighbours2D& q = mixed_;
+      q.resize(n);
+      const double rho0 = p_.eos.rho0;
+#pragma omp parallel for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) {
+        const Packed& r = packed_[k];
+        q.x[k] = r.x[0];
+        q.z[k] = r.x[1];
+        q.vx[k] = static_cast<float>(r.v[0]);
+        q.vz[k] = static_cast<float>(r.v[1]);
+        q.m[k] = static_cast<float>(r.m);
+        q.p_rho2[k] = static_cast<float>(r.p_rho2);
+        q.c[k] = static_cast<float>(r.c);
+        q.rho[k] = static_cast<float>(r.rho);
+        q.rho_off[k] = static_cast<float>(r.rho - rho0);
+        q.t0[k] = static_cast<float>(r.tau_rho[0]);
+        q.t1[k] = static_cast<float>(r.tau_rho[1]);
+        q.t2[k] = static_cast<float>(r.tau_rho[2]);
+      }
+    }
 }
 
 template <int Dim, class Kernel>
@@ -110,6 +149,20 @@ void SphSystem<Dim, Kernel>::sweep() {
   const FluidPairMomentum<Dim> mom{av, h, four_nu, laminar, sps};
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
+  if constexpr (Dim == 2)
+    if (p_.mixed_precision) {  // the fluid-fluid sums in float, a cell's particles at a time
+      mixed_sums_.resize(n);
+      const std::int64_t ncells = cells_.num_cells();
+#pragma omp parallel for schedule(dynamic, 32)
+      for (std::int64_t c = 0; c < ncells; ++c) {
+        const std::uint32_t b = cells_.cell_begin(c), e = cells_.cell_begin(c + 1);
+        if (b == e) continue;
+        typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+        const int nr = cells_.neighbour_ranges(nb[b].x, ranges);  // the same for every particle of the cell
+        mixed_fluid_pairs_2d(mixed_params_, mixed_, b, e - b, ranges, nr, mixed_sums_);
+      }
+    }
+
   // Dynamic chunks: a particle's work follows its neighbour count (near walls and in the bulk more than
   // at the surface), so equal index ranges are unequal work. Each particle's sum is still its own, in a
   // fixed order, so the result does not depend on the schedule or the thread count.
@@ -125,7 +178,18 @@ void SphSystem<Dim, Kernel>::sweep() {
     // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
     // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
     typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
-    const int nr = cells_.neighbour_ranges(xi, ranges);
+    bool pairs_done = false;
+    if constexpr (Dim == 2)
+      if (p_.mixed_precision) {  // the same sums in float, by cell (engine/mixed_pairs.hpp), above
+        const MixedSums2D& S = mixed_sums_;
+        a += V{{S.ax[k], S.az[k]}};
+        xs += V{{S.xsx[k], S.xsz[k]}};
+        dr += S.dr[k];
+        mu = std::max(mu, static_cast<double>(S.mu[k]));
+        grad = {S.g0[k], S.g1[k], S.g2[k], S.g3[k]};
+        pairs_done = true;
+      }
+    const int nr = pairs_done ? 0 : cells_.neighbour_ranges(xi, ranges);
     for (int q = 0; q < nr; ++q) {
       const V xs_i = xi - ranges[q].shift;  // x_i - (x_j + shift) = (x_i - shift) - x_j
       for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {

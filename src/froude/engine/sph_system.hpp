@@ -13,6 +13,7 @@
 #include "froude/case/case.hpp"
 #include "froude/core/vec.hpp"
 #include "froude/engine/filters/volume_correction.hpp"
+#include "froude/engine/mixed_pairs.hpp"
 #include "froude/engine/neighbors/cell_list.hpp"
 #include "froude/engine/particles/particle_set.hpp"
 #include "froude/engine/physics/monaghan_kos.hpp"
@@ -67,6 +68,7 @@ struct SphParams {
   bool volume_correction = false;  // numerics.volume_correction = "summation" (filters/volume_correction.hpp)
   VolumeCorrectionParams volume;   // its blend; kappa is set by the constructor from the lattice
   bool staggered_lattice = false;  // the start lattice, for kappa
+  bool mixed_precision = false;    // numerics.precision = "mixed" (the case default): fluid-fluid pairs in float (engine/mixed_pairs.hpp)
 };
 
 // Maxima over one sweep, for the time step (seed-methods 1.4).
@@ -202,6 +204,9 @@ class SphSystem {
     std::array<double, 3> tau_rho;  // SPS: (tau/rho) / rho (2D components xx, zz, xz)
   };
   std::vector<Packed> packed_;
+  MixedNeighbours2D mixed_;       // numerics.precision = "mixed": the neighbours' fields in float, cell order
+  MixedPairParams mixed_params_;
+  MixedSums2D mixed_sums_;
 
  public:
   // Bytes the sweep keeps per fluid particle besides its FluidSet arrays (the packed neighbour record,

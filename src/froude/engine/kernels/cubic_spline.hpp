@@ -22,21 +22,26 @@ struct CubicSpline {
   }
   double support() const { return support_factor * h; }
 
-  double w(double r) const {
-    const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    if (q < 1.0) return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const double t = 2.0 - q;
-    return alpha * 0.25 * t * t * t;
+  // T: double, or float in the mixed-precision sweep (engine/mixed_pairs.hpp); written as selects so
+  // that a vectorised loop keeps them branch-free.
+  template <class T>
+  T w(T r) const {
+    const T q = r * static_cast<T>(inv_h);
+    const T a = static_cast<T>(alpha);
+    const T t = T(2) - q;
+    const T inner = a * (T(1) - T(1.5) * q * q + T(0.75) * q * q * q);
+    const T outer = a * T(0.25) * t * t * t;
+    return q >= T(2) ? T(0) : (q < T(1) ? inner : outer);
   }
   // (1/r) dW/dr; finite at r = 0 (limit -3 alpha / h^2).
-  double grad_factor(double r) const {
-    const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double c = alpha * inv_h * inv_h;
-    if (q < 1.0) return c * (-3.0 + 2.25 * q);
-    const double t = 2.0 - q;
-    return q > 0.0 ? c * (-0.75 * t * t) / q : 0.0;
+  template <class T>
+  T grad_factor(T r) const {
+    const T q = r * static_cast<T>(inv_h);
+    const T c = static_cast<T>(alpha * inv_h * inv_h);
+    const T t = T(2) - q;
+    const T inner = c * (T(-3) + T(2.25) * q);
+    const T outer = c * (T(-0.75) * t * t) / (q > T(0) ? q : T(1));
+    return q >= T(2) ? T(0) : (q < T(1) ? inner : outer);
   }
   double dw_dr(double r) const { return grad_factor(r) * r; }
 };

@@ -22,19 +22,21 @@ struct WendlandC2 {
   }
   double support() const { return support_factor * h; }
 
-  double w(double r) const {
-    const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    const double t2 = t * t;
-    return alpha * t2 * t2 * (2.0 * q + 1.0);
+  // T: double, or float in the mixed-precision sweep (engine/mixed_pairs.hpp); written without early
+  // returns so that a vectorised loop keeps them branch-free.
+  template <class T>
+  T w(T r) const {
+    const T q = r * static_cast<T>(inv_h);
+    const T t = T(1) - T(0.5) * q;
+    const T t2 = t * t;
+    return q >= T(2) ? T(0) : static_cast<T>(alpha) * t2 * t2 * (T(2) * q + T(1));
   }
   // (1/r) dW/dr, so that grad_i W_ij = grad_factor(r_ij) * (x_i - x_j). Finite at r = 0.
-  double grad_factor(double r) const {
-    const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    return grad_coef * t * t * t;
+  template <class T>
+  T grad_factor(T r) const {
+    const T q = r * static_cast<T>(inv_h);
+    const T t = T(1) - T(0.5) * q;
+    return q >= T(2) ? T(0) : static_cast<T>(grad_coef) * t * t * t;
   }
   double dw_dr(double r) const { return grad_factor(r) * r; }
 };

@@ -10,7 +10,8 @@ namespace froude {
 
 // Momentum, pressure part (seed eq. 5; Monaghan 1992): dv_i/dt += -m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij.
 // Returned as the scalar s with dv_i/dt += s * F * r_ij; p_rho2 = P/rho^2 precomputed per particle.
-inline double pressure_term(double m_j, double p_rho2_i, double p_rho2_j) { return -m_j * (p_rho2_i + p_rho2_j); }
+template <class T>
+inline T pressure_term(T m_j, T p_rho2_i, T p_rho2_j) { return -m_j * (p_rho2_i + p_rho2_j); }
 
 // Monaghan artificial viscosity (seed eq. 6; Monaghan 1992):
 //   Pi_ij = -alpha cbar_ij mu_ij / rhobar_ij  if v_ij.r_ij < 0, else 0,
@@ -21,19 +22,23 @@ struct ArtificialViscosity {
   double h = 0.0, eta2 = 0.0;
   // -m_j Pi_ij for an approaching pair (v_ij.r_ij < 0), with mu_ij computed by the caller (it shares
   // 1/(r^2 + eta^2) with other terms).
-  double from_mu(double m_j, double mu, double c_i, double c_j, double rho_i, double rho_j) const {
-    return m_j * alpha * (c_i + c_j) * mu / (rho_i + rho_j);
+  // T: double, or float in the mixed-precision sweep (engine/mixed_pairs.hpp).
+  template <class T>
+  T from_mu(T m_j, T mu, T c_i, T c_j, T rho_i, T rho_j) const {
+    return m_j * static_cast<T>(alpha) * (c_i + c_j) * mu / (rho_i + rho_j);
   }
 };
 
 // Continuity (seed eq. 4, with the sign of Monaghan 1992; the seed's printed minus sign is a typo):
 //   drho_i/dt += m_j v_ij . grad_i W_ij = m_j (v_ij . r_ij) F.
-inline double continuity_term(double m_j, double vr, double F) { return m_j * vr * F; }
+template <class T>
+inline T continuity_term(T m_j, T vr, T F) { return m_j * vr * F; }
 
 // XSPH (seed eq. 9; Monaghan 1989), symmetric density: dx_i/dt = v_i + eps sum_j m_j/rhobar_ij (v_j - v_i) W_ij.
 // Returns the factor of (v_j - v_i).
-inline double xsph_weight(double eps, double m_j, double rho_i, double rho_j, double w) {
-  return eps * m_j * w / (0.5 * (rho_i + rho_j));
+template <class T>
+inline T xsph_weight(T eps, T m_j, T rho_i, T rho_j, T w) {
+  return eps * m_j * w / (static_cast<T>(0.5) * (rho_i + rho_j));
 }
 
 // Laminar viscosity (Lo & Shao 2002; seed eq. 16, third term):
@@ -42,7 +47,8 @@ inline double xsph_weight(double eps, double m_j, double rho_i, double rho_j, do
 // nu the kinematic viscosity (m^2/s). As in the seed's eq. 16 there is no eta^2 in the denominator
 // (SPHysics adds 0.01 h^2, seed-methods 5.1): F = (1/r) dW/dr is finite at r = 0 for froude's kernels,
 // and the eta^2 term makes the Laplacian 1.5 % weak. Returns the factor of v_ij (negative: it damps).
-inline double laminar_viscosity_factor(double four_nu, double m_j, double rho_i, double rho_j, double F) {
+template <class T>
+inline T laminar_viscosity_factor(T four_nu, T m_j, T rho_i, T rho_j, T F) {
   return m_j * four_nu / (rho_i + rho_j) * F;
 }
 
@@ -71,7 +77,13 @@ struct DensityDiffusionTerm {
   double operator()(double rho_i, double rho_j, double m_j, const V& g, const V& r_ij, double F, double r2,
                     double inv_r2e) const {
     const double drho = rho_i - rho_j - hydro_coef * dot(g, r_ij);
-    return coef * drho * F * r2 * inv_r2e * m_j / rho_j;
+    return from_difference(drho, F, r2, inv_r2e, m_j, rho_j);
+  }
+  // The same from the pair's density difference drho = rho_i - rho_j - drho^H_ij (T: double, or float in
+  // the mixed-precision sweep).
+  template <class T>
+  T from_difference(T drho, T F, T r2, T inv_r2e, T m_j, T rho_j) const {
+    return static_cast<T>(coef) * drho * F * r2 * inv_r2e * m_j / rho_j;
   }
 };
 

@@ -1,0 +1,144 @@
+#include "froude/engine/mixed_pairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/physics/pair_terms.hpp"
+
+namespace froude {
+
+void MixedNeighbours2D::resize(std::size_t n) {
+  for (auto* a : {&x, &z}) a->resize(n);
+  for (auto* a : {&vx, &vz, &m, &p_rho2, &c, &rho, &rho_off, &t0, &t1, &t2}) a->resize(n);
+}
+
+void MixedSums2D::resize(std::size_t n) {
+  for (auto* a : {&ax, &az, &dr, &xsx, &xsz, &mu, &g0, &g1, &g2, &g3}) a->resize(n);
+}
+
+namespace {
+
+constexpr int kLanes = 8;  // a cell's particles taken 8 at a time (a cell holds about 7 at rest)
+
+// The sums of up to kLanes particles of one cell, the options fixed at compile time so that the loop
+// has no branch. The terms are those of the double sweep (engine/sph_system.cpp,
+// engine/fluid_pair_momentum.hpp), each from physics/pair_terms.hpp or the kernel, in float.
+template <class Kernel, bool kLaminar, bool kSps, bool kDiffuse, bool kXsph>
+[[gnu::always_inline]] inline void pairs(const MixedPairParams& p, const MixedNeighbours2D& nb, std::uint32_t first,
+                                         std::uint32_t count, const CellList<2>::Range* ranges, int nr,
+                                         MixedSums2D& out) {
+  const Kernel K(p.h);
+  const ArtificialViscosity av{p.alpha, p.h, p.eta2};
+  const DensityDiffusionTerm diff{p.diff_coef, p.diff_hydro};
+  const float sup2 = static_cast<float>(p.support2), eta2 = static_cast<float>(p.eta2);
+  const float h = static_cast<float>(p.h), four_nu = static_cast<float>(p.four_nu);
+  const float eps = static_cast<float>(p.xsph_eps);
+  const float hgx = static_cast<float>(p.diff_hydro * p.gx), hgz = static_cast<float>(p.diff_hydro * p.gz);
+  for (std::uint32_t b0 = 0; b0 < count; b0 += kLanes) {
+    const std::uint32_t used = std::min<std::uint32_t>(kLanes, count - b0);
+    // The lanes: the block's particles, padded with copies of its last (their sums are not kept).
+    alignas(64) double xi[kLanes], zi[kLanes];
+    alignas(64) float vxi[kLanes], vzi[kLanes], pri[kLanes], ci[kLanes], rhoi[kLanes], offi[kLanes];
+    alignas(64) float t0i[kLanes], t1i[kLanes], t2i[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      const std::uint32_t k = first + b0 + std::min<std::uint32_t>(static_cast<std::uint32_t>(l), used - 1);
+      xi[l] = nb.x[k], zi[l] = nb.z[k], vxi[l] = nb.vx[k], vzi[l] = nb.vz[k], pri[l] = nb.p_rho2[k];
+      ci[l] = nb.c[k], rhoi[l] = nb.rho[k], offi[l] = nb.rho_off[k];
+      t0i[l] = nb.t0[k], t1i[l] = nb.t1[k], t2i[l] = nb.t2[k];
+    }
+    alignas(64) float ax[kLanes] = {}, az[kLanes] = {}, dr[kLanes] = {}, xsx[kLanes] = {}, xsz[kLanes] = {};
+    alignas(64) float mu[kLanes] = {}, g0[kLanes] = {}, g1[kLanes] = {}, g2[kLanes] = {}, g3[kLanes] = {};
+    for (int q = 0; q < nr; ++q) {
+      const double sx = ranges[q].shift[0], sz = ranges[q].shift[1];
+      for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {
+        const double xj = nb.x[j], zj = nb.z[j];
+        const float vxj = nb.vx[j], vzj = nb.vz[j], mj = nb.m[j], prj = nb.p_rho2[j], cj = nb.c[j];
+        const float rhoj = nb.rho[j], offj = nb.rho_off[j], t0j = nb.t0[j], t1j = nb.t1[j], t2j = nb.t2[j];
+        // A particle is among its own candidates: r_ij = v_ij = 0 and rho_i = rho_j there, so every one
+        // of its terms is exactly zero.
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+          // r_ij = (x_i - shift) - x_j in double, as the double sweep takes it, then float.
+          const float rx = static_cast<float>((xi[l] - sx) - xj), rz = static_cast<float>((zi[l] - sz) - zj);
+          const float r2 = rx * rx + rz * rz;
+          const float r = std::sqrt(r2);
+          const float F = K.grad_factor(r);  // 0 outside the support
+          const float vx = vxi[l] - vxj, vz = vzi[l] - vzj;
+          const float vr = vx * rx + vz * rz;
+          const float inv_r2e = 1.0f / (r2 + eta2);
+          // Momentum: pressure (seed eq. 5) and artificial viscosity for approaching pairs (seed eq. 6).
+          const float s_av = av.from_mu(mj, h * vr * inv_r2e, ci[l], cj, rhoi[l], rhoj);
+          const float s = pressure_term(mj, pri[l], prj) + (vr < 0.0f ? s_av : 0.0f);
+          float a0 = (s * F) * rx, a1 = (s * F) * rz;
+          if constexpr (kLaminar) {  // Lo & Shao 2002, seed eq. 16
+            const float lam = laminar_viscosity_factor(four_nu, mj, rhoi[l], rhoj, F);
+            a0 += lam * vx;
+            a1 += lam * vz;
+          }
+          if constexpr (kSps) {  // the SPS stress divergence (seed eq. 16), the velocity gradient for the next sweep
+            const float gw0 = F * rx, gw1 = F * rz;
+            const float txx = t0i[l] + t0j, tzz = t1i[l] + t1j, txz = t2i[l] + t2j;
+            a0 += mj * (txx * gw0 + txz * gw1);
+            a1 += mj * (txz * gw0 + tzz * gw1);
+            const float vol = mj / rhoj;
+            g0[l] -= vol * vx * gw0;  // du = v_j - v_i = -v_ij
+            g1[l] -= vol * vx * gw1;
+            g2[l] -= vol * vz * gw0;
+            g3[l] -= vol * vz * gw1;
+          }
+          ax[l] += a0;
+          az[l] += a1;
+          float d = continuity_term(mj, vr, F);  // seed eq. 4
+          if constexpr (kDiffuse) {  // delta-SPH with the hydrostatic difference (Fourtakas et al. 2019)
+            const float drho = (offi[l] - offj) - (hgx * rx + hgz * rz);
+            d += diff.from_difference(drho, F, r2, inv_r2e, mj, rhoj);
+          }
+          dr[l] += d;
+          if constexpr (kXsph) {  // seed eq. 9
+            const float wgt = xsph_weight(eps, mj, rhoi[l], rhoj, K.w(r));
+            xsx[l] -= wgt * vx;
+            xsz[l] -= wgt * vz;
+          }
+          mu[l] = std::max(mu[l], r2 < sup2 ? std::abs(vr) * inv_r2e : 0.0f);  // the time step's viscous measure
+        }
+      }
+    }
+    for (std::uint32_t l = 0; l < used; ++l) {
+      const std::uint32_t k = first + b0 + l;
+      out.ax[k] = ax[l], out.az[k] = az[l], out.dr[k] = dr[l], out.xsx[k] = xsx[l], out.xsz[k] = xsz[l];
+      out.mu[k] = mu[l], out.g0[k] = g0[l], out.g1[k] = g1[l], out.g2[k] = g2[l], out.g3[k] = g3[l];
+    }
+  }
+}
+
+template <class Kernel, bool... kFlags>
+[[gnu::always_inline]] inline void dispatch(const MixedPairParams& p, const MixedNeighbours2D& nb,
+                                            std::uint32_t first, std::uint32_t count,
+                                            const CellList<2>::Range* ranges, int nr, MixedSums2D& out) {
+  if constexpr (sizeof...(kFlags) == 4) {
+    pairs<Kernel, kFlags...>(p, nb, first, count, ranges, nr, out);
+  } else {
+    constexpr std::size_t k = sizeof...(kFlags);
+    const bool on = k == 0 ? p.four_nu > 0.0 : k == 1 ? p.sps : k == 2 ? p.diff_coef > 0.0 : p.xsph_eps > 0.0;
+    if (on) dispatch<Kernel, kFlags..., true>(p, nb, first, count, ranges, nr, out);
+    else dispatch<Kernel, kFlags..., false>(p, nb, first, count, ranges, nr, out);
+  }
+}
+
+}  // namespace
+
+// Compiled for three instruction sets and picked at run time (GCC's function multiversioning).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
+void mixed_fluid_pairs_2d(const MixedPairParams& p, const MixedNeighbours2D& nb, std::uint32_t first,
+                          std::uint32_t count, const CellList<2>::Range* ranges, int nr, MixedSums2D& out) {
+  if (p.kernel == MixedPairParams::KernelShape::wendland_c2)
+    dispatch<WendlandC2<2>>(p, nb, first, count, ranges, nr, out);
+  else
+    dispatch<CubicSpline<2>>(p, nb, first, count, ranges, nr, out);
+}
+
+}  // namespace froude
