@@ -195,7 +195,6 @@ namespace {
 RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer, const RunOptions& opt, io::Json& js,
                    const Checkpoint* cp, std::uint64_t hash) {
   using clock = std::chrono::steady_clock;
-  const DerivedValues& d = sim.derived();
   const fs::path dir = opt.out_dir;
   RunProgress pg;  // the schedules, frame counter and averages of this driver (saved in checkpoints)
   pg.frames = opt.frames;
@@ -306,6 +305,9 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   };
   if (!cp) outputs_due(true);
   double steady_stop = std::nan("");  // the time the observer ended the run at (a flume's jump.stop_when_steady)
+  // Particle-steps of this session: the fluid particles of every step summed (a flume's count changes
+  // as its basin fills), for the time-to-solution figure.
+  double particle_steps = 0.0;
   try {
     while (sim.time() < spec.t_end) {
       if (opt.stop && opt.stop->load()) {
@@ -314,6 +316,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
         break;
       }
       sim.step();
+      particle_steps += static_cast<double>(sim.engine().fluid().size());
       outputs_due(false);
       if (observer && observer->stop_due()) {  // its goal reached (a flume's jump.stop_when_steady: steady, toe on target)
         steady_stop = sim.time();
@@ -331,7 +334,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
         last_progress = now;
         const double el = std::chrono::duration<double>(now - t_start).count();
         const double frac = sim.time() / spec.t_end;
-        const double rate = static_cast<double>(sim.engine().fluid().size()) * static_cast<double>(sim.steps()) / el;
+        const double rate = particle_steps / el;
         const double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
         std::printf("t = %.4f / %.4f s (%5.1f %%)  steps %lld  dt %.3g s  %.3g particle-steps/s  ETA %.0f s\n",
                     sim.time(), spec.t_end, 100.0 * frac, static_cast<long long>(sim.steps()), sim.dt(), rate, eta);
@@ -361,7 +364,8 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   res.n_wall = sim.engine().walls().size();
   res.removed = sim.engine().removed_total();
   res.wall_seconds = wall;
-  res.particle_steps_per_s = wall > 0 ? static_cast<double>(d.n_fluid) * static_cast<double>(res.steps) / wall : 0.0;
+  const double session_wall = wall - wall_before;
+  res.particle_steps_per_s = session_wall > 0 ? particle_steps / session_wall : 0.0;
   res.kinetic = sim.kinetic_energy();
   res.potential = sim.potential_energy();
   res.mass = sim.total_mass();
@@ -395,7 +399,8 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   add_domain_loss(sim, js);
   js["wall_seconds"] = wall;
   js["particle_steps_per_second"] = res.particle_steps_per_s;
-  js["particle_sweeps_per_second"] = wall > 0 ? static_cast<double>(d.n_fluid) * static_cast<double>(res.sweeps) / wall : 0.0;
+  js["particle_sweeps_per_second"] =
+      res.steps > 0 ? res.particle_steps_per_s * static_cast<double>(res.sweeps) / static_cast<double>(res.steps) : 0.0;
   js["neighbour_search_seconds"] = sim.engine().neighbour_seconds();
   js["force_sweep_seconds"] = sim.engine().sweep_seconds();
   js["mass_initial"] = res.mass_initial;
