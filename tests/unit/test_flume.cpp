@@ -357,6 +357,15 @@ TEST(Flume, ShortRunWritesTheJumpDiagnostics) {
   ASSERT_EQ(times.size(), 3u);
   EXPECT_NEAR(times[1], 0.01, 2e-4);
   EXPECT_NEAR(times[2], 0.02, 2e-4);
+  // Time to solution counts each step's own fluid particles (the inlet adds and the outlet removes some
+  // every step here), so the sum over the steps lies between the first and the last count times the
+  // steps, and below the larger (it was the first count times the steps).
+  const auto num = [&](const char* k) { return r.summary.find(k)->as_number(); };
+  const double n0 = num("fluid_particles_initial"), n1 = num("fluid_particles"), steps = num("steps");
+  ASSERT_NE(n1, n0);
+  const double particle_steps = num("particle_steps_per_second") * num("wall_seconds");
+  EXPECT_GE(particle_steps, std::min(n0, n1) * steps * (1.0 - 1e-12));
+  EXPECT_LT(particle_steps, std::max(n0, n1) * steps * (1.0 - 1e-9));
   const io::Json* j = r.summary.find("jump");
   ASSERT_NE(j, nullptr);
   ASSERT_NE(j->find("porous"), nullptr);
