@@ -226,8 +226,14 @@ TEST(Momentum, MixedPrecisionMatchesDoubleWithEveryTerm) {
     prm.sps_model = SpsModel(kDx);
     prm.diffusion = DensityDiffusionTerm{2.0 * 0.1 * 1.3 * kDx * kC0, kRho0 / (kC0 * kC0)};
     prm.mixed_precision = mixed;
+    // Monaghan-Kos coefficients that would push hard, so that dynamic walls routed to that branch fail.
+    prm.mk.h = prm.h;
+    prm.mk.c0 = kC0;
+    prm.mk.h_swl = 0.2;
+    prm.mk.nu_wall = 1e-3;
     return SphSystem<2, WendlandC2<2>>(prm, make_lattice(18, 16, 0.15, 0.5, 0.01, kRho0, 11u),
-                                       test::flat_bed(-5, 23, 3, kDx, kRho0, kC0, [](const Vec2&) { return kRho0; }));
+                                       test::flat_bed(-5, 23, 3, kDx, kRho0, kC0,
+                                                      [](const Vec2& x) { return kRho0 * (1.0 + 0.01 * std::sin(40.0 * x[0])); }));
   };
   auto d = build(false), m = build(true);
   for (int k = 0; k < 2; ++k) {

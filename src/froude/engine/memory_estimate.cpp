@@ -48,8 +48,13 @@ MemoryEstimate estimate_memory(const CaseSpec& spec, const geometry::ParticleEst
   std::size_t big_f = 0, big_w = 0;
   const std::size_t fluid_arrays = set_bytes<FluidSet<2>>(&big_f);
   const std::size_t wall_arrays = set_bytes<WallSet<2>>(&big_w);
-  m.per_fluid = static_cast<double>(fluid_arrays + big_f + System::kSweepBytesPerFluid) + kCellListPerParticle + kFrameBytes;
-  m.per_wall = static_cast<double>(wall_arrays + big_w + System::kSweepBytesPerWall) + kCellListPerParticle + kFrameBytes;
+  const bool mixed = spec.precision == Precision::mixed;
+  m.per_fluid = static_cast<double>(fluid_arrays + big_f + System::kSweepBytesPerFluid +
+                                    (mixed ? System::kMixedBytesPerFluid : 0)) +
+                kCellListPerParticle + kFrameBytes;
+  m.per_wall = static_cast<double>(wall_arrays + big_w + System::kSweepBytesPerWall +
+                                   (mixed ? System::kMixedBytesPerWall : 0)) +
+               kCellListPerParticle + kFrameBytes;
   // The run's grid box: the domain and every wall, with a margin of one support (as Simulation); the
   // builder's: the walls and the fluid blocks, with a margin of dx (engine/geometry/builder.cpp).
   constexpr double inf = std::numeric_limits<double>::infinity();

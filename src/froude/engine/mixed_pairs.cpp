@@ -14,6 +14,29 @@ void MixedNeighbours2D::resize(std::size_t n) {
   for (auto* a : {&vx, &vz, &m, &p_rho2, &c, &rho, &rho_off, &t0, &t1, &t2}) a->resize(n);
 }
 
+void MixedWalls2D::resize(std::size_t n) {
+  for (auto* a : {&x, &z}) a->resize(n);
+  for (auto* a : {&vx, &vz, &m, &p_rho2, &c, &rho, &nx, &nz, &d_w}) a->resize(n);
+}
+
+void MixedWalls2D::fill(const WallSet<2>& walls, const std::vector<double>& p_rho2_w) {
+  const std::size_t n = walls.size();
+  resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = walls.x[k][0];
+    z[k] = walls.x[k][1];
+    vx[k] = static_cast<float>(walls.v[k][0]);
+    vz[k] = static_cast<float>(walls.v[k][1]);
+    m[k] = static_cast<float>(walls.mass[k]);
+    p_rho2[k] = static_cast<float>(p_rho2_w[k]);
+    c[k] = static_cast<float>(walls.c[k]);
+    rho[k] = static_cast<float>(walls.rho[k]);
+    nx[k] = static_cast<float>(walls.normal[k][0]);
+    nz[k] = static_cast<float>(walls.normal[k][1]);
+    d_w[k] = static_cast<float>(walls.db_minus[k]);
+  }
+}
+
 void MixedSums2D::resize(std::size_t n) {
   for (auto* a : {&ax, &az, &dr, &xsx, &xsz, &mu, &g0, &g1, &g2, &g3}) a->resize(n);
 }
@@ -28,8 +51,10 @@ constexpr int kLanes = 8;  // a cell's particles taken 8 at a time (a cell holds
 template <class Kernel, bool kLaminar, bool kSps, bool kDiffuse, bool kXsph>
 [[gnu::always_inline]] inline void pairs(const MixedPairParams& p, const MixedNeighbours2D& nb, std::uint32_t first,
                                          std::uint32_t count, const CellList<2>::Range* ranges, int nr,
+                                         const MixedWalls2D* walls, const CellList<2>::Range* wranges, int nwr,
                                          MixedSums2D& out) {
   const Kernel K(p.h);
+  const float wall_av = p.wall_av ? 1.0f : 0.0f;
   const ArtificialViscosity av{p.alpha, p.h, p.eta2};
   const DensityDiffusionTerm diff{p.diff_coef, p.diff_hydro};
   const float sup2 = static_cast<float>(p.support2), eta2 = static_cast<float>(p.eta2);
@@ -105,6 +130,41 @@ template <class Kernel, bool kLaminar, bool kSps, bool kDiffuse, bool kXsph>
         }
       }
     }
+    // Dynamic wall particles (Crespo et al. 2007): the fluid's pressure, viscosity and continuity terms
+    // with the wall particle's own density and pressure; the laminar term with the no-slip factor
+    // (Morris et al. 1997), as in the double sweep.
+    for (int q = 0; walls && q < nwr; ++q) {
+      const MixedWalls2D& w = *walls;
+      const double sx = wranges[q].shift[0], sz = wranges[q].shift[1];
+      for (std::uint32_t j = wranges[q].begin; j < wranges[q].end; ++j) {
+        const double xj = w.x[j], zj = w.z[j];
+        const float vxj = w.vx[j], vzj = w.vz[j], mj = w.m[j], prj = w.p_rho2[j], cj = w.c[j], rhoj = w.rho[j];
+        const float nxj = w.nx[j], nzj = w.nz[j], dwj = w.d_w[j];
+        const bool normal = nxj * nxj + nzj * nzj > 0.0f;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+          const float rx = static_cast<float>((xi[l] - sx) - xj), rz = static_cast<float>((zi[l] - sz) - zj);
+          const float r2 = rx * rx + rz * rz;
+          const float F = K.grad_factor(std::sqrt(r2));  // 0 outside the support
+          const float vx = vxi[l] - vxj, vz = vzi[l] - vzj;
+          const float vr = vx * rx + vz * rz;
+          const float inv_r2e = 1.0f / (r2 + eta2);
+          const float s_av = av.from_mu(mj, h * vr * inv_r2e, ci[l], cj, rhoi[l], rhoj);
+          const float s = pressure_term(mj, pri[l], prj) + (vr < 0.0f ? s_av : 0.0f) * wall_av;
+          float a0 = (s * F) * rx, a1 = (s * F) * rz;
+          if constexpr (kLaminar) {
+            const float beta = normal ? no_slip_factor(dwj, rx * nxj + rz * nzj - dwj) : 1.0f;
+            const float lam = beta * laminar_viscosity_factor(four_nu, mj, rhoi[l], rhoj, F);
+            a0 += lam * vx;
+            a1 += lam * vz;
+          }
+          ax[l] += a0;
+          az[l] += a1;
+          dr[l] += continuity_term(mj, vr, F);
+          mu[l] = std::max(mu[l], r2 < sup2 ? std::abs(vr) * inv_r2e : 0.0f);
+        }
+      }
+    }
     for (std::uint32_t l = 0; l < used; ++l) {
       const std::uint32_t k = first + b0 + l;
       out.ax[k] = ax[l], out.az[k] = az[l], out.dr[k] = dr[l], out.xsx[k] = xsx[l], out.xsz[k] = xsz[l];
@@ -116,14 +176,15 @@ template <class Kernel, bool kLaminar, bool kSps, bool kDiffuse, bool kXsph>
 template <class Kernel, bool... kFlags>
 [[gnu::always_inline]] inline void dispatch(const MixedPairParams& p, const MixedNeighbours2D& nb,
                                             std::uint32_t first, std::uint32_t count,
-                                            const CellList<2>::Range* ranges, int nr, MixedSums2D& out) {
+                                            const CellList<2>::Range* ranges, int nr, const MixedWalls2D* walls,
+                                            const CellList<2>::Range* wranges, int nwr, MixedSums2D& out) {
   if constexpr (sizeof...(kFlags) == 4) {
-    pairs<Kernel, kFlags...>(p, nb, first, count, ranges, nr, out);
+    pairs<Kernel, kFlags...>(p, nb, first, count, ranges, nr, walls, wranges, nwr, out);
   } else {
     constexpr std::size_t k = sizeof...(kFlags);
     const bool on = k == 0 ? p.four_nu > 0.0 : k == 1 ? p.sps : k == 2 ? p.diff_coef > 0.0 : p.xsph_eps > 0.0;
-    if (on) dispatch<Kernel, kFlags..., true>(p, nb, first, count, ranges, nr, out);
-    else dispatch<Kernel, kFlags..., false>(p, nb, first, count, ranges, nr, out);
+    if (on) dispatch<Kernel, kFlags..., true>(p, nb, first, count, ranges, nr, walls, wranges, nwr, out);
+    else dispatch<Kernel, kFlags..., false>(p, nb, first, count, ranges, nr, walls, wranges, nwr, out);
   }
 }
 
@@ -134,11 +195,12 @@ template <class Kernel, bool... kFlags>
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 void mixed_fluid_pairs_2d(const MixedPairParams& p, const MixedNeighbours2D& nb, std::uint32_t first,
-                          std::uint32_t count, const CellList<2>::Range* ranges, int nr, MixedSums2D& out) {
+                          std::uint32_t count, const CellList<2>::Range* ranges, int nr, const MixedWalls2D* walls,
+                          const CellList<2>::Range* wranges, int nwr, MixedSums2D& out) {
   if (p.kernel == MixedPairParams::KernelShape::wendland_c2)
-    dispatch<WendlandC2<2>>(p, nb, first, count, ranges, nr, out);
+    dispatch<WendlandC2<2>>(p, nb, first, count, ranges, nr, walls, wranges, nwr, out);
   else
-    dispatch<CubicSpline<2>>(p, nb, first, count, ranges, nr, out);
+    dispatch<CubicSpline<2>>(p, nb, first, count, ranges, nr, walls, wranges, nwr, out);
 }
 
 }  // namespace froude

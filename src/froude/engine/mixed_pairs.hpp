@@ -1,4 +1,5 @@
-// The fluid-fluid pair sums of the force sweep in mixed precision (numerics.precision = "mixed", 2D):
+// The fluid's pair sums of the force sweep in mixed precision (numerics.precision = "mixed", 2D), with
+// fluid neighbours and with dynamic wall particles:
 // positions stay double and each pair's relative position is taken in double, then the pair's
 // arithmetic (kernel, pressure, artificial and laminar viscosity, SPS stress, continuity, delta-SPH,
 // XSPH) runs in float, vectorised. The particles of one cell share their candidates (the cells of
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "froude/engine/neighbors/cell_list.hpp"
+#include "froude/engine/particles/particle_set.hpp"
 
 namespace froude {
 
@@ -23,6 +25,17 @@ struct MixedNeighbours2D {
   std::vector<double> x, z;
   std::vector<float> vx, vz, m, p_rho2, c, rho, rho_off, t0, t1, t2;  // t*: SPS tau/rho^2 (xx, zz, xz)
   void resize(std::size_t n);
+};
+
+// Dynamic wall particles (stored in cell order, fixed), for their pairs with the fluid: the same
+// pressure, artificial viscosity (physics.wall_artificial_viscosity), laminar viscosity with the
+// no-slip factor and continuity terms as in the double sweep.
+struct MixedWalls2D {
+  std::vector<double> x, z;
+  std::vector<float> vx, vz, m, p_rho2, c, rho, nx, nz, d_w;  // n: unit normal (0: two-sided); d_w: depth behind the surface
+  void resize(std::size_t n);
+  // From the walls' state (their order) and their P / rho^2.
+  void fill(const WallSet<2>& walls, const std::vector<double>& p_rho2);
 };
 
 // The sweep's constants.
@@ -35,6 +48,7 @@ struct MixedPairParams {
   double diff_coef = 0.0, diff_hydro = 0.0;  // delta-SPH (0: off)
   double xsph_eps = 0.0;            // XSPH (0: off)
   double gx = 0.0, gz = 0.0;
+  bool wall_av = true;              // artificial viscosity in fluid-wall pairs
 };
 
 // Each particle's sums over its fluid neighbours, in cell order.
@@ -44,8 +58,10 @@ struct MixedSums2D {
 };
 
 // The sums of the particles [first, first + count) (cell order; one cell's, so that they share the
-// candidate ranges), written to out at their indices.
+// candidate ranges), written to out at their indices; with walls (dynamic walls; else null), their
+// fluid-wall pairs too, over the wall candidates wranges.
 void mixed_fluid_pairs_2d(const MixedPairParams& p, const MixedNeighbours2D& nb, std::uint32_t first,
-                          std::uint32_t count, const CellList<2>::Range* ranges, int nr, MixedSums2D& out);
+                          std::uint32_t count, const CellList<2>::Range* ranges, int nr, const MixedWalls2D* walls,
+                          const CellList<2>::Range* wranges, int nwr, MixedSums2D& out);
 
 }  // namespace froude

@@ -42,6 +42,7 @@ SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fl
     mp.diff_coef = p_.diffusion.coef;
     mp.diff_hydro = p_.diffusion.hydro_coef;
     mp.xsph_eps = p_.xsph_eps;
+    mp.wall_av = p_.wall_av;
     mp.gx = p_.gravity[0];
     mp.gz = p_.gravity[Dim - 1];
   }
@@ -118,6 +119,7 @@ void SphSystem<Dim, Kernel>::pack() {
         q.t1[k] = static_cast<float>(r.tau_rho[1]);
         q.t2[k] = static_cast<float>(r.tau_rho[2]);
       }
+      if (p_.walls == WallKind::dynamic) mixed_walls_.fill(walls_, wall_p_rho2_);  // for the fluid-wall pairs
     }
 }
 
@@ -159,7 +161,10 @@ void SphSystem<Dim, Kernel>::sweep() {
         if (b == e) continue;
         typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
         const int nr = cells_.neighbour_ranges(nb[b].x, ranges);  // the same for every particle of the cell
-        mixed_fluid_pairs_2d(mixed_params_, mixed_, b, e - b, ranges, nr, mixed_sums_);
+        typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
+        const int nwr = dyn ? wall_cells_.neighbour_ranges(nb[b].x, wranges) : 0;
+        mixed_fluid_pairs_2d(mixed_params_, mixed_, b, e - b, ranges, nr, dyn ? &mixed_walls_ : nullptr, wranges, nwr,
+                             mixed_sums_);
       }
     }
 
@@ -218,8 +223,9 @@ void SphSystem<Dim, Kernel>::sweep() {
         mu = std::max(mu, std::abs(vr) * inv_r2e);
       }
     }
-    // Fluid-wall pairs.
+    // Fluid-wall pairs (dynamic walls in mixed precision: in the sums above).
     if (dyn) {
+      if (!pairs_done) {
       // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
       // terms as fluid neighbours, with the wall particle's own density and pressure.
       const double* __restrict wrho = walls_.rho.data();
@@ -250,6 +256,7 @@ void SphSystem<Dim, Kernel>::sweep() {
           dr += continuity_term(wm[j], vr, F);
           mu = std::max(mu, std::abs(vr) * inv_r2e);
         }
+      }
       }
     } else {
       const V* __restrict wn = walls_.normal.data();

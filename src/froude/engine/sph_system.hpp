@@ -207,12 +207,17 @@ class SphSystem {
   MixedNeighbours2D mixed_;       // numerics.precision = "mixed": the neighbours' fields in float, cell order
   MixedPairParams mixed_params_;
   MixedSums2D mixed_sums_;
+  MixedWalls2D mixed_walls_;
 
  public:
   // Bytes the sweep keeps per fluid particle besides its FluidSet arrays (the packed neighbour record,
   // p / rho^2) and per wall particle besides its WallSet arrays (p / rho^2), for the memory estimate.
   static constexpr std::size_t kSweepBytesPerFluid = sizeof(Packed) + sizeof(double);
   static constexpr std::size_t kSweepBytesPerWall = sizeof(double);
+  // numerics.precision = "mixed" adds, per fluid particle, its fields in float with its position (the
+  // neighbour data) and its sums; per dynamic wall particle its fields in float with its position.
+  static constexpr std::size_t kMixedBytesPerFluid = 2 * sizeof(double) + 20 * sizeof(float);
+  static constexpr std::size_t kMixedBytesPerWall = 2 * sizeof(double) + 9 * sizeof(float);
 
  private:
   std::vector<V> body_v_;  // per body index

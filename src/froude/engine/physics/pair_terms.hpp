@@ -58,9 +58,10 @@ inline T laminar_viscosity_factor(T four_nu, T m_j, T rho_i, T rho_j, T F) {
 // uses v_ij = beta (v_i - v_wall), beta = min(beta_max, 1 + d_w / d_f). Morris caps beta at 1.5; the
 // dynamic-wall pressure keeps fluid about dx/2 from the surface, and the layers at 1.5 and 2.5 dx need
 // beta = 4 and 6 there, so froude caps at 10 (a cap of 2 leaves a slip: 5-9 % Poiseuille error).
-inline double no_slip_factor(double d_w, double d_f) {
-  constexpr double beta_max = 10.0;
-  return d_f > 0.0 ? std::min(beta_max, 1.0 + d_w / d_f) : beta_max;
+template <class T>
+inline T no_slip_factor(T d_w, T d_f) {
+  constexpr T beta_max = 10;
+  return d_f > T(0) ? std::min(beta_max, T(1) + d_w / d_f) : beta_max;
 }
 
 // delta-SPH density diffusion in the continuity equation (Molteni & Colagrossi 2009; the
