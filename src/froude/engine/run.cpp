@@ -305,7 +305,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   };
   if (!cp) outputs_due(true);
   double steady_stop = std::nan("");  // the time the observer ended the run at (a flume's jump.stop_when_steady)
-  // Particle-steps of this session: the fluid particles of every step summed (a flume's count changes
+  // Particle-steps since this start or resume: the fluid particles of every step summed (a flume's count changes
   // as its basin fills), for the time-to-solution figure.
   double particle_steps = 0.0;
   try {
