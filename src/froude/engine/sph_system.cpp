@@ -152,7 +152,7 @@ void SphSystem<Dim, Kernel>::sweep() {
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
   if constexpr (Dim == 2)
-    if (p_.mixed_precision) {  // the fluid-fluid sums in float, a cell's particles at a time
+    if (p_.mixed_precision) {  // the fluid's pair sums (fluid and dynamic walls) in float, a cell at a time
       mixed_sums_.resize(n);
       const std::int64_t ncells = cells_.num_cells();
 #pragma omp parallel for schedule(dynamic, 32)
@@ -226,37 +226,37 @@ void SphSystem<Dim, Kernel>::sweep() {
     // Fluid-wall pairs (dynamic walls in mixed precision: in the sums above).
     if (dyn) {
       if (!pairs_done) {
-      // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
-      // terms as fluid neighbours, with the wall particle's own density and pressure.
-      const double* __restrict wrho = walls_.rho.data();
-      const double* __restrict wm = walls_.mass.data();
-      const double* __restrict wc = walls_.c.data();
-      const double* __restrict wpr2 = wall_p_rho2_.data();
-      const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
-      for (int q = 0; q < nwr; ++q) {
-        const V xs_i = xi - ranges[q].shift;
-        for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
-          const V rij = xs_i - wx[j];
-          const double r2 = norm2(rij);
-          if (r2 >= support2) continue;
-          const double r = std::sqrt(r2);
-          const double F = K.grad_factor(r);
-          const V vij = vi - wv[j];
-          const double vr = dot(vij, rij);
-          const double inv_r2e = 1.0 / (r2 + eta2);
-          double s = pressure_term(wm[j], pi, wpr2[j]);
-          if (vr < 0.0 && wall_av) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
-          a += (s * F) * rij;
-          if (laminar) {
-            const V& nw = walls_.normal[j];
-            const double d_w = walls_.db_minus[j];
-            const double beta = norm2(nw) > 0.0 ? no_slip_factor(d_w, dot(rij, nw) - d_w) : 1.0;
-            a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F)) * vij;
+        // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
+        // terms as fluid neighbours, with the wall particle's own density and pressure.
+        const double* __restrict wrho = walls_.rho.data();
+        const double* __restrict wm = walls_.mass.data();
+        const double* __restrict wc = walls_.c.data();
+        const double* __restrict wpr2 = wall_p_rho2_.data();
+        const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
+        for (int q = 0; q < nwr; ++q) {
+          const V xs_i = xi - ranges[q].shift;
+          for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
+            const V rij = xs_i - wx[j];
+            const double r2 = norm2(rij);
+            if (r2 >= support2) continue;
+            const double r = std::sqrt(r2);
+            const double F = K.grad_factor(r);
+            const V vij = vi - wv[j];
+            const double vr = dot(vij, rij);
+            const double inv_r2e = 1.0 / (r2 + eta2);
+            double s = pressure_term(wm[j], pi, wpr2[j]);
+            if (vr < 0.0 && wall_av) s += av.from_mu(wm[j], h * vr * inv_r2e, ci, wc[j], rhoi, wrho[j]);
+            a += (s * F) * rij;
+            if (laminar) {
+              const V& nw = walls_.normal[j];
+              const double d_w = walls_.db_minus[j];
+              const double beta = norm2(nw) > 0.0 ? no_slip_factor(d_w, dot(rij, nw) - d_w) : 1.0;
+              a += (beta * laminar_viscosity_factor(four_nu, wm[j], rhoi, wrho[j], F)) * vij;
+            }
+            dr += continuity_term(wm[j], vr, F);
+            mu = std::max(mu, std::abs(vr) * inv_r2e);
           }
-          dr += continuity_term(wm[j], vr, F);
-          mu = std::max(mu, std::abs(vr) * inv_r2e);
         }
-      }
       }
     } else {
       const V* __restrict wn = walls_.normal.data();
