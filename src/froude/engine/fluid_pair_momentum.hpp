@@ -10,6 +10,15 @@ namespace froude {
 // feels). Pressure (seed eq. 5), artificial viscosity (seed eq. 6, approaching pairs), laminar viscosity
 // (Lo & Shao 2002, seed eq. 16) and the SPS stress divergence (seed eq. 16, Gotoh et al. 2001; tau_rho
 // holds tau/rho^2 per particle, the stress of the previous sweep).
+// The SPS stress divergence of one pair in 2D (seed eq. 16, Gotoh et al. 2001): dv_i/dt +=
+// m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad_i W_ij, with t_sum = tau_i/rho_i^2 + tau_j/rho_j^2 as
+// (xx, zz, xz) and gw = grad_i W_ij. T: double, or float in the mixed-precision sweep (engine/mixed_pairs.cpp).
+template <class T>
+[[gnu::always_inline]] inline void add_sps_divergence(T m_j, T txx, T tzz, T txz, T gw0, T gw1, T& a0, T& a1) {
+  a0 += m_j * (txx * gw0 + txz * gw1);
+  a1 += m_j * (txz * gw0 + tzz * gw1);
+}
+
 template <int Dim>
 struct FluidPairMomentum {
   ArtificialViscosity av;
@@ -27,8 +36,7 @@ struct FluidPairMomentum {
         const V gw = F * rij;
         const auto& ti = pi.tau_rho;
         const auto& tj = pj.tau_rho;
-        a[0] += pj.m * ((ti[0] + tj[0]) * gw[0] + (ti[2] + tj[2]) * gw[1]);
-        a[1] += pj.m * ((ti[2] + tj[2]) * gw[0] + (ti[1] + tj[1]) * gw[1]);
+        add_sps_divergence(pj.m, ti[0] + tj[0], ti[1] + tj[1], ti[2] + tj[2], gw[0], gw[1], a[0], a[1]);
       }
     return a;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froude/engine/fluid_pair_momentum.hpp"
 #include "froude/engine/kernels/cubic_spline.hpp"
 #include "froude/engine/kernels/wendland_c2.hpp"
 #include "froude/engine/physics/pair_terms.hpp"
@@ -104,9 +105,7 @@ template <class Kernel, bool kLaminar, bool kSps, bool kDiffuse, bool kXsph>
           }
           if constexpr (kSps) {  // the SPS stress divergence (seed eq. 16), the velocity gradient for the next sweep
             const float gw0 = F * rx, gw1 = F * rz;
-            const float txx = t0i[l] + t0j, tzz = t1i[l] + t1j, txz = t2i[l] + t2j;
-            a0 += mj * (txx * gw0 + txz * gw1);
-            a1 += mj * (txz * gw0 + tzz * gw1);
+            add_sps_divergence(mj, t0i[l] + t0j, t1i[l] + t1j, t2i[l] + t2j, gw0, gw1, a0, a1);
             const float vol = mj / rhoj;
             g0[l] -= vol * vx * gw0;  // du = v_j - v_i = -v_ij
             g1[l] -= vol * vx * gw1;

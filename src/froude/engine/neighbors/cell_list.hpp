@@ -4,8 +4,6 @@
 // its own and the adjacent cells (3^Dim cells). In 2D, the three cells of a row are consecutive in
 // the sorted order, so each row is one contiguous range [row_begin, row_end). Axes may be periodic.
 #pragma once
-#include <omp.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -64,50 +62,17 @@ class CellList {
   }
 
   // Sort particle indices by cell. Positions outside the grid are clamped to the border cells.
-  // In parallel: each thread counts and then places the particles of its own contiguous index range,
-  // after the lower threads' particles of the same cell, so the order is the serial sort's (stable)
-  // whatever the thread count.
   void build(const std::vector<V>& x) {
     const std::size_t n = x.size();
-    const std::size_t nc = static_cast<std::size_t>(ncells_);
     cell_.resize(n);
+    start_.assign(static_cast<std::size_t>(ncells_) + 1, 0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(cell_of(x[i]));
+    for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i] + 1];
+    for (std::int64_t c = 0; c < ncells_; ++c) start_[c + 1] += start_[c];
     order_.resize(n);
-    start_.assign(nc + 1, 0);
-    const int max_threads = n < kParallelBuildMin ? 1 : omp_get_max_threads();
-#pragma omp parallel num_threads(max_threads)
-    {
-      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-      counts_.assign(nt * nc, 0);  // the implicit barrier publishes it
-      const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-      std::uint32_t* cnt = counts_.data() + t * nc;
-      for (std::size_t i = lo; i < hi; ++i) {
-        const auto c = static_cast<std::uint32_t>(cell_of(x[i]));
-        cell_[i] = c;
-        ++cnt[c];
-      }
-#pragma omp barrier
-      // Cell totals, then (one thread) their prefix sum, then each thread's first slot in every cell.
-#pragma omp for schedule(static)
-      for (std::size_t c = 0; c < nc; ++c) {
-        std::uint32_t sum = 0;
-        for (std::size_t u = 0; u < nt; ++u) sum += counts_[u * nc + c];
-        start_[c + 1] = sum;
-      }
-#pragma omp single
-      for (std::size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
-#pragma omp for schedule(static)
-      for (std::size_t c = 0; c < nc; ++c) {
-        std::uint32_t slot = start_[c];
-        for (std::size_t u = 0; u < nt; ++u) {
-          const std::uint32_t k = counts_[u * nc + c];
-          counts_[u * nc + c] = slot;
-          slot += k;
-        }
-      }
-      for (std::size_t i = lo; i < hi; ++i) order_[cnt[cell_[i]]++] = static_cast<std::uint32_t>(i);
-    }
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   // Ranges [begin, end) into order() that hold every particle of the cells adjacent to (and
@@ -193,8 +158,7 @@ class CellList {
   int n_[Dim]{};
   double inv_size_[Dim]{};
   std::int64_t ncells_ = 0;
-  static constexpr std::size_t kParallelBuildMin = 8'192;  // fewer particles: one thread sorts them
-  std::vector<std::uint32_t> cell_, start_, counts_, order_;  // counts_: per thread and cell
+  std::vector<std::uint32_t> cell_, start_, fill_, order_;
 };
 
 }  // namespace froude
