@@ -37,9 +37,10 @@ endif()
 file(GLOB_RECURSE FROUDE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/froude/*.cpp)
 add_library(froude_lib STATIC ${FROUDE_SOURCES})
 # The mixed-precision pair loop is vectorised: its square root must not set errno and its selects
-# must not keep floating-point traps (froude reads neither).
+# must not keep floating-point traps (froude reads neither); its 16 float lanes fill one AVX-512
+# register (GCC prefers 256-bit vectors unless told).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/froude/engine/mixed_pairs.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-mprefer-vector-width=512")
 target_include_directories(froude_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(froude_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX froude_flags
   PRIVATE froude_warnings)

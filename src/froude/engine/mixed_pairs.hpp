@@ -3,9 +3,10 @@
 // positions stay double and each pair's relative position is taken in double, then the pair's
 // arithmetic (kernel, pressure, artificial and laminar viscosity, SPS stress, continuity, delta-SPH,
 // XSPH) runs in float, vectorised. The particles of one cell share their candidates (the cells of
-// the rows around it, contiguous in cell order), so the loop runs over the candidates one at a time
-// and, for each, over the cell's particles as one vector: the neighbour's fields are read once and
-// broadcast, and each particle keeps its sums in a vector lane (no gather, no horizontal sum). A
+// the rows around it, contiguous in cell order), so the loop runs over the candidates two at a time
+// and, for each pair of them, over the cell's particles (8 at a time) as one 16-lane vector: the
+// neighbours' fields are read once and broadcast, and each particle keeps its sums in two vector lanes
+// (no gather), added once at the end. A
 // candidate outside the support gets F = W = 0, so its terms vanish without a branch. The terms are
 // physics/pair_terms.hpp's and the kernels' own, instantiated in float. Each particle's sums are its
 // own and in a fixed order, so the result does not depend on the thread count; the loop is compiled
