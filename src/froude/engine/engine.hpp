@@ -11,6 +11,7 @@
 #include "froude/io/binary_archive.hpp"
 #include "froude/engine/particles/particle_set.hpp"
 #include "froude/engine/sph_system.hpp"
+#include "froude/engine/state_check.hpp"
 
 namespace froude {
 
@@ -69,6 +70,12 @@ class EngineBase {
   // (> 0) or destroyed (< 0) at their interfaces, kg/m in 2D: held = initial + in - out - lost + this.
   // Zero for one domain.
   virtual double mass_interface() const { return 0.0; }
+  // The run's instability check (engine/state_check.hpp) over fluid() and walls(), once a step.
+  virtual std::optional<std::string> find_unstable(double rho0, const std::vector<std::string>& bodies,
+                                                   double felt_x_lo, double felt_x_hi, BufferWalls* bw) const {
+    if constexpr (Dim == 2) return find_unstable_particle(fluid(), walls(), rho0, bodies, felt_x_lo, felt_x_hi, bw);
+    return std::nullopt;
+  }
 
   // ---- one domain's side of a coupling (engine/refinement/), between steps -------------------------
   // Kernel interpolation at points from this domain's fluid (every zone but the coupling buffers):

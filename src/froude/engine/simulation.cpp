@@ -325,8 +325,7 @@ void Simulation::set_body_velocity(const std::string& name, double w) {
 
 void Simulation::check_state() {
   const double worst_before = buffer_walls_.deviation;
-  if (const auto bad = find_unstable_particle(engine_->fluid(), engine_->walls(), spec_.rho0, derived_.bodies,
-                                              felt_x_lo_, felt_x_hi_, &buffer_walls_))
+  if (const auto bad = engine_->find_unstable(spec_.rho0, derived_.bodies, felt_x_lo_, felt_x_hi_, &buffer_walls_))
     throw SimulationError(fmt::format("unstable at t = {:.6g} s, step {}: {}", t_, steps_, *bad));
   if (buffer_walls_.deviation > worst_before) buffer_walls_time_ = t_;
   // Fluid that left the domain box (not through an outlet, which is accounted as mass out).

@@ -12,7 +12,6 @@
 
 namespace froude {
 
-
 template <int Dim, class Kernel>
 SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fluid, WallSet<Dim> walls)
     : p_(params), kernel_(params.h), fluid_(std::move(fluid)), walls_(std::move(walls)) {
@@ -32,7 +31,7 @@ SphSystem<Dim, Kernel>::SphSystem(const SphParams<Dim>& params, FluidSet<Dim> fl
     if constexpr (Dim != 2) throw Error("numerics.precision = \"mixed\" is implemented in 2D only");
     MixedPairParams& mp = mixed_params_;
     mp.kernel = std::is_same_v<Kernel, WendlandC2<Dim>> ? MixedPairParams::KernelShape::wendland_c2
-                                                         : MixedPairParams::KernelShape::cubic_spline;
+                                                        : MixedPairParams::KernelShape::cubic_spline;
     mp.h = p_.h;
     mp.support2 = support2_;
     mp.eta2 = eta2_;
@@ -95,38 +94,25 @@ void SphSystem<Dim, Kernel>::pack() {
     const std::uint32_t i = order[k];
     const double ir = 1.0 / fluid_.rho[i];
     const auto& t = fluid_.tau[i];
-    packed_[k] = Packed{fluid_.x[i], fluid_.v[i], fluid_.mass[i], p_rho2_[i], fluid_.c[i], fluid_.rho[i],
+    packed_[k] = Packed{fluid_.x[i],
+                        fluid_.v[i],
+                        fluid_.mass[i],
+                        p_rho2_[i],
+                        fluid_.c[i],
+                        fluid_.rho[i],
                         {t[0] * ir, t[1] * ir, t[2] * ir}};
   }
-  if constexpr (Dim == 2)
-    if (p_.mixed_precision) {
-      MixedNeighbours2D& q = mixed_;
-      q.resize(n);
-      const double rho0 = p_.eos.rho0;
-#pragma omp parallel for schedule(static)
-      for (std::size_t k = 0; k < n; ++k) {
-        const Packed& r = packed_[k];
-        q.x[k] = r.x[0];
-        q.z[k] = r.x[1];
-        q.vx[k] = static_cast<float>(r.v[0]);
-        q.vz[k] = static_cast<float>(r.v[1]);
-        q.m[k] = static_cast<float>(r.m);
-        q.p_rho2[k] = static_cast<float>(r.p_rho2);
-        q.c[k] = static_cast<float>(r.c);
-        q.rho[k] = static_cast<float>(r.rho);
-        q.rho_off[k] = static_cast<float>(r.rho - rho0);
-        q.t0[k] = static_cast<float>(r.tau_rho[0]);
-        q.t1[k] = static_cast<float>(r.tau_rho[1]);
-        q.t2[k] = static_cast<float>(r.tau_rho[2]);
-      }
-      if (p_.walls == WallKind::dynamic) mixed_walls_.fill(walls_, wall_p_rho2_);  // for the fluid-wall pairs
-    }
 }
 
 template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::sweep() {
   const double t0 = omp_get_wtime();
-  pack();
+  const bool mixed =
+      Dim == 2 && p_.mixed_precision;  // numerics.precision = "mixed": engine/sph_mixed_sweep.cpp
+  if (mixed)
+    pack_mixed();
+  else
+    pack();
   const double t1 = omp_get_wtime();
 
   const auto& order = cells_.order();
@@ -141,91 +127,64 @@ void SphSystem<Dim, Kernel>::sweep() {
   const bool diffuse = diff.coef > 0.0;
   const double four_nu = 4.0 * p_.nu;
   const bool sps = p_.sps;
-  const SpsModel sps_model = p_.sps_model;
   const bool laminar = four_nu > 0.0;
   const Kernel K = kernel_;
   const ArtificialViscosity av = av_;
-  const MonaghanKosWall<Dim> mk = p_.mk;
   const V g = p_.gravity;
   const double h = p_.h;
   const FluidPairMomentum<Dim> mom{av, h, four_nu, laminar, sps};
   double max_acc2 = 0.0, max_mu = 0.0, max_c = 0.0;
 
-  if constexpr (Dim == 2)
-    if (p_.mixed_precision) {  // the fluid's pair sums (fluid and dynamic walls) in float, a cell at a time
-      mixed_sums_.resize(n);
-      const std::int64_t ncells = cells_.num_cells();
-#pragma omp parallel for schedule(dynamic, 32)
-      for (std::int64_t c = 0; c < ncells; ++c) {
-        const std::uint32_t b = cells_.cell_begin(c), e = cells_.cell_begin(c + 1);
-        if (b == e) continue;
-        typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
-        const int nr = cells_.neighbour_ranges(nb[b].x, ranges);  // the same for every particle of the cell
-        typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
-        const int nwr = dyn ? wall_cells_.neighbour_ranges(nb[b].x, wranges) : 0;
-        mixed_fluid_pairs_2d(mixed_params_, mixed_, b, e - b, ranges, nr, dyn ? &mixed_walls_ : nullptr, wranges, nwr,
-                             mixed_sums_);
-      }
-    }
-
-  // Dynamic chunks: a particle's work follows its neighbour count (near walls and in the bulk more than
-  // at the surface), so equal index ranges are unequal work. Each particle's sum is still its own, in a
-  // fixed order, so the result does not depend on the schedule or the thread count.
+  if (mixed) {
+    if constexpr (Dim == 2) mixed_rates(max_acc2, max_mu, max_c);
+  } else {
+    // Dynamic chunks: a particle's work follows its neighbour count (near walls and in the bulk more than
+    // at the surface), so equal index ranges are unequal work. Each particle's sum is still its own, in a
+    // fixed order, so the result does not depend on the schedule or the thread count.
 #pragma omp parallel for schedule(dynamic, 64) reduction(max : max_acc2, max_mu, max_c)
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = order[k];
-    const Packed& pi_ = nb[k];
-    const V xi = pi_.x, vi = pi_.v;
-    const double rhoi = pi_.rho, ci = pi_.c, pi = pi_.p_rho2;
-    V a{}, xs{};
-    double dr = 0.0, mu = 0.0;
-    std::array<double, 4> grad{};  // SPS: du/dx, du/dz, dw/dx, dw/dz
-    // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
-    // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
-    typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
-    bool pairs_done = false;
-    if constexpr (Dim == 2)
-      if (p_.mixed_precision) {  // the same sums in float, by cell (engine/mixed_pairs.hpp), above
-        const MixedSums2D& S = mixed_sums_;
-        a += V{{S.ax[k], S.az[k]}};
-        xs += V{{S.xsx[k], S.xsz[k]}};
-        dr += S.dr[k];
-        mu = std::max(mu, static_cast<double>(S.mu[k]));
-        grad = {S.g0[k], S.g1[k], S.g2[k], S.g3[k]};
-        pairs_done = true;
-      }
-    const int nr = pairs_done ? 0 : cells_.neighbour_ranges(xi, ranges);
-    for (int q = 0; q < nr; ++q) {
-      const V xs_i = xi - ranges[q].shift;  // x_i - (x_j + shift) = (x_i - shift) - x_j
-      for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
-        const Packed& pj = nb[kk];
-        const V rij = xs_i - pj.x;
-        const double r2 = norm2(rij);
-        if (r2 >= support2 || kk == k) continue;
-        const double r = std::sqrt(r2);
-        const double F = K.grad_factor(r);
-        const V vij = vi - pj.v;
-        const double vr = dot(vij, rij);
-        const double inv_r2e = 1.0 / (r2 + eta2);
-        a += mom(pi_, pj, rij, vij, F, vr, inv_r2e);
-        dr += continuity_term(pj.m, vr, F);
-        if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
-        if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
-        if constexpr (Dim == 2) if (sps) {  // velocity gradient for the next sweep's SPS stress
-          const V gw = F * rij;
-          const double vol = pj.m / pj.rho;
-          const V du = pj.v - vi;
-          grad[0] += vol * du[0] * gw[0];
-          grad[1] += vol * du[0] * gw[1];
-          grad[2] += vol * du[1] * gw[0];
-          grad[3] += vol * du[1] * gw[1];
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = order[k];
+      const Packed& pi_ = nb[k];
+      const V xi = pi_.x, vi = pi_.v;
+      const double rhoi = pi_.rho, ci = pi_.c, pi = pi_.p_rho2;
+      V a{}, xs{};
+      double dr = 0.0, mu = 0.0;
+      std::array<double, 4> grad{};  // SPS: du/dx, du/dz, dw/dx, dw/dz
+      // Fluid-fluid pairs. The loop is written out (no callback) so the compiler keeps the particle's
+      // state in registers; 1/(r^2 + eta^2) is shared by the viscosity and the time-step measure.
+      typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+      const int nr = cells_.neighbour_ranges(xi, ranges);
+      for (int q = 0; q < nr; ++q) {
+        const V xs_i = xi - ranges[q].shift;  // x_i - (x_j + shift) = (x_i - shift) - x_j
+        for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
+          const Packed& pj = nb[kk];
+          const V rij = xs_i - pj.x;
+          const double r2 = norm2(rij);
+          if (r2 >= support2 || kk == k) continue;
+          const double r = std::sqrt(r2);
+          const double F = K.grad_factor(r);
+          const V vij = vi - pj.v;
+          const double vr = dot(vij, rij);
+          const double inv_r2e = 1.0 / (r2 + eta2);
+          a += mom(pi_, pj, rij, vij, F, vr, inv_r2e);
+          dr += continuity_term(pj.m, vr, F);
+          if (diffuse) dr += diff(rhoi, pj.rho, pj.m, g, rij, F, r2, inv_r2e);
+          if (xsph) xs += xsph_weight(eps, pj.m, rhoi, pj.rho, K.w(r)) * (pj.v - vi);
+          if constexpr (Dim == 2)
+            if (sps) {  // velocity gradient for the next sweep's SPS stress
+              const V gw = F * rij;
+              const double vol = pj.m / pj.rho;
+              const V du = pj.v - vi;
+              grad[0] += vol * du[0] * gw[0];
+              grad[1] += vol * du[0] * gw[1];
+              grad[2] += vol * du[1] * gw[0];
+              grad[3] += vol * du[1] * gw[1];
+            }
+          mu = std::max(mu, std::abs(vr) * inv_r2e);
         }
-        mu = std::max(mu, std::abs(vr) * inv_r2e);
       }
-    }
-    // Fluid-wall pairs (dynamic walls in mixed precision: in the sums above).
-    if (dyn) {
-      if (!pairs_done) {
+      // Fluid-wall pairs.
+      if (dyn) {
         // Dynamic boundary particles (Crespo et al. 2007): the same pressure, viscosity and continuity
         // terms as fluid neighbours, with the wall particle's own density and pressure.
         const double* __restrict wrho = walls_.rho.data();
@@ -235,7 +194,8 @@ void SphSystem<Dim, Kernel>::sweep() {
         const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
         for (int q = 0; q < nwr; ++q) {
           const V xs_i = xi - ranges[q].shift;
-          for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {  // walls are stored sorted by cell
+          for (std::uint32_t j = ranges[q].begin; j < ranges[q].end;
+               ++j) {  // walls are stored sorted by cell
             const V rij = xs_i - wx[j];
             const double r2 = norm2(rij);
             if (r2 >= support2) continue;
@@ -257,36 +217,13 @@ void SphSystem<Dim, Kernel>::sweep() {
             mu = std::max(mu, std::abs(vr) * inv_r2e);
           }
         }
+      } else {
+        a += monaghan_kos_walls(xi, vi, ci, m[i] / rhoi, mu);
       }
-    } else {
-      const V* __restrict wn = walls_.normal.data();
-      const double vol_i = m[i] / rhoi;
-      wall_cells_.for_each_candidate(xi, [&](std::uint32_t j, const V& shift) {
-        const V rij = xi - (wx[j] + shift);
-        const double r2 = norm2(rij);
-        if (r2 >= support2) return;
-        a += mk.repulsion(xi, vi, ci, wx[j] + shift, wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
-                          walls_.two_sided[j] != 0);
-        const double r = std::sqrt(r2);
-        const V vij = vi - wv[j];
-        a += mk.friction(vol_i, r2, K.grad_factor(r)) * vij;
-        mu = std::max(mu, dt_mu(dot(vij, rij), r2, eta2));
-      });
+      max_acc2 = std::max(max_acc2, store_rates(i, a, xs, dr, grad, vi));
+      max_mu = std::max(max_mu, mu);
+      max_c = std::max(max_c, ci);
     }
-    a += g;
-    if (fluid_.zone[i] != kZoneFluid) {  // open-boundary buffer: kinematic, rates overridden
-      a = V{};
-      xs = V{};
-      if (fluid_.zone[i] == kZoneInlet || is_coupling_buffer(fluid_.zone[i])) dr = 0.0;  // held: hydrostatic / interpolated
-    }
-    if constexpr (Dim == 2)
-      if (sps) fluid_.tau[i] = sps_model.stress(grad, fluid_.nu_t[i]);  // read by the next sweep (packed copy)
-    fluid_.acc[i] = a;
-    fluid_.drho[i] = dr;
-    if (!is_coupling_buffer(fluid_.zone[i])) fluid_.vmove[i] = vi + xs;  // a coupling buffer's motion: engine/refinement/
-    max_acc2 = std::max(max_acc2, norm2(a));
-    max_mu = std::max(max_mu, mu);
-    max_c = std::max(max_c, ci);
   }
 
   // Dynamic wall particles: continuity from their fluid neighbours (Crespo et al. 2007), optionally with
@@ -299,6 +236,23 @@ void SphSystem<Dim, Kernel>::sweep() {
     const std::size_t nw = walls_.size();
     const bool wall_diffuse = diffuse && p_.wall_diffusion;
     const double* __restrict wrho_k = walls_.rho.data();
+    // The fluid neighbour kk (cell order): the packed record, or in mixed precision the float fields
+    // (the density as rho0 + its float offset).
+    const double rho0 = p_.eos.rho0;
+    const auto neighbour = [&](std::uint32_t kk) {
+      struct {
+        V x, v;
+        double m, rho;
+      } r;
+      if constexpr (Dim == 2)
+        if (mixed) {
+          const MixedNeighbours2D& M = mixed_;
+          r = {V{{M.x[kk], M.z[kk]}}, V{{M.vx[kk], M.vz[kk]}}, M.m[kk], rho0 + M.rho_off[kk]};
+          return r;
+        }
+      r = {nb[kk].x, nb[kk].v, nb[kk].m, nb[kk].rho};
+      return r;
+    };
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t k = 0; k < nw; ++k) {
       const V xk = wx[k], vk = wv[k];
@@ -309,7 +263,7 @@ void SphSystem<Dim, Kernel>::sweep() {
       for (int q = 0; q < nr; ++q) {
         const V xs_k = xk - ranges[q].shift;
         for (std::uint32_t kk = ranges[q].begin; kk < ranges[q].end; ++kk) {
-          const Packed& pj = nb[kk];
+          const auto pj = neighbour(kk);
           const V rkj = xs_k - pj.x;
           const double r2 = norm2(rkj);
           if (r2 >= support2) continue;
@@ -331,8 +285,9 @@ void SphSystem<Dim, Kernel>::sweep() {
       // (a fixed bed particle 0.04 m past an interface reached 1.5 rho0 in 0.35 s of a free jump).
       if (p_.open.coupled) {
         const double hm = p_.open.hold_margin;
-        const bool deep = p_.open.interior_inside ? (xw >= p_.open.interior_lo + hm && xw < p_.open.interior_hi - hm)
-                                                  : (xw < p_.open.interior_lo - hm || xw >= p_.open.interior_hi + hm);
+        const bool deep = p_.open.interior_inside
+                              ? (xw >= p_.open.interior_lo + hm && xw < p_.open.interior_hi - hm)
+                              : (xw < p_.open.interior_lo - hm || xw >= p_.open.interior_hi + hm);
         if (!deep) dr = 0.0;
       }
       walls_.drho[k] = dr;
@@ -378,7 +333,8 @@ void SphSystem<Dim, Kernel>::move_walls(double dt) {
   const double t0 = omp_get_wtime();
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     const auto b = walls_.body[k];
-    if (b >= 0 && static_cast<std::size_t>(b) < body_v_.size()) walls_.x[k] += dt * body_v_[static_cast<std::size_t>(b)];
+    if (b >= 0 && static_cast<std::size_t>(b) < body_v_.size())
+      walls_.x[k] += dt * body_v_[static_cast<std::size_t>(b)];
   }
   wall_cells_.build(walls_.x);
   walls_.permute(wall_cells_.order());
@@ -420,7 +376,8 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>
     removed += keep[i] ? 0 : 1;
   }
   if (removed == 0) return 0;
-  if (loss) record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
+  if (loss)
+    record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
   mass += remove(keep);
   return removed;
 }
@@ -448,8 +405,8 @@ template <int Dim, class Kernel>
 std::size_t SphSystem<Dim, Kernel>::filter_density(DensityFilterKind kind) {
   if (kind == DensityFilterKind::none) return 0;
   cells_.build(fluid_.x);
-  const DensityFilterStats st =
-      kind == DensityFilterKind::shepard ? shepard_filter(fluid_, cells_, kernel_) : mls_filter(fluid_, cells_, kernel_);
+  const DensityFilterStats st = kind == DensityFilterKind::shepard ? shepard_filter(fluid_, cells_, kernel_)
+                                                                   : mls_filter(fluid_, cells_, kernel_);
   update_eos();
   return st.singular;
 }
@@ -458,8 +415,8 @@ template <int Dim, class Kernel>
 VolumeCorrectionStats SphSystem<Dim, Kernel>::correct_volume() {
   cells_.build(fluid_.x);
   const bool dyn = p_.walls == WallKind::dynamic;  // dynamic wall particles fill the support by the walls
-  const VolumeCorrectionStats st =
-      froude::correct_volume(fluid_, cells_, dyn ? &walls_ : nullptr, dyn ? &wall_cells_ : nullptr, kernel_, p_.volume);
+  const VolumeCorrectionStats st = froude::correct_volume(fluid_, cells_, dyn ? &walls_ : nullptr,
+                                                          dyn ? &wall_cells_ : nullptr, kernel_, p_.volume);
   update_eos();
   return st;
 }

@@ -186,6 +186,16 @@ class SphSystem {
  private:
   // The EoS, the fluid cell list and the packed neighbour records at the current state (sweep's first step).
   void pack();
+  // The same for the mixed-precision sweep: its float neighbour arrays (no packed record), and its rates
+  // (engine/sph_sweep_parts.cpp), with the sweep's maxima.
+  void pack_mixed();
+  void mixed_rates(double& max_acc2, double& max_mu, double& max_c);
+  // Fluid particle i's rates from its pair sums: gravity, the open-boundary and coupling zones'
+  // overrides, the SPS stress for the next sweep. Returns |dv/dt|^2.
+  double store_rates(std::uint32_t i, V a, V xs, double dr, const std::array<double, 4>& grad, const V& vi);
+  // dv/dt of a fluid particle at xi from the Monaghan-Kos wall particles (repulsion and friction), with
+  // the time step's viscous measure raised to theirs in mu.
+  V monaghan_kos_walls(const V& xi, const V& vi, double ci, double vol_i, double& mu) const;
   // dv_i/dt of fluid particle i (at xi, periodic image included) due to wall particle k: the fluid-wall
   // terms of sweep() (dynamic walls: pressure, artificial and laminar viscosity; Monaghan-Kos: repulsion
   // and friction), for wall_forces() and plane_stress_x(). Needs update_eos() at the current state.

@@ -61,6 +61,19 @@ std::string density_text(double rho, double rho0, const std::string& where) {
 
 }  // namespace
 
+bool fluid_is_sound(const FluidSet<2>& f, double rho0) {
+  const std::size_t n = f.size();
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_coupling_buffer(f.zone[i])) continue;
+    const bool finite = std::isfinite(f.x[i][0]) && std::isfinite(f.x[i][1]) && std::isfinite(f.v[i][0]) &&
+                        std::isfinite(f.v[i][1]) && std::isfinite(f.rho[i]);
+    bad |= !finite || std::abs(f.rho[i] / rho0 - 1.0) > max_density_deviation;
+  }
+  return bad == 0;
+}
+
 std::optional<std::string> find_unstable_particle(const FluidSet<2>& f, const WallSet<2>& w, double rho0,
                                                   const std::vector<std::string>& bodies, double felt_x_lo,
                                                   double felt_x_hi, BufferWalls* buffer_walls) {

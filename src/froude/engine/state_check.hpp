@@ -29,6 +29,10 @@ struct BufferWalls {
   double x = 0.0;          // its position along the flume, m
 };
 
+// True when every fluid particle but the coupling buffers' is finite and within the density bound
+// (the check above finds nothing in this set); one parallel pass, no allocation.
+bool fluid_is_sound(const FluidSet<2>& fluid, double rho0);
+
 std::optional<std::string> find_unstable_particle(const FluidSet<2>& fluid, const WallSet<2>& walls, double rho0,
                                                   const std::vector<std::string>& bodies = {},
                                                   double felt_x_lo = -std::numeric_limits<double>::infinity(),

@@ -82,8 +82,16 @@ class CoupledEngine final : public EngineBase<2> {
     return view_fluid_;
   }
   const WallSet<2>& walls() const override {
-    if (view_step_ != steps_) build_view();
+    if (walls_step_ != steps_) build_walls_view();
     return view_walls_;
+  }
+  // Each step's check without the merged fluid view (a copy of every particle): the domains' fluid is
+  // checked where it stands, and the view is built only to name a culprit, so the diagnosis is the same.
+  std::optional<std::string> find_unstable(double rho0, const std::vector<std::string>& bodies, double lo, double hi,
+                                           BufferWalls* bw) const override {
+    for (const auto& d : d_)
+      if (!fluid_is_sound(d.engine->fluid(), rho0)) return EngineBase<2>::find_unstable(rho0, bodies, lo, hi, bw);
+    return find_unstable_particle(no_fluid_, walls(), rho0, bodies, lo, hi, bw);
   }
   const SphParams<2>& params() const override { return d_[0].engine->params(); }
   const SweepStats& last_stats() const override {
@@ -174,7 +182,7 @@ class CoupledEngine final : public EngineBase<2> {
   void load_state(io::BinaryReader& in) override {
     for (auto& d : d_) d.engine->load_state(in);
     checkpoint_state(in);
-    view_step_ = -1;
+    view_step_ = walls_step_ = -1;
   }
 
  private:
@@ -257,7 +265,7 @@ class CoupledEngine final : public EngineBase<2> {
       const double out = face.outside(x);
       if (f.zone[i] == kZoneFluid && out >= 0.0) {
         mass_exit_ += f.mass[i];
-        hand_over(to, q, f.x[i][1], d.dx, f.mass[i]);
+        to.hand_over(q, f.x[i][1], d.dx, f.mass[i]);
         keep[i] = 0;
         any_removed = true;
       } else if (is_coupling_buffer(f.zone[i]) && out < 0.0) {
@@ -280,24 +288,6 @@ class CoupledEngine final : public EngineBase<2> {
     }
     if (any_removed) d.engine->coupling_remove(keep);
   }
-  static void hand_over(Domain& to, std::size_t q, double z, double dz, double m) {
-    auto& rows = to.rows[q];
-    if (rows.empty()) return;
-    const double lo = z - 0.5 * dz, hi = z + 0.5 * dz;
-    double given = 0.0;
-    std::size_t nearest = 0;
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const double a = rows[r].at[1] - 0.5 * to.dx, b = rows[r].at[1] + 0.5 * to.dx;
-      const double overlap = std::min(hi, b) - std::max(lo, a);
-      if (overlap > 0.0) {
-        rows[r].store += m * overlap / dz;
-        given += m * overlap / dz;
-      }
-      if (std::abs(rows[r].at[1] - z) < std::abs(rows[nearest].at[1] - z)) nearest = r;
-    }
-    rows[nearest].store += m - given;
-  }
-
   // Each wet row's buffer stays a lattice a spacing apart moving with the flow: with an outflow, a
   // particle is added a spacing behind the innermost one while that leaves room inside the buffer;
   // with an inflow, a spacing beyond the outermost one while that stays inside it; a row with none
@@ -439,7 +429,6 @@ class CoupledEngine final : public EngineBase<2> {
   // not its integrator storage.
   void build_view() const {
     view_fluid_.resize(0);
-    view_walls_.resize(0);
     std::vector<char>& keep = view_keep_;
     for (const auto& d : d_) {
       const auto& f = d.engine->fluid();
@@ -449,6 +438,13 @@ class CoupledEngine final : public EngineBase<2> {
       view_fluid_.append_kept_state(f, keep);
       if (!d.fine)
         for (std::size_t i = first; i < view_fluid_.size(); ++i) view_fluid_.id[i] += kCoarseIdOffset;
+    }
+    view_step_ = steps_;
+  }
+  void build_walls_view() const {
+    view_walls_.resize(0);
+    std::vector<char>& keep = view_keep_;
+    for (const auto& d : d_) {
       const auto& w = d.engine->walls();
       keep.resize(w.size());
       for (std::size_t k = 0; k < w.size(); ++k) keep[k] = d.interior(w.x[k][0]);
@@ -458,7 +454,7 @@ class CoupledEngine final : public EngineBase<2> {
       for (std::size_t k = first_wall; k < view_walls_.size(); ++k)
         view_walls_.id[k] = ids[static_cast<std::size_t>(view_walls_.id[k])];
     }
-    view_step_ = steps_;
+    walls_step_ = steps_;
   }
   template <class F>
   std::vector<V> merged_walls(F&& per_domain) {
@@ -477,7 +473,8 @@ class CoupledEngine final : public EngineBase<2> {
   std::int64_t steps_ = 0;
   double mass_enter_ = 0.0, mass_exit_ = 0.0;
   std::array<std::vector<std::int64_t>, 2> wall_view_id_;  // per domain: wall id -> id in the view (-1: not in it)
-  mutable std::int64_t view_step_ = -1;
+  mutable std::int64_t view_step_ = -1, walls_step_ = -1;
+  const FluidSet<2> no_fluid_;
   mutable FluidSet<2> view_fluid_;
   mutable WallSet<2> view_walls_;
   mutable std::vector<char> view_keep_;

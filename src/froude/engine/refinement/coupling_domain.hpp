@@ -2,6 +2,7 @@
 // its engine, its interfaces, the rows of each interface's buffer and the window it lies in or
 // outside of.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -42,6 +43,25 @@ struct Domain {
     for (const auto& f : faces)
       if (std::abs(f.X - x) < std::abs(best->X - x)) best = &f;
     return *best;
+  }
+  // Mass m of a particle at height z (its cell dz high) from the other domain, into this domain's rows
+  // of face q, by their overlap with the cell (the rest to the nearest row).
+  void hand_over(std::size_t q, double z, double dz, double m) {
+    auto& rs = rows[q];
+    if (rs.empty()) return;
+    const double lo = z - 0.5 * dz, hi = z + 0.5 * dz;
+    double given = 0.0;
+    std::size_t nearest_row = 0;
+    for (std::size_t r = 0; r < rs.size(); ++r) {
+      const double a = rs[r].at[1] - 0.5 * dx, b = rs[r].at[1] + 0.5 * dx;
+      const double overlap = std::min(hi, b) - std::max(lo, a);
+      if (overlap > 0.0) {
+        rs[r].store += m * overlap / dz;
+        given += m * overlap / dz;
+      }
+      if (std::abs(rs[r].at[1] - z) < std::abs(rs[nearest_row].at[1] - z)) nearest_row = r;
+    }
+    rs[nearest_row].store += m - given;
   }
 };
 

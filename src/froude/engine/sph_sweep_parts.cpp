@@ -1,0 +1,146 @@
+// Parts of the force sweep (engine/sph_system.cpp) kept apart: what every fluid particle's sums
+// become (its rates), the Monaghan-Kos walls' terms, and the mixed-precision pass
+// (numerics.precision = "mixed", engine/mixed_pairs.hpp): its neighbour arrays, built straight from
+// the particles in cell order, and its pair sums a cell at a time.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/engine/kernels/cubic_spline.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/sph_system.hpp"
+
+namespace froude {
+
+template <int Dim, class Kernel>
+double SphSystem<Dim, Kernel>::store_rates(std::uint32_t i, V a, V xs, double dr,
+                                           const std::array<double, 4>& grad, const V& vi) {
+  a += p_.gravity;
+  if (fluid_.zone[i] != kZoneFluid) {  // open-boundary buffer: kinematic, rates overridden
+    a = V{};
+    xs = V{};
+    if (fluid_.zone[i] == kZoneInlet || is_coupling_buffer(fluid_.zone[i]))
+      dr = 0.0;  // held: hydrostatic / interpolated
+  }
+  if constexpr (Dim == 2)
+    if (p_.sps)
+      fluid_.tau[i] = p_.sps_model.stress(grad, fluid_.nu_t[i]);  // read by the next sweep (packed copy)
+  fluid_.acc[i] = a;
+  fluid_.drho[i] = dr;
+  if (!is_coupling_buffer(fluid_.zone[i]))
+    fluid_.vmove[i] = vi + xs;  // a coupling buffer's motion: engine/refinement/
+  return norm2(a);
+}
+
+template <int Dim, class Kernel>
+Vec<Dim> SphSystem<Dim, Kernel>::monaghan_kos_walls(const V& xi, const V& vi, double ci, double vol_i,
+                                                    double& mu) const {
+  const V* __restrict wx = walls_.x.data();
+  const V* __restrict wv = walls_.v.data();
+  const V* __restrict wn = walls_.normal.data();
+  const MonaghanKosWall<Dim>& mk = p_.mk;
+  V a{};
+  wall_cells_.for_each_candidate(xi, [&](std::uint32_t j, const V& shift) {
+    const V rij = xi - (wx[j] + shift);
+    const double r2 = norm2(rij);
+    if (r2 >= support2_) return;
+    a += mk.repulsion(xi, vi, ci, wx[j] + shift, wv[j], wn[j], walls_.db_minus[j], walls_.db_plus[j],
+                      walls_.two_sided[j] != 0);
+    const double r = std::sqrt(r2);
+    const V vij = vi - wv[j];
+    a += mk.friction(vol_i, r2, kernel_.grad_factor(r)) * vij;
+    mu = std::max(mu, dt_mu(dot(vij, rij), r2, eta2_));
+  });
+  return a;
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::pack_mixed() {
+  if constexpr (Dim == 2) {
+    update_eos();
+    cells_.build(fluid_.x);
+    const auto& order = cells_.order();
+    const std::size_t n = fluid_.size();
+    MixedNeighbours2D& q = mixed_;
+    q.resize(n);
+    const double rho0 = p_.eos.rho0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = order[k];
+      const double rho = fluid_.rho[i], ir = 1.0 / rho;
+      const auto& t = fluid_.tau[i];  // tau / rho; the sweep takes (tau / rho) / rho
+      q.x[k] = fluid_.x[i][0];
+      q.z[k] = fluid_.x[i][1];
+      q.vx[k] = static_cast<float>(fluid_.v[i][0]);
+      q.vz[k] = static_cast<float>(fluid_.v[i][1]);
+      q.m[k] = static_cast<float>(fluid_.mass[i]);
+      q.p_rho2[k] = static_cast<float>(p_rho2_[i]);
+      q.c[k] = static_cast<float>(fluid_.c[i]);
+      q.rho[k] = static_cast<float>(rho);
+      q.rho_off[k] = static_cast<float>(rho - rho0);
+      q.t0[k] = static_cast<float>(t[0] * ir);
+      q.t1[k] = static_cast<float>(t[1] * ir);
+      q.t2[k] = static_cast<float>(t[2] * ir);
+    }
+    if (p_.walls == WallKind::dynamic) mixed_walls_.fill(walls_, wall_p_rho2_);  // for the fluid-wall pairs
+  }
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::mixed_rates(double& max_acc2, double& max_mu, double& max_c) {
+  if constexpr (Dim == 2) {
+    const std::size_t n = fluid_.size();
+    const bool dyn = p_.walls == WallKind::dynamic;
+    const MixedNeighbours2D& q = mixed_;
+    MixedSums2D& S = mixed_sums_;
+    S.resize(n);
+    // The fluid's pair sums (fluid and dynamic walls) in float, a cell at a time (engine/mixed_pairs.hpp).
+    const std::int64_t ncells = cells_.num_cells();
+#pragma omp parallel for schedule(dynamic, 32)
+    for (std::int64_t c = 0; c < ncells; ++c) {
+      const std::uint32_t b = cells_.cell_begin(c), e = cells_.cell_begin(c + 1);
+      if (b == e) continue;
+      const V x{{q.x[b], q.z[b]}};
+      typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+      const int nr = cells_.neighbour_ranges(x, ranges);  // the same for every particle of the cell
+      typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
+      const int nwr = dyn ? wall_cells_.neighbour_ranges(x, wranges) : 0;
+      mixed_fluid_pairs_2d(mixed_params_, q, b, e - b, ranges, nr, dyn ? &mixed_walls_ : nullptr, wranges,
+                           nwr, S);
+    }
+    // Each particle's rates from its sums; Monaghan-Kos walls in double, as in the double sweep.
+    const auto& order = cells_.order();
+    const double* __restrict m = fluid_.mass.data();
+    double acc2 = 0.0, mu_max = 0.0, c_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : acc2, mu_max, c_max)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = order[k];
+      const V vi = fluid_.v[i];
+      const double ci = fluid_.c[i];
+      V a{{S.ax[k], S.az[k]}};
+      double mu = S.mu[k];
+      if (!dyn) a += monaghan_kos_walls(fluid_.x[i], vi, ci, m[i] / fluid_.rho[i], mu);
+      acc2 = std::max(acc2, store_rates(i, a, V{{S.xsx[k], S.xsz[k]}}, S.dr[k],
+                                        {S.g0[k], S.g1[k], S.g2[k], S.g3[k]}, vi));
+      mu_max = std::max(mu_max, mu);
+      c_max = std::max(c_max, ci);
+    }
+    max_acc2 = acc2, max_mu = mu_max, max_c = c_max;
+  }
+}
+
+template double SphSystem<2, WendlandC2<2>>::store_rates(std::uint32_t, V, V, double,
+                                                         const std::array<double, 4>&, const V&);
+template double SphSystem<2, CubicSpline<2>>::store_rates(std::uint32_t, V, V, double,
+                                                          const std::array<double, 4>&, const V&);
+template Vec<2> SphSystem<2, WendlandC2<2>>::monaghan_kos_walls(const V&, const V&, double, double,
+                                                                double&) const;
+template Vec<2> SphSystem<2, CubicSpline<2>>::monaghan_kos_walls(const V&, const V&, double, double,
+                                                                 double&) const;
+template void SphSystem<2, WendlandC2<2>>::pack_mixed();
+template void SphSystem<2, CubicSpline<2>>::pack_mixed();
+template void SphSystem<2, WendlandC2<2>>::mixed_rates(double&, double&, double&);
+template void SphSystem<2, CubicSpline<2>>::mixed_rates(double&, double&, double&);
+
+}  // namespace froude
