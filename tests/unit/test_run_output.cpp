@@ -215,6 +215,30 @@ TEST(RunOutput, WallParticlesAreInTheInstabilityCheck) {
   EXPECT_TRUE(has(*find_unstable_particle(f, w, rho0), "fluid particle id"));
 }
 
+// The refined run's quick check of its domains' fluid (fluid_is_sound) flags exactly what the full
+// check names, coupling-buffer particles aside (they are not in the merged view it names them from).
+TEST(RunOutput, QuickFluidCheckAgreesWithTheFullCheck) {
+  const Simulation sim(parse_case_string(kTank));
+  FluidSet<2> f = sim.engine().fluid();
+  const WallSet<2> none;
+  const double rho0 = 1000.0;
+  const auto agree = [&] { return fluid_is_sound(f, rho0) == !find_unstable_particle(f, none, rho0).has_value(); };
+  EXPECT_TRUE(fluid_is_sound(f, rho0));
+  for (double rho : {1.49 * rho0, 1.51 * rho0, 0.49 * rho0, 0.51 * rho0}) {
+    f.rho[5] = rho;
+    EXPECT_TRUE(agree()) << rho;
+  }
+  f.rho[5] = 1.51 * rho0;
+  EXPECT_FALSE(fluid_is_sound(f, rho0));
+  f.zone[5] = kZoneCoupled;  // a coupling buffer's particle is the other domain's to check
+  EXPECT_TRUE(fluid_is_sound(f, rho0));
+  f.zone[5] = kZoneFluid;
+  f.rho[5] = rho0;
+  f.v[9][0] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(fluid_is_sound(f, rho0));
+  EXPECT_TRUE(agree());
+}
+
 // velocity = [1e300, 0] stopped as "dt fell below dt_min" with no particle (issue 18): the
 // diagnosis now names the particle with the largest acceleration and where it is.
 TEST(RunOutput, TimeStepCollapseNamesAParticle) {

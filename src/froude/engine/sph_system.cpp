@@ -236,21 +236,19 @@ void SphSystem<Dim, Kernel>::sweep() {
     const std::size_t nw = walls_.size();
     const bool wall_diffuse = diffuse && p_.wall_diffusion;
     const double* __restrict wrho_k = walls_.rho.data();
-    // The fluid neighbour kk (cell order): the packed record, or in mixed precision the float fields
-    // (the density as rho0 + its float offset).
-    const double rho0 = p_.eos.rho0;
+    // The fluid neighbour kk (cell order): the packed record, or in mixed precision the particle's own
+    // double fields (the walls' continuity stays double in both).
     const auto neighbour = [&](std::uint32_t kk) {
       struct {
         V x, v;
         double m, rho;
       } r;
-      if constexpr (Dim == 2)
-        if (mixed) {
-          const MixedNeighbours2D& M = mixed_;
-          r = {V{{M.x[kk], M.z[kk]}}, V{{M.vx[kk], M.vz[kk]}}, M.m[kk], rho0 + M.rho_off[kk]};
-          return r;
-        }
-      r = {nb[kk].x, nb[kk].v, nb[kk].m, nb[kk].rho};
+      if (mixed) {
+        const std::uint32_t j = order[kk];
+        r = {fluid_.x[j], fluid_.v[j], fluid_.mass[j], fluid_.rho[j]};
+      } else {
+        r = {nb[kk].x, nb[kk].v, nb[kk].m, nb[kk].rho};
+      }
       return r;
     };
 #pragma omp parallel for schedule(dynamic, 64)
