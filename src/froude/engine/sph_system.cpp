@@ -107,8 +107,8 @@ void SphSystem<Dim, Kernel>::pack() {
 template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::sweep() {
   const double t0 = omp_get_wtime();
-  const bool mixed =
-      Dim == 2 && p_.mixed_precision;  // numerics.precision = "mixed": engine/sph_mixed_sweep.cpp
+  // numerics.precision = "mixed": float neighbour arrays and a per-cell pass (engine/sph_sweep_parts.cpp).
+  const bool mixed = Dim == 2 && p_.mixed_precision;
   if (mixed)
     pack_mixed();
   else
@@ -194,8 +194,8 @@ void SphSystem<Dim, Kernel>::sweep() {
         const int nwr = wall_cells_.neighbour_ranges(xi, ranges);
         for (int q = 0; q < nwr; ++q) {
           const V xs_i = xi - ranges[q].shift;
-          for (std::uint32_t j = ranges[q].begin; j < ranges[q].end;
-               ++j) {  // walls are stored sorted by cell
+          // Walls are stored sorted by cell.
+          for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {
             const V rij = xs_i - wx[j];
             const double r2 = norm2(rij);
             if (r2 >= support2) continue;
