@@ -121,8 +121,8 @@ template <class Kernel, bool kLaminar, bool kSps, bool kDiffuse, bool kXsph>
             a0 += lam * vx;
             a1 += lam * vz;
           }
-          if constexpr (kSps) {  // the SPS stress divergence (seed eq. 16), the velocity gradient for the
-                                 // next sweep
+          // The SPS stress divergence (seed eq. 16), and the velocity gradient for the next sweep's stress.
+          if constexpr (kSps) {
             const float gw0 = F * rx, gw1 = F * rz;
             add_sps_divergence(mj, t0i[l] + t0j, t1i[l] + t1j, t2i[l] + t2j, gw0, gw1, a0, a1);
             const float vol = mj / rhoj;

@@ -9,6 +9,13 @@ namespace froude {
 
 namespace {
 
+// Particle i's position, velocity and density are all finite.
+template <class Set>
+bool finite_state(const Set& s, std::size_t i) {
+  return std::isfinite(s.x[i][0]) && std::isfinite(s.x[i][1]) && std::isfinite(s.v[i][0]) &&
+         std::isfinite(s.v[i][1]) && std::isfinite(s.rho[i]);
+}
+
 // One parallel pass over a particle set: the first non-finite particle (`bad`, n when none) and the
 // largest density deviation with its lowest index (`worst`).
 // (the density deviation of particles with x outside [felt_lo, felt_hi] goes to `unfelt_dev` and
@@ -22,9 +29,7 @@ void scan(const Set& s, double rho0, double felt_lo, double felt_hi, std::size_t
   auto felt = [&](std::size_t i) { return s.x[i][0] >= felt_lo && s.x[i][0] <= felt_hi; };
 #pragma omp parallel for schedule(static) reduction(max : dev, dev_out) reduction(min : first_bad)
   for (std::size_t i = 0; i < n; ++i) {
-    const bool finite = std::isfinite(s.x[i][0]) && std::isfinite(s.x[i][1]) && std::isfinite(s.v[i][0]) &&
-                        std::isfinite(s.v[i][1]) && std::isfinite(s.rho[i]);
-    if (!finite) first_bad = std::min(first_bad, i);
+    if (!finite_state(s, i)) first_bad = std::min(first_bad, i);
     const double d = std::abs(s.rho[i] / rho0 - 1.0);
     if (felt(i))
       dev = std::max(dev, d);
@@ -67,9 +72,7 @@ bool fluid_is_sound(const FluidSet<2>& f, double rho0) {
 #pragma omp parallel for schedule(static) reduction(| : bad)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_coupling_buffer(f.zone[i])) continue;
-    const bool finite = std::isfinite(f.x[i][0]) && std::isfinite(f.x[i][1]) && std::isfinite(f.v[i][0]) &&
-                        std::isfinite(f.v[i][1]) && std::isfinite(f.rho[i]);
-    bad |= !finite || std::abs(f.rho[i] / rho0 - 1.0) > max_density_deviation;
+    bad |= !finite_state(f, i) || std::abs(f.rho[i] / rho0 - 1.0) > max_density_deviation;
   }
   return bad == 0;
 }
