@@ -6,8 +6,10 @@ usage:
   froude_plot.py study STUDY_DIR           the study's figures (STUDY_DIR/figures), every case's figures
                                            (STUDY_DIR/cases/<case>/figures) and STUDY_DIR/report.html
 
-A run folder is what `froude run` writes for a flume case: jump_profile.csv (required), bed_shear.csv,
-velocity_profiles.csv, summary.json, resolved.toml, frames.pvd + frames/*.vtp (all optional). A study
+A run folder is what `froude run` writes for a flume case: jump_profile.csv, bed_shear.csv,
+velocity_profiles.csv, summary.json, resolved.toml, frames.pvd + frames/*.vtp. A figure whose file is
+missing (a run stopped before its averaging window has no jump_profile.csv) is left out with a message
+and exit 2; the others are still made (the snapshot shows where a stopped run stood). A study
 folder is what `froude study` writes: study.csv (required), study_columns.csv, study.json and
 cases/<case>/ (one run folder per row). Missing values are left out of the figures, never guessed.
 
@@ -252,8 +254,7 @@ class Run:
         self.dir = Path(folder)
         if not self.dir.is_dir():
             raise InputError(f"{self.dir}: no such run folder")
-        self.profile = read_csv(self.dir / "jump_profile.csv", ["x", "depth_mean"],
-                                "the time-averaged profile a flume run writes")
+        self._profile = None
         self.resolved = read_toml(self.dir / "resolved.toml")
         self.summary = read_json(self.dir / "summary.json")
         j = self.summary.get("jump")
@@ -281,6 +282,16 @@ class Run:
         numerics = self.resolved.get("numerics") if isinstance(self.resolved.get("numerics"), dict) else {}
         self.dx = num(numerics.get("dx"))
         self.features = self._features()
+
+    @property
+    def profile(self):
+        """jump_profile.csv, read when a figure first needs it: a run stopped (interrupted, unstable)
+        before its averaging window has none, and its other figures (the snapshot) are still made."""
+        if self._profile is None:
+            self._profile = read_csv(self.dir / "jump_profile.csv", ["x", "depth_mean"],
+                                     "the time-averaged profile; a flume run writes it when its averaging "
+                                     "window (time.average_from on) has samples")
+        return self._profile
 
     def j(self, key):
         return num(self.jump.get(key))
@@ -514,8 +525,11 @@ def fig_velocity_profiles(run, out, written):
         return None
     n = len(st)
     fig, axes = plt.subplots(1, n, figsize=(min(3.2 * n + 1, 16), 4.2), sharey=True, squeeze=False)
-    p = run.profile
-    eta = p.get("eta_mean")
+    try:
+        p = run.profile
+        eta = p.get("eta_mean")
+    except InputError:  # the profiles are drawn without the surface line
+        p, eta = None, None
     for ax, (xs, z, u, sd) in zip(axes[0], st):
         if np.isfinite(sd).any():
             okb = np.isfinite(sd)

@@ -12,6 +12,7 @@
 #  - a run into a folder that holds a run is refused (exit 2) unless --overwrite; the temporaries of
 #    a killed run are removed at the start;
 #  - Ctrl-C or SIGTERM during a large set-up (run and check) stops within 2 s: exit 130, nothing written;
+#  - `froude plot` of a run stopped before its averaging window still draws its snapshot;
 #  - help texts exist.
 set -uo pipefail
 froude="$1"; cases="$2"; work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -55,6 +56,14 @@ check "every frame listed in the pvd exists" 'for f in $(grep -o "frames/frame_[
 check "unstable exit code 3 (got $rc)" '[ $rc -eq 3 ]'
 check "diagnosis names time, step and quantity" 'grep -q "unstable at t = " "$work/e5" && grep -q "step" "$work/e5" && grep -q "numerics.dt_min" "$work/e5"'
 check "unstable summary kept" 'grep -q "\"status\": \"unstable\"" "$work/unst/summary.json" && [ -s "$work/unst/series.csv" ]'
+
+# plot of a run stopped before its averaging window (no jump_profile.csv): the snapshot of where it
+# stood is still drawn, and the message names the missing file, not a missing matplotlib.
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  "$froude" plot "$work/unst" > "$work/o6" 2> "$work/e6"
+  check "plot of a stopped run draws its snapshot" '[ -s "$work/unst/figures/snapshot.png" ]'
+  check "plot of a stopped run names the missing profile" 'grep -q "jump_profile.csv" "$work/e6" && ! grep -q "matplotlib" "$work/e6"'
+fi
 
 # analyse: a folder that is not a run's output is refused, naming the missing file; nothing is written.
 mkdir -p "$work/empty"

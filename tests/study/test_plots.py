@@ -473,14 +473,19 @@ class RunCommandTest(unittest.TestCase):
         self.assertTrue(is_png(case / "figures" / "depth_profile.png"))
         self.assertFalse((case / "figures" / "snapshot.png").exists())
 
-    def test_exit_2_without_jump_profile(self):
+    def test_exit_2_without_jump_profile_snapshot_still_made(self):
+        # A run stopped before its averaging window (interrupted, unstable) has frames but no profile:
+        # the snapshot, which shows where it stood, is still drawn; the message names the missing file.
         case = self.root / "run"
-        write_case(case, "x", 1.0, 3.0, 3.8, 0.3, False)
+        write_case(case, "x", 1.0, 3.0, 3.8, 0.3, True)
         (case / "jump_profile.csv").unlink()
         p = subprocess.run([PY, str(SCRIPT), "run", str(case)], capture_output=True, text=True, timeout=60)
         self.assertEqual(p.returncode, 2)
         self.assertIn("jump_profile.csv", p.stderr)
         self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+        self.assertTrue(is_png(case / "figures" / "snapshot.png"))
+        self.assertTrue(is_png(case / "figures" / "velocity_profiles.png"))
+        self.assertFalse((case / "figures" / "depth_profile.png").exists())
 
     def test_exit_2_missing_frame_other_figures_made(self):
         case = self.root / "run"
