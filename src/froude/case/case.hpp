@@ -179,6 +179,7 @@ struct CaseSpec {
   int sort_every = 20;               // steps between re-sorting particles by cell, [1, 100000]
   int verlet_euler_every = 40;       // verlet: every N-th step is a first-order step (Monaghan 1989), [1, 100000]
   int wall_layers = 0;               // dynamic walls: layers (0 = enough to cover the kernel support)
+  double wall_density_floor = 1.0;   // dynamic walls: rho_wall >= this x rho0, [0.9, 1] (1: Hughes & Graham 2010)
   DensityFilterKind density_filter = DensityFilterKind::none;  // Shepard / MLS every filter_every steps
   int filter_every = 30;             // steps, [1, 100000] (the seed: 30)
   VolumeCorrection volume_correction = VolumeCorrection::none;  // filters/volume_correction.hpp

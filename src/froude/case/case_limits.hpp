@@ -33,6 +33,7 @@ inline constexpr Range dt_min = positive();
 inline constexpr Range sort_every = closed(1, 100000);
 inline constexpr Range verlet_euler_every = closed(1, 100000);
 inline constexpr Range wall_layers = closed(0, 20);
+inline constexpr Range wall_density_floor = closed(0.9, 1.0);  // fraction of rho0
 inline constexpr Range filter_every = closed(1, 100000);
 inline constexpr Range volume_correction_every = closed(1, 100000);
 inline constexpr Range volume_correction_blend = {0.0, 1.0, true, false};  // (0, 1]

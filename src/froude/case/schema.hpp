@@ -167,6 +167,11 @@ inline constexpr KeyDef kNumericsKeys[] = {
      .meaning = "verlet: every N-th step is a first-order step that couples the leapfrog's two solutions again"},
     {.name = "wall_layers", .type = "integer", .def = "0", .range = &lim::wall_layers,
      .meaning = "dynamic walls: layers of wall particles; 0 = ⌈2h/dx⌉ (covers the kernel support)"},
+    {.name = "wall_density_floor", .type = "float", .def = "1.0", .range = &lim::wall_density_floor,
+     .allowed = "< 1 only with dynamic walls",
+     .meaning = "dynamic walls: each wall particle's density is held ≥ this × ρ0 and its pressure ≥ 0 (1: Hughes & "
+                "Graham 2010's ρ ≥ ρ0, which rectifies the fluid's fluctuations into a bed pressure that ratchets up "
+                "under a fast stream; 0.98 lets the wall follow them; docs/models.md)"},
     {.name = "density_filter", .type = "string", .def = "\"none\"", .choices = names_of<enum_tables::density_filter>,
      .meaning = "density re-initialisation of the fluid every filter_every steps (MLS falls back to Shepard where "
                 "its matrix is singular)"},

@@ -332,6 +332,10 @@ void check_numerics_rest(const CaseSpec& s) {
   check_range("numerics.sort_every", s.sort_every, lim::sort_every);
   check_range("numerics.verlet_euler_every", s.verlet_euler_every, lim::verlet_euler_every);
   check_range("numerics.wall_layers", s.wall_layers, lim::wall_layers);
+  check_range("numerics.wall_density_floor", s.wall_density_floor, lim::wall_density_floor);
+  if (s.wall_density_floor < 1.0 && s.walls != WallKind::dynamic)
+    throw CaseError("numerics.wall_density_floor", "applies to dynamic walls only (numerics.walls = \"dynamic\"); "
+                                                   "Monaghan-Kos walls carry no density");
   check_refinement(s);
   // Enums built in code from out-of-range integers.
   if (to_string(s.kernel) == "<invalid>") throw CaseError("numerics.kernel", "invalid enum value");

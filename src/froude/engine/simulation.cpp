@@ -169,6 +169,7 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
     p.alpha = spec.artificial_viscosity;
     p.wall_av = spec.wall_artificial_viscosity;
     p.wall_diffusion = spec.wall_density_diffusion;
+    p.wall_density_floor = spec.wall_density_floor;
     p.xsph_eps = spec.xsph_epsilon;
     p.nu = spec.laminar_viscosity;
     p.sps = spec.turbulence == Turbulence::sps;

@@ -64,9 +64,11 @@ void SphSystem<Dim, Kernel>::update_eos() {
   const std::size_t nw = walls_.size();
   wall_p_rho2_.resize(nw);
   if (p_.walls == WallKind::dynamic) {
+    // A wall pulls on no fluid: below rho0 (numerics.wall_density_floor < 1) its pressure is 0, not Tait's
+    // tension (at the default floor rho >= rho0 it never is negative).
     for (std::size_t k = 0; k < nw; ++k) {
       const double rho = walls_.rho[k];
-      walls_.p[k] = eos.pressure(rho);
+      walls_.p[k] = std::max(eos.pressure(rho), 0.0);
       walls_.c[k] = eos.sound_speed(rho);
       wall_p_rho2_[k] = walls_.p[k] / (rho * rho);
     }
@@ -76,7 +78,11 @@ void SphSystem<Dim, Kernel>::update_eos() {
 template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::after_density_update() {
   if (p_.walls != WallKind::dynamic) return;
-  const double rho0 = p_.eos.rho0;
+  // The wall's continuity integrates d/dt sum_f m_f W_wf exactly (its density is the start's plus the
+  // change of its fluid neighbours' kernel sum); a floor that cuts each dip below it keeps the rise after
+  // it, so under fluctuating fluid the density ratchets up (Hughes & Graham 2010's floor is rho0; a
+  // floor a little below it lets the fluctuations pass; numerics.wall_density_floor, docs/models.md).
+  const double rho0 = p_.eos.rho0 * p_.wall_density_floor;
   for (auto& r : walls_.rho) r = std::max(r, rho0);
 }
 

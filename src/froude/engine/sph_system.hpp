@@ -51,6 +51,7 @@ struct SphParams {
   double alpha = 0.0;       // artificial viscosity (seed eq. 6)
   bool wall_av = true;      // artificial viscosity in fluid-wall pairs too (dynamic walls); off = free-slip bed
   bool wall_diffusion = false;  // dynamic walls: the density-diffusion term from the fluid neighbours in their continuity
+  double wall_density_floor = 1.0;  // dynamic walls: rho >= this x rho0 (after_density_update), p >= 0
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
   double nu = 0.0;          // laminar kinematic viscosity (Lo & Shao), m^2/s; 0 = off
@@ -95,7 +96,7 @@ class SphSystem {
 
   // Dynamic walls integrate their density with the fluid's scheme; Monaghan-Kos walls do not.
   bool integrate_wall_density() const { return p_.walls == WallKind::dynamic && walls_.size() > 0; }
-  // Hughes & Graham (2010) correction for dynamic walls: rho_wall >= rho0.
+  // Hughes & Graham (2010) correction for dynamic walls: rho_wall >= rho0 (times wall_density_floor).
   void after_density_update();
 
   // Evaluate all rates at the current state (EoS, neighbour lists, pair sums).
