@@ -171,7 +171,8 @@ inline constexpr KeyDef kNumericsKeys[] = {
      .allowed = "< 1 only with dynamic walls",
      .meaning = "dynamic walls: each wall particle's density is held ≥ this × ρ0 and its pressure ≥ 0 (1: Hughes & "
                 "Graham 2010's ρ ≥ ρ0, which rectifies the fluid's fluctuations into a bed pressure that ratchets up "
-                "under a fast stream; 0.98 lets the wall follow them; docs/models.md)"},
+                "under a roller; below 1 the wall follows them but a dry wall is softer: a splash can pass a thin "
+                "gate lip; docs/models.md)"},
     {.name = "density_filter", .type = "string", .def = "\"none\"", .choices = names_of<enum_tables::density_filter>,
      .meaning = "density re-initialisation of the fluid every filter_every steps (MLS falls back to Shepard where "
                 "its matrix is singular)"},
