@@ -140,6 +140,14 @@ TEST(CaseChecks, MaxFluidLossRange) {
   EXPECT_EQ(parse_case_string(kTank).max_fluid_loss, 0.01);
 }
 
+TEST(CaseChecks, WallDensityFloorRangeAndWalls) {
+  const std::string e = case_error(kTank, {"numerics.wall_density_floor=0.5"});
+  EXPECT_TRUE(has(e, "numerics.wall_density_floor | ") && has(e, "[0.9, 1]")) << e;
+  const std::string mk = case_error(kTank, {"numerics.walls=\"monaghan_kos\"", "numerics.wall_density_floor=0.98"});
+  EXPECT_TRUE(has(mk, "numerics.wall_density_floor | ") && has(mk, "dynamic walls only")) << mk;
+  EXPECT_EQ(parse_case_string(kTank).wall_density_floor, 1.0);
+}
+
 // Two overlapping blocks gave coincident particle pairs and extra mass (issue 18).
 TEST(CaseChecks, OverlappingFluidBlocksAreAnError) {
   const std::string two = kTank + "\n[[fluid]]\nmin = [0.25, 0.0]\nmax = [1.0, 0.5]\n";
