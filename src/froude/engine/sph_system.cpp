@@ -82,8 +82,8 @@ void SphSystem<Dim, Kernel>::after_density_update() {
   // change of its fluid neighbours' kernel sum); a floor that cuts each dip below it keeps the rise after
   // it, so under fluctuating fluid the density ratchets up (Hughes & Graham 2010's floor is rho0; a
   // floor a little below it lets the fluctuations pass; numerics.wall_density_floor, docs/models.md).
-  const double rho0 = p_.eos.rho0 * p_.wall_density_floor;
-  for (auto& r : walls_.rho) r = std::max(r, rho0);
+  const double floor = p_.eos.rho0 * p_.wall_density_floor;
+  for (auto& r : walls_.rho) r = std::max(r, floor);
 }
 
 template <int Dim, class Kernel>

@@ -257,14 +257,14 @@ bool draw_figures(const std::string& what, const fs::path& dir) {
   };
   const std::string cmd = quote(python) + " " + quote(plot) + " " + what + " " + quote(dir.string());
   const int rc = std::system(cmd.c_str());
-  const int status = WIFEXITED(rc) ? WEXITSTATUS(rc) : rc;
+  const int status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;  // -1: killed by a signal
   if (status == 2) {  // the script's "bad input": its message names the file; the other figures are made
     std::fprintf(stderr, "warning: some figures not drawn (the message above names what they need)\n");
     return false;
   }
   if (rc != 0) {
     std::fprintf(stderr, "warning: figures not drawn (%s exited with %d; it needs python3-matplotlib: scripts/install-deps.sh)\n",
-                 plot.c_str(), status);
+                 plot.c_str(), WIFEXITED(rc) ? status : rc);
     return false;
   }
   return true;
