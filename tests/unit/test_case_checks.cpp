@@ -201,6 +201,46 @@ TEST(CaseChecks, NamedWarnings) {
   EXPECT_TRUE(has(f[0], "fluid[1]: ") && has(f[0], "outside every container")) << f[0];
 }
 
+// An inlet flume whose outlet lies within about 9 conjugate depths of the toe is warned of (the basin
+// study, docs/validation.md): y1 = 0.1 m at F1 = 3.5 gives Belanger's y2 = 0.4475 m (y2/y1 = 4.475),
+// so a toe held at 1.5 m needs the basin to reach past 1.5 + 9 x 0.4475 = 5.53 m.
+TEST(CaseChecks, ShortBasinIsWarnedOf) {
+  const std::string flume = R"(
+[numerics]
+dx = 0.02
+[time]
+end = 0.1
+[flume]
+length = 6.0
+wall_height = 0.8
+jump_start = 1.5
+[flume.inlet]
+depth = 0.1
+froude = 3.5
+hold_toe_at = 1.5
+[flume.outlet]
+depth = 0.42
+)";
+  auto basin = [](const std::vector<std::string>& w) {
+    std::vector<std::string> out;
+    for (const auto& s : w)
+      if (has(s, "flume.length: ")) out.push_back(s);
+    return out;
+  };
+  EXPECT_TRUE(basin(warnings_of(flume)).empty());  // 4.5 m = 10.1 y2
+  const auto w = basin(warnings_of(flume, {"flume.length=5.0"}));  // 3.5 m = 7.8 y2
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(has(w[0], "7.8 y2 of basin past the toe (flume.inlet.hold_toe_at = 1.5 m; Belanger's y2 = 0.447 m"))
+      << w[0];
+  EXPECT_EQ(basin(warnings_of(flume, {"flume.length=5.6"})).size(), 0u);  // 4.1 m = 9.2 y2
+  // Without a toe target the initial step stands for the toe.
+  std::string no_target = flume;
+  no_target.erase(no_target.find("hold_toe_at = 1.5\n"), std::string("hold_toe_at = 1.5\n").size());
+  const auto s = basin(warnings_of(no_target, {"flume.length=5.0"}));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(has(s[0], "(flume.jump_start = 1.5 m;")) << s[0];
+}
+
 // The memory estimate (engine/memory_estimate.hpp): the particle counts times the bytes of every array a
 // particle carries, plus the neighbour grids. Above numerics.max_memory_gb the case is refused with the
 // key that drives it: dx for the particles, domain.max for a grid over a huge, nearly empty domain.

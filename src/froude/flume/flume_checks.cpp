@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 
 #include "froude/core/error.hpp"
+#include "froude/flume/jump.hpp"
 
 namespace froude::geometry {
 
@@ -68,12 +70,40 @@ void warn_flume(const Flume& f, std::vector<std::string>& warnings) {
   }
 }
 
+// An inlet flume's basin past the toe (its target, else the initial step): shorter than about 9 of
+// Belanger's conjugate depths, the outlet's drain sits in the jump's reach and biases it. Measured on
+// cases/free_jump_inlet.toml (studies/basin_length.toml, docs/validation.md, the shortest basin):
+// y2/y1 against Belanger's -0.04 % at 10 y2 past the toe, -2.6 % at 7.8 y2, -5.1 % at 6 y2, -13.8 %
+// at 4.5 y2.
+constexpr double kShortestBasinY2 = 9.0;
+void warn_short_basin(const Flume& f, double g, std::vector<std::string>& warnings) {
+  if (!f.inlet || !f.outlet || !(f.inlet->depth > 0.0) || !(g > 0.0)) return;
+  const char* key = "flume.jump_start";
+  std::optional<double> toe = f.jump_start;
+  if (f.outlet->hold_toe_at) toe = f.outlet->hold_toe_at, key = "flume.outlet.hold_toe_at";
+  if (f.inlet->hold_toe_at) toe = f.inlet->hold_toe_at, key = "flume.inlet.hold_toe_at";
+  if (!toe) return;
+  const double F1 = std::abs(f.inlet->velocity) / std::sqrt(g * f.inlet->depth);
+  const double y2 = f.inlet->depth * diagnostics::belanger_ratio(F1);
+  const double past = f.length - *toe;
+  if (!(y2 > 0.0) || past >= kShortestBasinY2 * y2) return;
+  warnings.push_back(fmt::format(
+      "flume.length: only {:.3g} m = {:.2g} y2 of basin past the toe ({} = {:.6g} m; Belanger's y2 = {:.3g} m at the "
+      "inlet's F1 = {:.3g}); under about {:.0f} y2 the outlet biases a free jump (y2/y1 -2.6 % from Belanger's at "
+      "7.8 y2, -14 % at 4.5 y2: docs/validation.md, the shortest basin): lengthen the flume unless an obstacle ends "
+      "the jump",
+      past, past / y2, key, *toe, y2, F1, kShortestBasinY2));
+}
+
 }  // namespace
 
 void check_flume_geometry(const CaseSpec& spec, const FlumeLayout& flume, std::vector<std::string>& warnings) {
   check_extent(spec, flume);
   check_jump_positions(spec, flume);
-  if (spec.flume) warn_flume(*spec.flume, warnings);
+  if (spec.flume) {
+    warn_flume(*spec.flume, warnings);
+    warn_short_basin(*spec.flume, std::hypot(spec.gravity[0], spec.gravity[1]), warnings);
+  }
 }
 
 }  // namespace froude::geometry
