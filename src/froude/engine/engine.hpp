@@ -26,6 +26,8 @@ class EngineBase {
   virtual bool wants_priming_step() const = 0;
   virtual double dt_estimate() const = 0;
   virtual const FluidSet<Dim>& fluid() const = 0;
+  // fluid().size() without building fluid() (a coupled engine merges its domains into it on demand).
+  virtual std::size_t fluid_count() const { return fluid().size(); }
   virtual const WallSet<Dim>& walls() const = 0;
   virtual const SphParams<Dim>& params() const = 0;
   virtual const SweepStats& last_stats() const = 0;

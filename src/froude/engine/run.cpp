@@ -316,7 +316,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
         break;
       }
       sim.step();
-      particle_steps += static_cast<double>(sim.engine().fluid().size());
+      particle_steps += static_cast<double>(sim.engine().fluid_count());
       outputs_due(false);
       if (observer && observer->stop_due()) {  // its goal reached (a flume's jump.stop_when_steady: steady, toe on target)
         steady_stop = sim.time();

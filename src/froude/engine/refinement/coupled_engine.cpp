@@ -81,6 +81,13 @@ class CoupledEngine final : public EngineBase<2> {
     if (view_step_ != steps_) build_view();
     return view_fluid_;
   }
+  std::size_t fluid_count() const override {
+    if (view_step_ == steps_) return view_fluid_.size();
+    std::size_t n = 0;
+    for (const auto& d : d_)
+      for (const auto z : d.engine->fluid().zone) n += is_coupling_buffer(z) ? 0u : 1u;
+    return n;
+  }
   const WallSet<2>& walls() const override {
     if (walls_step_ != steps_) build_walls_view();
     return view_walls_;
