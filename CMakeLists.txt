@@ -51,25 +51,18 @@ target_compile_definitions(froude_lib PUBLIC FROUDE_VERSION="${PROJECT_VERSION}"
 set(FROUDE_PYTHON "/usr/bin/python3" CACHE FILEPATH "python3 with matplotlib, for the figures")
 target_compile_definitions(froude_lib PRIVATE FROUDE_PYTHON="${FROUDE_PYTHON}"
   FROUDE_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/froude_plot.py")
-# The commit this build comes from, taken at configure time: `git describe --always --dirty` when
-# the source is a git checkout (.git is a folder, or a file in a worktree), else "unknown" (a
-# tarball). Reconfigure (cmake -S . -B build) to refresh it after committing.
-set(FROUDE_GIT_COMMIT "unknown")
-if(EXISTS "${CMAKE_SOURCE_DIR}/.git")
-  find_package(Git QUIET)
-  if(GIT_FOUND)
-    execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty
-                    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
-                    OUTPUT_VARIABLE froude_describe OUTPUT_STRIP_TRAILING_WHITESPACE
-                    RESULT_VARIABLE froude_describe_rc ERROR_QUIET)
-    if(froude_describe_rc EQUAL 0 AND NOT froude_describe STREQUAL "")
-      set(FROUDE_GIT_COMMIT "${froude_describe}")
-    endif()
-  endif()
-endif()
-message(STATUS "froude ${PROJECT_VERSION}, commit ${FROUDE_GIT_COMMIT}")
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/froude/core/version.cpp PROPERTIES
-  COMPILE_DEFINITIONS "FROUDE_GIT_COMMIT=\"${FROUDE_GIT_COMMIT}\"")
+# The commit this build comes from, taken at every build (not only at configure time): `git describe
+# --always --dirty` when the source is a git checkout (.git is a folder, or a file in a worktree),
+# else "unknown" (a tarball). cmake/write_commit.cmake rewrites the header only when it changed, so
+# a new commit recompiles one file (src/froude/core/version.cpp).
+find_package(Git QUIET)
+set(FROUDE_COMMIT_HEADER "${CMAKE_BINARY_DIR}/generated/froude_commit.hpp")
+add_custom_target(froude_commit ALL
+  COMMAND "${CMAKE_COMMAND}" -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${FROUDE_COMMIT_HEADER} -DGIT=${GIT_EXECUTABLE}
+          -P "${CMAKE_SOURCE_DIR}/cmake/write_commit.cmake"
+  BYPRODUCTS "${FROUDE_COMMIT_HEADER}" VERBATIM)
+add_dependencies(froude_lib froude_commit)
+target_include_directories(froude_lib PRIVATE "${CMAKE_BINARY_DIR}/generated")
 
 add_executable(froude apps/froude.cpp)
 target_link_libraries(froude PRIVATE froude_lib CLI11::CLI11 froude_warnings)

@@ -101,6 +101,13 @@ check "missing case file exits 2 naming it (got $rc)" '[ $rc -eq 2 ] && grep -q 
 # Version: --version and summary.json name the version and the commit.
 "$froude" --version > "$work/v" 2>&1; rc=$?
 check "--version exits 0 and names the commit" '[ $rc -eq 0 ] && grep -q "^froude [0-9][0-9.]* (commit [^)]*)" "$work/v"'
+# The commit is the source tree's at build time, not at configure time (cmake/write_commit.cmake): in a
+# git checkout it is the HEAD's abbreviated hash (the tests run after the build of the same tree).
+root="$(cd "$cases/.." && pwd)"
+if [ -e "$root/.git" ] && command -v git > /dev/null; then
+  head_hash=$(git -C "$root" rev-parse --short=7 HEAD 2> /dev/null)
+  check "--version names the checkout's HEAD ($head_hash)" 'grep -q "(commit [^)]*$head_hash" "$work/v"'
+fi
 check "summary carries the version" 'grep -q "\"version\": \"[0-9][0-9.]* (commit " "$work/int/summary.json"'
 check "summary names units" 'grep -q "\"units\": {" "$work/int/summary.json" && grep -q "\"mass_final\": \"kg/m\"" "$work/int/summary.json"'
 

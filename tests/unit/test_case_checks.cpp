@@ -224,13 +224,14 @@ depth = 0.42
   auto basin = [](const std::vector<std::string>& w) {
     std::vector<std::string> out;
     for (const auto& s : w)
-      if (has(s, "flume.length: ")) out.push_back(s);
+      if (has(s, "flume.length = ")) out.push_back(s);
     return out;
   };
   EXPECT_TRUE(basin(warnings_of(flume)).empty());  // 4.5 m = 10.1 y2
   const auto w = basin(warnings_of(flume, {"flume.length=5.0"}));  // 3.5 m = 7.8 y2
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_TRUE(has(w[0], "7.8 y2 of basin past the toe (flume.inlet.hold_toe_at = 1.5 m; Belanger's y2 = 0.447 m"))
+  EXPECT_TRUE(has(w[0], "= 7.8 y2 from the toe's target (flume.inlet.hold_toe_at = 1.5 m)") &&
+              has(w[0], "Belanger's y2 = 0.447 m") && has(w[0], "set flume.length >= 5.53 m (9 y2)"))
       << w[0];
   EXPECT_EQ(basin(warnings_of(flume, {"flume.length=5.6"})).size(), 0u);  // 4.1 m = 9.2 y2
   // Without a toe target the initial step stands for the toe.
@@ -238,7 +239,7 @@ depth = 0.42
   no_target.erase(no_target.find("hold_toe_at = 1.5\n"), std::string("hold_toe_at = 1.5\n").size());
   const auto s = basin(warnings_of(no_target, {"flume.length=5.0"}));
   ASSERT_EQ(s.size(), 1u);
-  EXPECT_TRUE(has(s[0], "(flume.jump_start = 1.5 m;")) << s[0];
+  EXPECT_TRUE(has(s[0], "(flume.jump_start = 1.5 m)")) << s[0];
 }
 
 // The memory estimate (engine/memory_estimate.hpp): the particle counts times the bytes of every array a

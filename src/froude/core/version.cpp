@@ -1,7 +1,11 @@
 #include "froude/core/version.hpp"
 
-// Both are set by CMakeLists.txt (FROUDE_GIT_COMMIT on this file only, so that a new commit
-// recompiles one file); the fallbacks keep a build without them working.
+// FROUDE_VERSION is set by CMakeLists.txt; FROUDE_GIT_COMMIT comes from the header the build writes
+// each time (cmake/write_commit.cmake), which only this file includes, so that a new commit recompiles
+// one file. The fallbacks keep a build without them working.
+#if __has_include("froude_commit.hpp")
+#include "froude_commit.hpp"
+#endif
 #ifndef FROUDE_VERSION
 #define FROUDE_VERSION "unknown"
 #endif

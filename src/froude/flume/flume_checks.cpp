@@ -88,11 +88,13 @@ void warn_short_basin(const Flume& f, double g, std::vector<std::string>& warnin
   const double past = f.length - *toe;
   if (!(y2 > 0.0) || past >= kShortestBasinY2 * y2) return;
   warnings.push_back(fmt::format(
-      "flume.length: only {:.3g} m = {:.2g} y2 of basin past the toe ({} = {:.6g} m; Belanger's y2 = {:.3g} m at the "
-      "inlet's F1 = {:.3g}); under about {:.0f} y2 the outlet biases a free jump (y2/y1 -2.6 % from Belanger's at "
-      "7.8 y2, -14 % at 4.5 y2: docs/validation.md, the shortest basin): lengthen the flume unless an obstacle ends "
-      "the jump",
-      past, past / y2, key, *toe, y2, F1, kShortestBasinY2));
+      "flume.length = {:.6g} m leaves {:.3g} m = {:.2g} y2 from the toe's target ({} = {:.6g} m) to the outlet "
+      "(Belanger's y2 = {:.3g} m at the inlet's F1 = {:.3g}). A free jump is about 6 y2 long; an outlet this close "
+      "takes part of its momentum, so y2/y1 reads low and E_L/E1 high (measured: -5 % and +3 points at 6 y2, -14 % "
+      "and +7 points at 4.5 y2; docs/validation.md, the shortest basin). For a free jump's numbers set flume.length "
+      ">= {:.3g} m ({:.0f} y2) and move jump.gauges, velocity_stations and discharge_sections with it; with an "
+      "obstacle or array the length it needs has not been measured",
+      f.length, past, past / y2, key, *toe, y2, F1, *toe + kShortestBasinY2 * y2, kShortestBasinY2));
 }
 
 }  // namespace
