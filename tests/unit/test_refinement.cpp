@@ -156,6 +156,10 @@ TEST(Refinement, CoupledTankKeepsItsBooks) {
   const double m0 = sim.total_mass();
   for (int k = 0; k < 300; ++k) sim.step();
   const auto& e = sim.engine();
+  // The particle count a run's particle-steps use, taken without merging the domains, is the merged
+  // view's (asked first, before the view exists at this step).
+  const std::size_t counted = e.fluid_count();
+  EXPECT_EQ(counted, e.fluid().size());
   EXPECT_NEAR(sim.total_mass(), m0 + e.mass_interface(), 1e-9 * m0);
   EXPECT_LT(std::abs(e.mass_interface()), 1e-3 * m0);
   std::printf("kinetic energy after 300 steps: %.3g M g H\n", sim.kinetic_energy() / (m0 * sim.derived().g * 0.4));
