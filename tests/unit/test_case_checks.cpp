@@ -240,6 +240,12 @@ depth = 0.42
   const auto s = basin(warnings_of(no_target, {"flume.length=5.0"}));
   ASSERT_EQ(s.size(), 1u);
   EXPECT_TRUE(has(s[0], "(flume.jump_start = 1.5 m)")) << s[0];
+  // Without jump_start either, its default (0.3 x 5.0 = 1.5 m) stands for the toe.
+  std::string no_step = no_target;
+  no_step.erase(no_step.find("jump_start = 1.5\n"), std::string("jump_start = 1.5\n").size());
+  const auto d = basin(warnings_of(no_step, {"flume.length=5.0"}));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_TRUE(has(d[0], "(flume.jump_start's default, 0.3 flume.length = 1.5 m)")) << d[0];
 }
 
 // The memory estimate (engine/memory_estimate.hpp): the particle counts times the bytes of every array a

@@ -299,6 +299,7 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     L.in_x_hi = 0.0;
     L.in_depth = y1;
     L.in_velocity = V1;
+    L.in_step_x = x_jump;
     L.expected_speed = V1;
     FluidBlock sup = fluid_strip(f, x_left, x_jump, y1, V1, Lattice::square);
     L.fluid.push_back(sup);

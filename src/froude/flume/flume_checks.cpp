@@ -76,16 +76,15 @@ void warn_flume(const Flume& f, std::vector<std::string>& warnings) {
 // y2/y1 against Belanger's -0.04 % at 10 y2 past the toe, -2.6 % at 7.8 y2, -5.1 % at 6 y2, -13.8 %
 // at 4.5 y2.
 constexpr double kShortestBasinY2 = 9.0;
-void warn_short_basin(const Flume& f, double g, std::vector<std::string>& warnings) {
-  if (!f.inlet || !f.outlet || !(f.inlet->depth > 0.0) || !(g > 0.0)) return;
-  const char* key = "flume.jump_start";
-  std::optional<double> toe = f.jump_start;
-  if (f.outlet->hold_toe_at) toe = f.outlet->hold_toe_at, key = "flume.outlet.hold_toe_at";
-  if (f.inlet->hold_toe_at) toe = f.inlet->hold_toe_at, key = "flume.inlet.hold_toe_at";
-  if (!toe) return;
-  const double F1 = std::abs(f.inlet->velocity) / std::sqrt(g * f.inlet->depth);
-  const double y2 = f.inlet->depth * diagnostics::belanger_ratio(F1);
-  const double past = f.length - *toe;
+void warn_short_basin(const Flume& f, const FlumeLayout& L, double g, std::vector<std::string>& warnings) {
+  if (!L.inlet || !L.outlet || !(L.in_depth > 0.0) || !(g > 0.0)) return;
+  const char* key = f.jump_start ? "flume.jump_start" : "flume.jump_start's default, 0.3 flume.length";
+  double toe = L.in_step_x;
+  if (f.outlet && f.outlet->hold_toe_at) toe = *f.outlet->hold_toe_at, key = "flume.outlet.hold_toe_at";
+  if (f.inlet && f.inlet->hold_toe_at) toe = *f.inlet->hold_toe_at, key = "flume.inlet.hold_toe_at";
+  const double F1 = std::abs(L.in_velocity) / std::sqrt(g * L.in_depth);
+  const double y2 = L.in_depth * diagnostics::belanger_ratio(F1);
+  const double past = f.length - toe;
   if (!(y2 > 0.0) || past >= kShortestBasinY2 * y2) return;
   warnings.push_back(fmt::format(
       "flume.length = {:.6g} m leaves {:.3g} m = {:.2g} y2 from the toe's target ({} = {:.6g} m) to the outlet "
@@ -94,7 +93,7 @@ void warn_short_basin(const Flume& f, double g, std::vector<std::string>& warnin
       "and +7 points at 4.5 y2; docs/validation.md, the shortest basin). For a free jump's numbers set flume.length "
       ">= {:.3g} m ({:.0f} y2) and move jump.gauges, velocity_stations and discharge_sections with it; with an "
       "obstacle or array the length it needs has not been measured",
-      f.length, past, past / y2, key, *toe, y2, F1, *toe + kShortestBasinY2 * y2, kShortestBasinY2));
+      f.length, past, past / y2, key, toe, y2, F1, toe + kShortestBasinY2 * y2, kShortestBasinY2));
 }
 
 }  // namespace
@@ -104,7 +103,7 @@ void check_flume_geometry(const CaseSpec& spec, const FlumeLayout& flume, std::v
   check_jump_positions(spec, flume);
   if (spec.flume) {
     warn_flume(*spec.flume, warnings);
-    warn_short_basin(*spec.flume, std::hypot(spec.gravity[0], spec.gravity[1]), warnings);
+    warn_short_basin(*spec.flume, flume, std::hypot(spec.gravity[0], spec.gravity[1]), warnings);
   }
 }
 
