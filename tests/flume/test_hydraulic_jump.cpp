@@ -6,10 +6,12 @@
 // of the open boundaries, and the weir equation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "froude/flume/flume_scene.hpp"
 #include "froude/flume/jump.hpp"
 #include "froude/io/csv.hpp"
 #include "froude/engine/run.hpp"
@@ -133,4 +135,51 @@ TEST(HydraulicJump, RefinedFreeJumpKeepsItsBooks) {
   std::printf("depth either side of the interface: %.4f m / %.4f m (%+.1f %%)\n", up / nu, down / nd,
               100.0 * (down / nd / (up / nu) - 1.0));
   EXPECT_NEAR(down / nd / (up / nu), 1.0, 0.05);
+}
+
+// mDBC walls keep a supercritical stream on its bed under a roller's front
+// (numerics.wall_density = "mdbc", engine/mdbc_walls.cpp). cases/porous_jump_resolved.toml (F1 = 3.5,
+// y1/dx = 12) to t = 1 s, when the roller's front stands 0.5-0.9 m from the gate over the stream.
+// References, per 0.1 m of bed from 0.1 m to 0.9 m (the stream and the roller's front, ahead of the
+// array at 1.0 m):
+//  - hydrostatics: the top bed layer's mean pressure at most 2.5 rho0 g (z_top + dx/2 - z_w), z_top the
+//    highest fluid particle over the bin (a depth that spray can only raise). With the walls' own
+//    continuity the floor rho >= rho0 ratchets it to 5.8 times that at 0.7-0.8 m (docs/models.md,
+//    walls); measured with mDBC 0.75-2.0 times (the EoS turns 0.1 % of density noise into 1.2 kPa);
+//  - contact: the lowest fluid particle within 0.6 dx of the bed surface, where the start's lattice puts
+//    it at dx/2. With continuity walls the stream lifts off, 0.90 dx at 0.7-0.8 m; measured with mDBC
+//    0.47-0.55 dx.
+// The same test with numerics.wall_density = "continuity" fails on both counts.
+TEST(HydraulicJump, MdbcBedKeepsTheStreamOnIt) {
+  const CaseSpec spec = test::load_case("porous_jump_resolved.toml", {"numerics.wall_density=\"mdbc\""});
+  Simulation sim = flume_simulation(spec);
+  test::run_until(sim, 1.0);
+  const double dx = spec.dx, rho_g = spec.rho0 * sim.derived().g;
+  const auto& f = sim.engine().fluid();
+  const auto& w = sim.engine().walls();
+  double worst_p = 0.0, worst_gap = 0.0;
+  for (int b = 0; b < 8; ++b) {
+    const double lo = 0.1 + 0.1 * b, hi = lo + 0.1;
+    double top = -1.0, low = 1e9, psum = 0.0, zw = 0.0;
+    int nw = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.zone[i] == 0 && f.x[i][0] >= lo && f.x[i][0] < hi) {
+        top = std::max(top, f.x[i][1]);
+        low = std::min(low, f.x[i][1]);
+      }
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (w.x[k][0] >= lo && w.x[k][0] < hi && std::abs(w.x[k][1] + 0.5 * dx) < 0.1 * dx) {
+        psum += w.p[k];
+        zw = w.x[k][1];
+        ++nw;
+      }
+    ASSERT_GT(nw, 0);
+    ASSERT_GT(top, 0.0);
+    const double ratio = psum / nw / (rho_g * (top + 0.5 * dx - zw)), gap = low / dx;
+    std::printf("bed %.1f-%.1f m: p / rho0 g depth = %.2f, lowest fluid %.2f dx above the bed\n", lo, hi, ratio, gap);
+    worst_p = std::max(worst_p, ratio);
+    worst_gap = std::max(worst_gap, gap);
+  }
+  EXPECT_LT(worst_p, 2.5);
+  EXPECT_LT(worst_gap, 0.6);
 }

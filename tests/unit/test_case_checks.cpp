@@ -148,6 +148,15 @@ TEST(CaseChecks, WallDensityFloorRangeAndWalls) {
   EXPECT_EQ(parse_case_string(kTank).wall_density_floor, 1.0);
 }
 
+TEST(CaseChecks, WallDensityNamesItsChoicesAndWalls) {
+  const std::string e = case_error(kTank, {"numerics.wall_density=\"ghost\""});
+  EXPECT_TRUE(has(e, "numerics.wall_density | ") && has(e, "\"continuity\"") && has(e, "\"mdbc\"")) << e;
+  const std::string mk = case_error(kTank, {"numerics.walls=\"monaghan_kos\"", "numerics.wall_density=\"mdbc\""});
+  EXPECT_TRUE(has(mk, "numerics.wall_density | ") && has(mk, "dynamic walls only")) << mk;
+  EXPECT_EQ(parse_case_string(kTank).wall_density, WallDensity::continuity);
+  EXPECT_EQ(parse_case_string(kTank, {"numerics.wall_density=\"mdbc\""}).wall_density, WallDensity::mdbc);
+}
+
 // Two overlapping blocks gave coincident particle pairs and extra mass (issue 18).
 TEST(CaseChecks, OverlappingFluidBlocksAreAnError) {
   const std::string two = kTank + "\n[[fluid]]\nmin = [0.25, 0.0]\nmax = [1.0, 0.5]\n";

@@ -110,5 +110,11 @@ TEST(StillTank, HydrostaticPressureVerlet) { still_tank({"numerics.integrator=ve
 // reduced by halving dx). Bound 3 %.
 TEST(StillTank, HydrostaticPressureSeedSmoothingLength) { still_tank({"numerics.h_over_dx=1.3"}, 0.03, 0.03); }
 
+// mDBC walls (numerics.wall_density = "mdbc", engine/mdbc_walls.cpp): the bed's density from the fluid
+// at its mirror image; the same bounds as the plain dynamic walls.
+TEST(StillTank, HydrostaticPressureMdbcWalls) {
+  still_tank({"numerics.wall_density=mdbc", "numerics.integrator=verlet"}, 0.02, 0.03);
+}
+
 }  // namespace
 }  // namespace froude

@@ -26,6 +26,7 @@ enum class DensityDiffusion { none, molteni_colagrossi, fourtakas };  // delta-S
 enum class Periodicity { none, x, z, xz };                        // periodic axes of the domain
 enum class Turbulence { none, sps };                              // sub-particle-scale model
 enum class DensityFilterKind { none, shepard, mls };              // periodic density re-initialisation
+enum class WallDensity { continuity, mdbc };                      // dynamic walls: own continuity, or from a mirrored ghost node
 enum class VolumeCorrection { none, summation };                  // continuity density relaxed to the particles' spacing
 enum class FlumeEnd { wall, open };                               // downstream end of a flume without an outlet
 
@@ -180,6 +181,7 @@ struct CaseSpec {
   int verlet_euler_every = 40;       // verlet: every N-th step is a first-order step (Monaghan 1989), [1, 100000]
   int wall_layers = 0;               // dynamic walls: layers (0 = enough to cover the kernel support)
   double wall_density_floor = 1.0;   // dynamic walls: rho_wall >= this x rho0, [0.9, 1] (1: Hughes & Graham 2010)
+  WallDensity wall_density = WallDensity::continuity;  // dynamic walls: continuity (Crespo 2007) or mDBC (English 2022)
   DensityFilterKind density_filter = DensityFilterKind::none;  // Shepard / MLS every filter_every steps
   int filter_every = 30;             // steps, [1, 100000] (the seed: 30)
   VolumeCorrection volume_correction = VolumeCorrection::none;  // filters/volume_correction.hpp

@@ -136,6 +136,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.integer("verlet_euler_every", s.verlet_euler_every);
   w.integer("wall_layers", s.wall_layers);
   w.num("wall_density_floor", s.wall_density_floor);
+  w.str("wall_density", to_string(s.wall_density));
   w.str("density_filter", to_string(s.density_filter));
   w.integer("filter_every", s.filter_every);
   w.str("volume_correction", to_string(s.volume_correction));

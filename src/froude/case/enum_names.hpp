@@ -66,6 +66,10 @@ inline constexpr std::array<EnumName<DensityFilterKind>, 3> density_filter{{
     {"shepard", DensityFilterKind::shepard},
     {"mls", DensityFilterKind::mls},
 }};
+inline constexpr std::array<EnumName<WallDensity>, 2> wall_density{{
+    {"continuity", WallDensity::continuity},
+    {"mdbc", WallDensity::mdbc},
+}};
 inline constexpr std::array<EnumName<VolumeCorrection>, 2> volume_correction{{
     {"none", VolumeCorrection::none},
     {"summation", VolumeCorrection::summation},
@@ -132,6 +136,7 @@ constexpr std::span<const EnumName<WallKind>> enum_names(WallKind) { return enum
 constexpr std::span<const EnumName<DensityFilterKind>> enum_names(DensityFilterKind) {
   return enum_tables::density_filter;
 }
+constexpr std::span<const EnumName<WallDensity>> enum_names(WallDensity) { return enum_tables::wall_density; }
 constexpr std::span<const EnumName<VolumeCorrection>> enum_names(VolumeCorrection) {
   return enum_tables::volume_correction;
 }
@@ -188,6 +193,7 @@ constexpr std::string_view to_string(BeemanStart v) { return enum_to_string(v); 
 constexpr std::string_view to_string(WallKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityFilterKind v) { return enum_to_string(v); }
 constexpr std::string_view to_string(VolumeCorrection v) { return enum_to_string(v); }
+constexpr std::string_view to_string(WallDensity v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Periodicity v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Turbulence v) { return enum_to_string(v); }
 constexpr std::string_view to_string(FlumeEnd v) { return enum_to_string(v); }

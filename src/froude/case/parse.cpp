@@ -196,6 +196,7 @@ void read_numerics(const Reader& top, CaseSpec& s) {
   r.read("verlet_euler_every", s.verlet_euler_every, case_limits::verlet_euler_every);
   r.read("wall_layers", s.wall_layers, case_limits::wall_layers);
   r.read("wall_density_floor", s.wall_density_floor);
+  r.read_enum("wall_density", s.wall_density);
   r.read_enum("density_filter", s.density_filter);
   r.read("filter_every", s.filter_every, case_limits::filter_every);
   r.read_enum("volume_correction", s.volume_correction);

@@ -173,6 +173,12 @@ inline constexpr KeyDef kNumericsKeys[] = {
                 "Graham 2010's ρ ≥ ρ0, which rectifies the fluid's fluctuations into a bed pressure that ratchets up "
                 "under a roller; below 1 the wall follows them but a dry wall is softer: a splash can pass a thin "
                 "gate lip; docs/models.md)"},
+    {.name = "wall_density", .type = "string", .def = "\"continuity\"", .choices = names_of<enum_tables::wall_density>,
+     .allowed = "\"mdbc\" only with dynamic walls",
+     .meaning = "dynamic walls: each wall particle's density from its own continuity (Crespo et al. 2007), or "
+                "\"mdbc\": from the fluid at its mirror image across the wall surface, a first-order corrected "
+                "interpolation extrapolated back (English et al. 2022); two-sided walls keep their continuity "
+                "(docs/models.md)"},
     {.name = "density_filter", .type = "string", .def = "\"none\"", .choices = names_of<enum_tables::density_filter>,
      .meaning = "density re-initialisation of the fluid every filter_every steps (MLS falls back to Shepard where "
                 "its matrix is singular)"},

@@ -336,6 +336,10 @@ void check_numerics_rest(const CaseSpec& s) {
   if (s.wall_density_floor < 1.0 && s.walls != WallKind::dynamic)
     throw CaseError("numerics.wall_density_floor", "applies to dynamic walls only (numerics.walls = \"dynamic\"); "
                                                    "Monaghan-Kos walls carry no density");
+  if (to_string(s.wall_density) == "<invalid>") throw CaseError("numerics.wall_density", "invalid enum value");
+  if (s.wall_density == WallDensity::mdbc && s.walls != WallKind::dynamic)
+    throw CaseError("numerics.wall_density", "\"mdbc\" applies to dynamic walls only (numerics.walls = \"dynamic\"); "
+                                             "Monaghan-Kos walls carry no density");
   check_refinement(s);
   // Enums built in code from out-of-range integers.
   if (to_string(s.kernel) == "<invalid>") throw CaseError("numerics.kernel", "invalid enum value");

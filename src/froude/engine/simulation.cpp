@@ -170,6 +170,7 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
     p.wall_av = spec.wall_artificial_viscosity;
     p.wall_diffusion = spec.wall_density_diffusion;
     p.wall_density_floor = spec.wall_density_floor;
+    p.mdbc = spec.wall_density == WallDensity::mdbc;
     p.xsph_eps = spec.xsph_epsilon;
     p.nu = spec.laminar_viscosity;
     p.sps = spec.turbulence == Turbulence::sps;

@@ -60,6 +60,7 @@ void SphSystem<Dim, Kernel>::pack_mixed() {
   if constexpr (Dim == 2) {
     update_eos();
     cells_.build(fluid_.x);
+    if (p_.mdbc) mdbc_wall_densities();
     const auto& order = cells_.order();
     const std::size_t n = fluid_.size();
     MixedNeighbours2D& q = mixed_;

@@ -61,6 +61,12 @@ void SphSystem<Dim, Kernel>::update_eos() {
     fluid_.c[i] = eos.sound_speed(rho);
     p_rho2_[i] = fluid_.p[i] / (rho * rho);
   }
+  wall_eos();
+}
+
+template <int Dim, class Kernel>
+void SphSystem<Dim, Kernel>::wall_eos() {
+  const TaitEos& eos = p_.eos;
   const std::size_t nw = walls_.size();
   wall_p_rho2_.resize(nw);
   if (p_.walls == WallKind::dynamic) {
@@ -73,6 +79,29 @@ void SphSystem<Dim, Kernel>::update_eos() {
       wall_p_rho2_[k] = walls_.p[k] / (rho * rho);
     }
   }
+}
+
+template <int Dim, class Kernel>
+bool SphSystem<Dim, Kernel>::wall_holds_density(const V& xk) const {
+  // Walls under an open boundary's buffer hold their density: the buffer's particles move
+  // kinematically and leave (or enter) abruptly at its end, so the continuity sum there measures
+  // the particles' removal, not a compression, and integrated it drove the outlet bed's density
+  // to many times rho0. The buffer's fluid feels no wall force, and the basin's fluid within 2h
+  // of the buffer sees these walls at the start's (hydrostatic) density.
+  const double xw = xk[0];
+  if ((p_.open.outlet && xw >= p_.open.out_x_start) || (p_.open.inlet && xw < p_.open.in_x_hi)) return true;
+  // Under a coupling buffer likewise, and within a support of it: the buffer's particles stand still
+  // but carry the other domain's velocity, and the fluid entering by the flux leaves a gap of up to a
+  // spacing behind the interface, so continuity there integrates a compression that is not happening
+  // (a fixed bed particle 0.04 m past an interface reached 1.5 rho0 in 0.35 s of a free jump).
+  if (p_.open.coupled) {
+    const double hm = p_.open.hold_margin;
+    const bool deep = p_.open.interior_inside
+                          ? (xw >= p_.open.interior_lo + hm && xw < p_.open.interior_hi - hm)
+                          : (xw < p_.open.interior_lo - hm || xw >= p_.open.interior_hi + hm);
+    if (!deep) return true;
+  }
+  return false;
 }
 
 template <int Dim, class Kernel>
@@ -90,6 +119,7 @@ template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::pack() {
   update_eos();
   cells_.build(fluid_.x);
+  if (p_.mdbc) mdbc_wall_densities();
   const auto& order = cells_.order();
   const std::size_t n = fluid_.size();
   // Neighbour data packed in cell order: one contiguous record per particle, read sequentially by
@@ -276,24 +306,7 @@ void SphSystem<Dim, Kernel>::sweep() {
           if (wall_diffuse) dr += diff(rhok, pj.rho, pj.m, g, rkj, F, r2, 1.0 / (r2 + eta2));
         }
       }
-      // Walls under an open boundary's buffer hold their density: the buffer's particles move
-      // kinematically and leave (or enter) abruptly at its end, so the continuity sum there measures
-      // the particles' removal, not a compression, and integrated it drove the outlet bed's density
-      // to many times rho0. The buffer's fluid feels no wall force, and the basin's fluid within 2h
-      // of the buffer sees these walls at the start's (hydrostatic) density.
-      const double xw = xk[0];
-      if ((p_.open.outlet && xw >= p_.open.out_x_start) || (p_.open.inlet && xw < p_.open.in_x_hi)) dr = 0.0;
-      // Under a coupling buffer likewise, and within a support of it: the buffer's particles stand still
-      // but carry the other domain's velocity, and the fluid entering by the flux leaves a gap of up to a
-      // spacing behind the interface, so continuity there integrates a compression that is not happening
-      // (a fixed bed particle 0.04 m past an interface reached 1.5 rho0 in 0.35 s of a free jump).
-      if (p_.open.coupled) {
-        const double hm = p_.open.hold_margin;
-        const bool deep = p_.open.interior_inside
-                              ? (xw >= p_.open.interior_lo + hm && xw < p_.open.interior_hi - hm)
-                              : (xw < p_.open.interior_lo - hm || xw >= p_.open.interior_hi + hm);
-        if (!deep) dr = 0.0;
-      }
+      if (wall_holds_density(xk)) dr = 0.0;
       walls_.drho[k] = dr;
     }
   }

@@ -52,6 +52,7 @@ struct SphParams {
   bool wall_av = true;      // artificial viscosity in fluid-wall pairs too (dynamic walls); off = free-slip bed
   bool wall_diffusion = false;  // dynamic walls: the density-diffusion term from the fluid neighbours in their continuity
   double wall_density_floor = 1.0;  // dynamic walls: rho >= this x rho0 (after_density_update), p >= 0
+  bool mdbc = false;        // dynamic walls: one-sided wall particles take their density from a ghost node (engine/mdbc_walls.cpp)
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
   double nu = 0.0;          // laminar kinematic viscosity (Lo & Shao), m^2/s; 0 = off
@@ -201,6 +202,13 @@ class SphSystem {
   // terms of sweep() (dynamic walls: pressure, artificial and laminar viscosity; Monaghan-Kos: repulsion
   // and friction), for wall_forces() and plane_stress_x(). Needs update_eos() at the current state.
   V wall_pair_acc(std::uint32_t i, const V& xi, std::size_t k) const;
+  // Whether wall particle k holds its density (under an open boundary's or a coupling buffer, or within
+  // a support of a coupling interface): its continuity rate is zeroed and mDBC leaves it alone.
+  bool wall_holds_density(const V& xk) const;
+  // mDBC (numerics.wall_density = "mdbc", engine/mdbc_walls.cpp): every one-sided wall particle's
+  // density from the fluid at its ghost node, then the walls' EoS. Needs the fluid cell list built.
+  void mdbc_wall_densities();
+  void wall_eos();
   SphParams<Dim> p_;
   Kernel kernel_;
   ArtificialViscosity av_;
