@@ -81,6 +81,24 @@ TEST(ChannelFlow, PoiseuilleVerletMatchesSymplectic) {
   }
 }
 
+// mDBC walls (numerics.wall_density = "mdbc"): the plates' density from ghost nodes across the periodic
+// channel, the no-slip velocity as before; the issue's 2 % at every time of the transient.
+TEST(ChannelFlow, PoiseuilleMdbcWalls) {
+  const double F = 2e-4, nu = 1e-6, L = 1e-3;
+  auto exact = [&](double z, double t) { return poiseuille(z, t, F, nu, L); };
+  const std::vector<double> times = {0.05, 0.1, 0.2};
+  CaseSpec spec = test::load_case("poiseuille_2d.toml", {"numerics.dx=" + std::to_string(L / 20),
+                                                        "numerics.wall_density=mdbc"});
+  spec.t_end = times.back();
+  Simulation sim(spec);
+  for (double t : times) {
+    test::run_until(sim, t);
+    const double err = profile_error(sim, L, exact);
+    std::printf("[poiseuille, mdbc] t = %.3f s: L2 error %.4f\n", sim.time(), err);
+    EXPECT_LT(err, 0.02) << "t = " << t;
+  }
+}
+
 // Wall shear stress at steady state against the momentum balance of the channel: each wall carries
 // half the body force, tau_w = rho F L / 2 (issue: within 5 %). Measured from the viscous force of the
 // fluid on the wall particles of the lower plate, per metre of plate.

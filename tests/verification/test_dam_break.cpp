@@ -83,6 +83,14 @@ TEST(DamBreak, FrontAgainstMartinMoyceVerlet) {
   EXPECT_LT(e.max_late, 0.15);
 }
 
+// mDBC walls (numerics.wall_density = "mdbc", engine/mdbc_walls.cpp) within the same envelope.
+TEST(DamBreak, FrontAgainstMartinMoyceMdbcWalls) {
+  const FrontErrors e = front_errors({"numerics.integrator=verlet", "numerics.wall_density=mdbc"}, "mdbc, verlet");
+  EXPECT_GT(e.min, -0.05);
+  EXPECT_LT(e.max, 0.22);
+  EXPECT_LT(e.max_late, 0.15);
+}
+
 // The seed's wall and time-stepping options, reported (see the issue note); bounded loosely.
 TEST(DamBreak, FrontMonaghanKosAndBeemanVariants) {
   const FrontErrors mk = front_errors({"numerics.walls=monaghan_kos"}, "monaghan_kos, symplectic");
