@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "froude/engine/particles/particle_set.hpp"
+#include "froude/engine/sph_system.hpp"
 
 namespace froude::test {
 
@@ -32,6 +33,22 @@ WallSet<2> flat_bed(int ix_lo, int ix_hi, int layers, double dx, double rho0, do
   w.drho_n.assign(n, 0.0);
   w.drho_prev.assign(n, 0.0);
   return w;
+}
+
+// The parameters of a fluid block over such a bed: dynamic walls, h = 1.3 dx, Tait with gamma 7, the
+// grid and domain box [lo, hi], the walls' density floor.
+inline SphParams<2> bed_params(double dx, double rho0, double c0, double floor, const Vec2& lo, const Vec2& hi) {
+  SphParams<2> p;
+  p.dx = dx;
+  p.h = 1.3 * dx;
+  p.eos = TaitEos(rho0, 7.0, c0);
+  p.walls = WallKind::dynamic;
+  p.wall_density_floor = floor;
+  p.grid_lo = lo;
+  p.grid_hi = hi;
+  p.domain_lo = lo;
+  p.domain_hi = hi;
+  return p;
 }
 
 }  // namespace froude::test

@@ -32,16 +32,7 @@ struct Loop {
 };
 
 Loop lift_and_return(double floor) {
-  SphParams<2> p;
-  p.dx = kDx;
-  p.h = 1.3 * kDx;
-  p.eos = TaitEos(kRho0, 7.0, kC0);
-  p.walls = WallKind::dynamic;
-  p.wall_density_floor = floor;
-  p.grid_lo = Vec2{{-0.1, -0.1}};
-  p.grid_hi = Vec2{{0.35, 0.35}};
-  p.domain_lo = p.grid_lo;
-  p.domain_hi = p.grid_hi;
+  const SphParams<2> p = test::bed_params(kDx, kRho0, kC0, floor, Vec2{{-0.1, -0.1}}, Vec2{{0.35, 0.35}});
   FluidSet<2> f;
   f.resize(120);
   for (int iz = 0, i = 0; iz < 6; ++iz)

@@ -23,17 +23,8 @@ constexpr double kGz = -8.0, kGx = 0.5;  // the field's slopes, kg/m^3 per m (z:
 double field(const Vec2& x) { return kRho0 + kGz * 100.0 * x[1] + kGx * 100.0 * x[0]; }
 
 SphSystem<2, WendlandC2<2>> make_system(bool mdbc, double floor) {
-  SphParams<2> p;
-  p.dx = kDx;
-  p.h = 1.3 * kDx;
-  p.eos = TaitEos(kRho0, 7.0, kC0);
-  p.walls = WallKind::dynamic;
+  SphParams<2> p = test::bed_params(kDx, kRho0, kC0, floor, Vec2{{-0.1, -0.1}}, Vec2{{0.45, 0.35}});
   p.mdbc = mdbc;
-  p.wall_density_floor = floor;
-  p.grid_lo = Vec2{{-0.1, -0.1}};
-  p.grid_hi = Vec2{{0.45, 0.35}};
-  p.domain_lo = p.grid_lo;
-  p.domain_hi = p.grid_hi;
   FluidSet<2> f;
   const int nx = 30, nz = 12;
   f.resize(nx * nz);
