@@ -97,18 +97,30 @@ void SphSystem<Dim, Kernel>::mixed_rates(double& max_acc2, double& max_mu, doubl
     MixedSums2D& S = mixed_sums_;
     S.resize(n);
     // The fluid's pair sums (fluid and dynamic walls) in float, a cell at a time (engine/mixed_pairs.hpp).
+    // Each thread takes the run of cells whose particles it packed (pack_mixed's static split of the
+    // cell order into equal particle counts), so the neighbour arrays it reads most and the sums it
+    // writes stay in its own core's cache. Handed out dynamically instead, the cells' data crossed
+    // between the cores every step: the dam break's pack took 172 us at 2 threads against 81 us at 1,
+    // and the whole step 2.0 ms against 1.6 ms this way (docs/performance.md). Each particle's sum is
+    // its own, so the result does not depend on the thread count.
     const std::int64_t ncells = cells_.num_cells();
-#pragma omp parallel for schedule(dynamic, 32)
-    for (std::int64_t c = 0; c < ncells; ++c) {
-      const std::uint32_t b = cells_.cell_begin(c), e = cells_.cell_begin(c + 1);
-      if (b == e) continue;
-      const V x{{q.x[b], q.z[b]}};
-      typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
-      const int nr = cells_.neighbour_ranges(x, ranges);  // the same for every particle of the cell
-      typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
-      const int nwr = dyn ? wall_cells_.neighbour_ranges(x, wranges) : 0;
-      mixed_fluid_pairs_2d(mixed_params_, q, b, e - b, ranges, nr, dyn ? &mixed_walls_ : nullptr, wranges,
-                           nwr, S);
+#pragma omp parallel
+    {
+      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::int64_t c_lo = t == 0 ? 0 : cells_.first_cell_from(n * t / nt);
+      const std::int64_t c_hi = t + 1 == nt ? ncells : cells_.first_cell_from(n * (t + 1) / nt);
+      for (std::int64_t c = c_lo; c < c_hi; ++c) {
+        const std::uint32_t b = cells_.cell_begin(c), e = cells_.cell_begin(c + 1);
+        if (b == e) continue;
+        const V x{{q.x[b], q.z[b]}};
+        typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+        const int nr = cells_.neighbour_ranges(x, ranges);  // the same for every particle of the cell
+        typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
+        const int nwr = dyn ? wall_cells_.neighbour_ranges(x, wranges) : 0;
+        mixed_fluid_pairs_2d(mixed_params_, q, b, e - b, ranges, nr, dyn ? &mixed_walls_ : nullptr, wranges,
+                             nwr, S);
+      }
     }
     // Each particle's rates from its sums; Monaghan-Kos walls in double, as in the double sweep.
     const auto& order = cells_.order();

@@ -150,6 +150,12 @@ class CellList {
   std::int64_t num_cells() const { return ncells_; }
   // Cell c's particles are order()[cell_begin(c)] .. order()[cell_begin(c + 1) - 1] (c < num_cells()).
   std::uint32_t cell_begin(std::int64_t c) const { return start_[static_cast<std::size_t>(c)]; }
+  // The first cell whose particles start at or after position k of order() (num_cells() if none):
+  // splits the cell order into runs of cells by particle count.
+  std::int64_t first_cell_from(std::size_t k) const {
+    const auto it = std::lower_bound(start_.begin(), start_.begin() + ncells_, static_cast<std::uint32_t>(k));
+    return static_cast<std::int64_t>(it - start_.begin());
+  }
   int cells_along(int d) const { return n_[d]; }
 
  private:
