@@ -58,32 +58,41 @@ Vec<Dim> SphSystem<Dim, Kernel>::monaghan_kos_walls(const V& xi, const V& vi, do
 template <int Dim, class Kernel>
 void SphSystem<Dim, Kernel>::pack_mixed() {
   if constexpr (Dim == 2) {
-    update_eos();
     cells_.build(fluid_.x);
-    if (p_.mdbc) mdbc_wall_densities();
     const auto& order = cells_.order();
     const std::size_t n = fluid_.size();
     MixedNeighbours2D& q = mixed_;
     q.resize(n);
+    p_rho2_.resize(n);
     const double rho0 = p_.eos.rho0;
+    const TaitEos& eos = p_.eos;
+    // The fluid's EoS (update_eos's) in the same pass as the packing: one read of the particles.
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t i = order[k];
       const double rho = fluid_.rho[i], ir = 1.0 / rho;
+      const double p = eos.pressure(rho), c = eos.sound_speed(rho), p_rho2 = p / (rho * rho);
+      fluid_.p[i] = p;
+      fluid_.c[i] = c;
+      p_rho2_[i] = p_rho2;
       const auto& t = fluid_.tau[i];  // tau / rho; the sweep takes (tau / rho) / rho
       q.x[k] = fluid_.x[i][0];
       q.z[k] = fluid_.x[i][1];
       q.vx[k] = static_cast<float>(fluid_.v[i][0]);
       q.vz[k] = static_cast<float>(fluid_.v[i][1]);
       q.m[k] = static_cast<float>(fluid_.mass[i]);
-      q.p_rho2[k] = static_cast<float>(p_rho2_[i]);
-      q.c[k] = static_cast<float>(fluid_.c[i]);
+      q.p_rho2[k] = static_cast<float>(p_rho2);
+      q.c[k] = static_cast<float>(c);
       q.rho[k] = static_cast<float>(rho);
       q.rho_off[k] = static_cast<float>(rho - rho0);
       q.t0[k] = static_cast<float>(t[0] * ir);
       q.t1[k] = static_cast<float>(t[1] * ir);
       q.t2[k] = static_cast<float>(t[2] * ir);
     }
+    if (p_.mdbc)
+      mdbc_wall_densities();  // the walls' EoS with it
+    else
+      wall_eos();
     if (p_.walls == WallKind::dynamic) mixed_walls_.fill(walls_, wall_p_rho2_);  // for the fluid-wall pairs
   }
 }
