@@ -106,29 +106,40 @@ void SphSystem<Dim, Kernel>::mixed_rates(double& max_acc2, double& max_mu, doubl
     MixedSums2D& S = mixed_sums_;
     S.resize(n);
     // The fluid's pair sums (fluid and dynamic walls) in float, a cell at a time (engine/mixed_pairs.hpp).
-    // Each thread takes the run of cells whose particles it packed (pack_mixed's static split of the
-    // cell order into equal particle counts), so the neighbour arrays it reads most and the sums it
-    // writes stay in its own core's cache. Handed out dynamically instead, the cells' data crossed
-    // between the cores every step: the dam break's pack took 172 us at 2 threads against 81 us at 1,
-    // and the whole step 2.0 ms against 1.6 ms this way (docs/performance.md). Each particle's sum is
-    // its own, so the result does not depend on the thread count.
+    // The cell order is cut into blocks of equal particle counts, kBlocksPerThread a thread, and each
+    // thread first takes its own run of blocks: the cells whose particles it packed (pack_mixed's
+    // static split), so the neighbour arrays it reads most and the sums it writes stay in its own
+    // core's cache. A thread that has finished its own takes what is left of the others' (each block
+    // claimed once, by an atomic counter), so a thread slowed or descheduled (more threads than cores)
+    // does not hold the step. Handed out as dynamic chunks instead, the cells' data crossed between the
+    // cores every step: the dam break's pack took 172 us at 2 threads against 81 us at 1, the step
+    // 2.0 ms against 1.6 ms (docs/performance.md). Each particle's sum is its own, so the result does
+    // not depend on which thread takes a block.
     const std::int64_t ncells = cells_.num_cells();
-#pragma omp parallel
+    const auto nt = static_cast<std::size_t>(omp_get_max_threads());
+    const std::size_t nblocks = nt * kBlocksPerThread;
+    block_cells_.resize(nblocks + 1);
+    for (std::size_t b = 0; b <= nblocks; ++b)
+      block_cells_[b] = b == 0 ? 0 : b == nblocks ? ncells : cells_.first_cell_from(n * b / nblocks);
+    if (block_next_.size() < nt) block_next_ = std::vector<PaddedCounter>(nt);
+    for (std::size_t u = 0; u < nt; ++u) block_next_[u].next.store(u * kBlocksPerThread, std::memory_order_relaxed);
+#pragma omp parallel num_threads(static_cast<int>(nt))
     {
-      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
       const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      const std::int64_t c_lo = t == 0 ? 0 : cells_.first_cell_from(n * t / nt);
-      const std::int64_t c_hi = t + 1 == nt ? ncells : cells_.first_cell_from(n * (t + 1) / nt);
-      for (std::int64_t c = c_lo; c < c_hi; ++c) {
-        const std::uint32_t b = cells_.cell_begin(c), e = cells_.cell_begin(c + 1);
-        if (b == e) continue;
-        const V x{{q.x[b], q.z[b]}};
-        typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
-        const int nr = cells_.neighbour_ranges(x, ranges);  // the same for every particle of the cell
-        typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
-        const int nwr = dyn ? wall_cells_.neighbour_ranges(x, wranges) : 0;
-        mixed_fluid_pairs_2d(mixed_params_, q, b, e - b, ranges, nr, dyn ? &mixed_walls_ : nullptr, wranges,
-                             nwr, S);
+      for (std::size_t s = 0; s < nt; ++s) {
+        const std::size_t u = (t + s) % nt, end = (u + 1) * kBlocksPerThread;
+        for (std::size_t b; (b = block_next_[u].next.fetch_add(1, std::memory_order_relaxed)) < end;)
+          for (std::int64_t c = block_cells_[b]; c < block_cells_[b + 1]; ++c) {
+            const std::uint32_t cb = cells_.cell_begin(c), ce = cells_.cell_begin(c + 1);
+            if (cb == ce) continue;
+            const V x{{q.x[cb], q.z[cb]}};
+            typename CellList<Dim>::Range ranges[CellList<Dim>::max_ranges];
+            const int nr = cells_.neighbour_ranges(x, ranges);  // the same for every particle of the cell
+            typename CellList<Dim>::Range wranges[CellList<Dim>::max_ranges];
+            const int nwr = dyn ? wall_cells_.neighbour_ranges(x, wranges) : 0;
+            mixed_fluid_pairs_2d(mixed_params_, q, cb, ce - cb, ranges, nr, dyn ? &mixed_walls_ : nullptr,
+                                 wranges, nwr, S);
+          }
       }
     }
     // Each particle's rates from its sums; Monaghan-Kos walls in double, as in the double sweep.

@@ -6,6 +6,7 @@
 // particle, never per pair.
 #pragma once
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -227,6 +228,17 @@ class SphSystem {
   MixedPairParams mixed_params_;
   MixedSums2D mixed_sums_;
   MixedWalls2D mixed_walls_;
+  // The mixed sweep's blocks of cells (engine/sph_sweep_parts.cpp): their first cells, and each
+  // thread's counter over its own run of blocks (a cache line each).
+  static constexpr std::size_t kBlocksPerThread = 16;
+  struct alignas(64) PaddedCounter {
+    std::atomic<std::size_t> next{0};
+    PaddedCounter() = default;
+    PaddedCounter(const PaddedCounter&) {}
+    PaddedCounter& operator=(const PaddedCounter&) { return *this; }
+  };
+  std::vector<std::int64_t> block_cells_;
+  std::vector<PaddedCounter> block_next_;
 
  public:
   // Bytes the sweep keeps per fluid particle besides its FluidSet arrays (the packed neighbour record,
