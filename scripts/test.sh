@@ -30,7 +30,7 @@ if [ "${1:-}" != "--fast" ]; then
   # The whole-flume runs (label "flume") take minutes in the developer build; here they are left out,
   # and so are the longest verification runs (the Buchner dam break at H/dx = 60, the still tank at
   # h = 1.3 dx and the variable-resolution still tank, about a minute each in the developer build) and
-  # the verlet scheme's repeats of the verification runs, whose code paths the others and the unit
-  # tests cover.
-  ctest --test-dir build-asan --output-on-failure -j1 -L verification -E "Buchner|SeedSmoothingLength|Verlet|Refinement.StillTank"
+  # the verlet scheme's and the mDBC walls' repeats of the verification runs, whose code paths the
+  # others and the unit tests (MdbcWalls.*) cover.
+  ctest --test-dir build-asan --output-on-failure -j1 -L verification -E "Buchner|SeedSmoothingLength|Verlet|Mdbc|Refinement.StillTank"
 fi
