@@ -1,8 +1,10 @@
 // Cell-linked list (neighbors/cell_list.hpp) against a brute-force all-pairs search: the neighbours within
 // the cell size R found through neighbour_ranges()/order() and through for_each_candidate must be exactly
 // the brute-force set, for particles spread at random, clustered, on cell and grid borders and outside
-// the grid box (clamped to the border cells). Also: build() is a stable counting sort.
+// the grid box (clamped to the border cells). Also: build() is a stable counting sort, the same on
+// any thread count.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -189,4 +191,51 @@ TEST(CellList, RebuildAfterMotionMatchesBruteForce) {
     std::sort(got.begin(), got.end());
     ASSERT_EQ(got, ref[i]) << i;
   }
+}
+
+namespace {
+
+// The stable sort by cell, done the plain way: the reference for build() on any thread count.
+std::vector<std::uint32_t> stable_by_cell(const CellList<2>& cl, const std::vector<Vec<2>>& x) {
+  std::vector<std::uint32_t> ord(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) ord[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(ord.begin(), ord.end(), [&](std::uint32_t a, std::uint32_t b) { return cl.cell_of(x[a]) < cl.cell_of(x[b]); });
+  return ord;
+}
+
+void check_parallel_build(const std::vector<Vec<2>>& x, const char* what) {
+  CellList<2> cl(splat<2>(0.0), splat<2>(1.0), 0.01);
+  const auto ref = stable_by_cell(cl, x);
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2, 3, 5}) {
+    omp_set_num_threads(threads);
+    cl.build(x);
+    ASSERT_EQ(cl.order(), ref) << what << ", " << threads << " threads";
+    std::uint32_t k = 0;
+    for (std::int64_t c = 0; c < cl.num_cells(); ++c) {
+      ASSERT_EQ(cl.cell_begin(c), k) << what << ", cell " << c << ", " << threads << " threads";
+      while (k < ref.size() && cl.cell_of(x[ref[k]]) == c) ++k;
+    }
+    ASSERT_EQ(cl.cell_begin(cl.num_cells()), x.size()) << what;
+  }
+  omp_set_num_threads(saved);
+}
+
+}  // namespace
+
+TEST(CellList, BuildIsTheStableSortOnAnyThreadCount) {
+  // 20,000 particles: the cells are computed in parallel, the sort is the plain stable one.
+  std::mt19937_64 rng(51u);
+  std::uniform_real_distribution<double> wide(-0.2, 1.2);  // some outside the grid: border cells
+  std::vector<Vec<2>> x(20'000);
+  for (auto& p : x) p = Vec<2>{{wide(rng), wide(rng)}};
+  check_parallel_build(x, "random order");
+  CellList<2> cl(splat<2>(0.0), splat<2>(1.0), 0.01);
+  const auto ord = stable_by_cell(cl, x);
+  std::vector<Vec<2>> sorted(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) sorted[k] = x[ord[k]];
+  check_parallel_build(sorted, "cell order");  // as storage is kept
+  std::vector<Vec<2>> one(9'000, Vec<2>{{0.555, 0.555}});
+  for (std::size_t k = 0; k < one.size(); k += 7) one[k] = Vec<2>{{0.1, 0.9}};
+  check_parallel_build(one, "two cells");
 }

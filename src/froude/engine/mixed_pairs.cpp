@@ -23,6 +23,7 @@ void MixedWalls2D::resize(std::size_t n) {
 void MixedWalls2D::fill(const WallSet<2>& walls, const std::vector<double>& p_rho2_w) {
   const std::size_t n = walls.size();
   resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     x[k] = walls.x[k][0];
     z[k] = walls.x[k][1];

@@ -72,6 +72,7 @@ void SphSystem<Dim, Kernel>::wall_eos() {
   if (p_.walls == WallKind::dynamic) {
     // A wall pulls on no fluid: below rho0 (numerics.wall_density_floor < 1) its pressure is 0, not Tait's
     // tension (at the default floor rho >= rho0 it never is negative).
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nw; ++k) {
       const double rho = walls_.rho[k];
       walls_.p[k] = std::max(eos.pressure(rho), 0.0);

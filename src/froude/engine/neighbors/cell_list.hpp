@@ -51,7 +51,10 @@ class CellList {
 
   int cell_coord(const V& x, int d) const {
     // Clamp in double before the conversion: far-away or non-finite positions go to the border cells.
-    const double c = std::floor((x[d] - lo_[d]) * inv_size_[d]);
+    // For c >= 0 the conversion truncates, which is floor(c), and floor(c) >= n - 1 exactly when
+    // c >= n - 1: std::floor's cell without its library call (which took half the cell list's
+    // build, docs/performance.md).
+    const double c = (x[d] - lo_[d]) * inv_size_[d];
     if (!(c >= 0.0)) return 0;
     return c >= n_[d] - 1 ? n_[d] - 1 : static_cast<int>(c);
   }
