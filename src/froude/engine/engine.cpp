@@ -53,6 +53,7 @@ class Engine final : public EngineBase<Dim> {
       volume_.gap_sum += st.mean_gap * static_cast<double>(st.corrected);
     }
     sys_.update_eos();
+    cells_step_ = -1;  // removals leave the fluid cell list stale
   }
   void initial_sweep() override {
     sys_.reset_dt_estimate();

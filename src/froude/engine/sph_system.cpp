@@ -405,8 +405,11 @@ double SphSystem<Dim, Kernel>::remove(const std::vector<char>& keep) {
   double mass = 0.0;
   for (std::size_t i = 0; i < keep.size(); ++i)
     if (!keep[i]) mass += fluid_.mass[i];
-  fluid_.compact(keep);
-  cells_.build(fluid_.x);
+  // Each removed place takes the last kept particle (outlets and coupling interfaces remove a few
+  // particles most steps; compacting every array in order moved the whole set each time, serially).
+  // The fluid cell list is stale after it: its readers rebuild it (the sweep's pack, sample_fluid,
+  // the engine's pressure_at cache, which the engine resets).
+  fluid_.remove_unordered(keep);
   p_rho2_.resize(fluid_.size());
   return mass;
 }

@@ -126,7 +126,8 @@ class SphSystem {
   std::size_t remove_outside(double& mass, DomainLoss<Dim>* loss);
 
  public:
-  // Remove the fluid particles for which keep[i] == 0; returns their mass.
+  // Remove the fluid particles for which keep[i] == 0 (the last kept fill their places: the rest's
+  // order changes; the fluid cell list is stale until rebuilt); returns their mass.
   double remove(const std::vector<char>& keep);
   // Append n fluid particles (every field sized; the caller fills them). Returns the first new index.
   std::size_t append(std::size_t n);

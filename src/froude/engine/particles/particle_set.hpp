@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "froude/core/vec.hpp"
@@ -18,8 +19,28 @@ template <class T>
 void permute_array(std::vector<T>& a, const std::vector<std::uint32_t>& perm, std::vector<T>& scratch) {
   if (a.empty()) return;
   scratch.resize(a.size());
+#pragma omp parallel for schedule(static) if (perm.size() >= 4096)
   for (std::size_t k = 0; k < perm.size(); ++k) scratch[k] = a[perm[k]];
   a.swap(scratch);
+}
+// The moves that fill each removed particle's place with the last kept one (dst, src), and the size
+// left: removing r of n particles moves at most r, where keeping the order moves every one after the
+// first removed.
+inline std::size_t fill_holes_plan(const std::vector<char>& keep, std::vector<std::pair<std::uint32_t, std::uint32_t>>& moves) {
+  moves.clear();
+  std::size_t lo = 0, hi = keep.size();
+  for (;;) {
+    while (lo < hi && keep[lo]) ++lo;        // [0, lo) kept and in place
+    while (hi > lo && !keep[hi - 1]) --hi;   // [hi, n) removed or moved
+    if (lo >= hi) return lo;
+    moves.emplace_back(static_cast<std::uint32_t>(lo++), static_cast<std::uint32_t>(--hi));
+  }
+}
+template <class T>
+void fill_holes_array(std::vector<T>& a, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& moves, std::size_t n) {
+  if (a.empty()) return;
+  for (const auto& [dst, src] : moves) a[dst] = a[src];
+  a.resize(n);
 }
 template <class T>
 void compact_array(std::vector<T>& a, const std::vector<char>& keep) {
@@ -51,6 +72,14 @@ struct ParticleArrays {
   }
   void compact(const std::vector<char>& keep) {
     self().for_each_field([&](auto& a) { compact_array(a, keep); });
+  }
+  // Remove the particles with keep[i] == 0, each place filled by the last kept particle: the order
+  // of the rest is not kept (the periodic sort by cell restores it), and the moves are the removed
+  // count, not the set's size.
+  void remove_unordered(const std::vector<char>& keep) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> moves;
+    const std::size_t n = detail::fill_holes_plan(keep, moves);
+    self().for_each_field([&](auto& a) { detail::fill_holes_array(a, moves, n); });
   }
   // Append every particle of `other` (a set of the same kind), field by field.
   void append(Derived& other) {
