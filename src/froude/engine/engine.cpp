@@ -110,12 +110,66 @@ class Engine final : public EngineBase<Dim> {
   std::size_t removed_total() const override { return removed_; }
   std::size_t removed_last_step() const override { return removed_last_; }
   void sample_fluid(const std::vector<Vec<Dim>>& xs, std::vector<typename EngineBase<Dim>::FieldSample>& out) override {
-    sys_.rebuild_cells();
-    cells_step_ = steps_;
     out.resize(xs.size());
+    if (xs.empty()) return;
     const auto& f = sys_.fluid();
     const auto& K = sys_.kernel();
     const double support2 = K.support() * K.support();
+    // The points lie along a coupling interface, a small part of the domain: their neighbours come
+    // from a cell list of the fluid within a support of the points' bounding box, not from a rebuild
+    // of the whole domain's list (a serial pass over every particle, twice a step). Periodic axes
+    // keep the whole list (its images).
+    bool periodic = false;
+    for (int d = 0; d < Dim; ++d) periodic = periodic || sys_.params().periodic[static_cast<std::size_t>(d)];
+    const CellList<Dim>* cells = &sys_.fluid_cells();
+    if (periodic) {
+      sys_.rebuild_cells();
+      cells_step_ = steps_;
+    } else {
+      // One box a cluster of points (a window's two interfaces are two boxes), each a support wider.
+      const double reach = 1.001 * K.support();
+      std::vector<std::pair<Vec<Dim>, Vec<Dim>>> boxes;
+      for (const auto& x : xs) {
+        bool placed = false;
+        for (auto& [blo, bhi] : boxes) {
+          bool near = true;
+          for (int d = 0; d < Dim; ++d) near = near && x[d] >= blo[d] - 2.0 * reach && x[d] <= bhi[d] + 2.0 * reach;
+          if (!near) continue;
+          for (int d = 0; d < Dim; ++d) blo[d] = std::min(blo[d], x[d] - reach), bhi[d] = std::max(bhi[d], x[d] + reach);
+          placed = true;
+          break;
+        }
+        if (!placed) {
+          Vec<Dim> blo = x, bhi = x;
+          for (int d = 0; d < Dim; ++d) blo[d] -= reach, bhi[d] += reach;
+          boxes.emplace_back(blo, bhi);
+        }
+      }
+      Vec<Dim> lo = boxes[0].first, hi = boxes[0].second;
+      for (const auto& [blo, bhi] : boxes)
+        for (int d = 0; d < Dim; ++d) lo[d] = std::min(lo[d], blo[d]), hi[d] = std::max(hi[d], bhi[d]);
+      band_.clear();
+      band_x_.clear();
+      const double x_lo = lo[0], x_hi = hi[0];
+      const Vec<Dim>* __restrict fx = f.x.data();
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        if (!(fx[i][0] >= x_lo && fx[i][0] <= x_hi)) continue;  // most of the domain: one test
+        bool in = false;
+        for (const auto& [blo, bhi] : boxes) {
+          bool inside = true;
+          for (int d = 0; d < Dim; ++d) inside = inside && f.x[i][d] >= blo[d] && f.x[i][d] <= bhi[d];
+          in = in || inside;
+        }
+        if (!in) continue;
+        band_.push_back(static_cast<std::uint32_t>(i));
+        band_x_.push_back(f.x[i]);
+      }
+      band_cells_.configure(lo, hi, K.support());
+      band_cells_.build(band_x_);
+      cells = &band_cells_;
+    }
+    const std::uint32_t* map = periodic ? nullptr : band_.data();
+#pragma omp parallel for schedule(dynamic, 16)
     for (std::size_t q = 0; q < xs.size(); ++q) {
       const Vec<Dim> x = xs[q];
       // Linear moving-least-squares fit (e.g. Liu & Liu 2003, ch. 2): basis [1, (x_j - x)], weights
@@ -124,7 +178,8 @@ class Engine final : public EngineBase<Dim> {
       double M[n][n] = {}, bv[Dim][n] = {}, bp[n] = {};
       const double dx = sys_.params().dx;
       double top = -1e300;
-      sys_.fluid_cells().for_each_candidate(x, [&](std::uint32_t j, const Vec<Dim>& shift) {
+      cells->for_each_candidate(x, [&](std::uint32_t jj, const Vec<Dim>& shift) {
+        const std::uint32_t j = map ? map[jj] : jj;
         if (is_coupling_buffer(f.zone[j])) return;
         const Vec<Dim> r = f.x[j] + shift - x;
         const double r2 = norm2(r);
@@ -307,6 +362,9 @@ class Engine final : public EngineBase<Dim> {
   int volume_every_;
   typename EngineBase<Dim>::VolumeTotals volume_;
   std::int64_t steps_ = 0, cells_step_ = -1;
+  std::vector<std::uint32_t> band_;  // sample_fluid's fluid near its points, their positions, their cells
+  std::vector<Vec<Dim>> band_x_;
+  CellList<Dim> band_cells_;
   std::size_t removed_ = 0, removed_last_ = 0;
   std::int64_t next_id_ = 0;
   double phase_ = 0.0, mass_in_ = 0.0, mass_out_ = 0.0, mass_lost_ = 0.0;
