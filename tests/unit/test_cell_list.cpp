@@ -203,7 +203,7 @@ std::vector<std::uint32_t> stable_by_cell(const CellList<2>& cl, const std::vect
   return ord;
 }
 
-void check_parallel_build(const std::vector<Vec<2>>& x, const char* what) {
+void check_build_on_threads(const std::vector<Vec<2>>& x, const char* what) {
   CellList<2> cl(splat<2>(0.0), splat<2>(1.0), 0.01);
   const auto ref = stable_by_cell(cl, x);
   const int saved = omp_get_max_threads();
@@ -229,13 +229,13 @@ TEST(CellList, BuildIsTheStableSortOnAnyThreadCount) {
   std::uniform_real_distribution<double> wide(-0.2, 1.2);  // some outside the grid: border cells
   std::vector<Vec<2>> x(20'000);
   for (auto& p : x) p = Vec<2>{{wide(rng), wide(rng)}};
-  check_parallel_build(x, "random order");
+  check_build_on_threads(x, "random order");
   CellList<2> cl(splat<2>(0.0), splat<2>(1.0), 0.01);
   const auto ord = stable_by_cell(cl, x);
   std::vector<Vec<2>> sorted(x.size());
   for (std::size_t k = 0; k < x.size(); ++k) sorted[k] = x[ord[k]];
-  check_parallel_build(sorted, "cell order");  // as storage is kept
+  check_build_on_threads(sorted, "cell order");  // as storage is kept
   std::vector<Vec<2>> one(9'000, Vec<2>{{0.555, 0.555}});
   for (std::size_t k = 0; k < one.size(); k += 7) one[k] = Vec<2>{{0.1, 0.9}};
-  check_parallel_build(one, "two cells");
+  check_build_on_threads(one, "two cells");
 }

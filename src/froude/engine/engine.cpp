@@ -126,47 +126,7 @@ class Engine final : public EngineBase<Dim> {
       sys_.rebuild_cells();
       cells_step_ = steps_;
     } else {
-      // One box a cluster of points (a window's two interfaces are two boxes), each a support wider.
-      const double reach = 1.001 * K.support();
-      std::vector<std::pair<Vec<Dim>, Vec<Dim>>> boxes;
-      for (const auto& x : xs) {
-        bool placed = false;
-        for (auto& [blo, bhi] : boxes) {
-          bool near = true;
-          for (int d = 0; d < Dim; ++d) near = near && x[d] >= blo[d] - 2.0 * reach && x[d] <= bhi[d] + 2.0 * reach;
-          if (!near) continue;
-          for (int d = 0; d < Dim; ++d) blo[d] = std::min(blo[d], x[d] - reach), bhi[d] = std::max(bhi[d], x[d] + reach);
-          placed = true;
-          break;
-        }
-        if (!placed) {
-          Vec<Dim> blo = x, bhi = x;
-          for (int d = 0; d < Dim; ++d) blo[d] -= reach, bhi[d] += reach;
-          boxes.emplace_back(blo, bhi);
-        }
-      }
-      Vec<Dim> lo = boxes[0].first, hi = boxes[0].second;
-      for (const auto& [blo, bhi] : boxes)
-        for (int d = 0; d < Dim; ++d) lo[d] = std::min(lo[d], blo[d]), hi[d] = std::max(hi[d], bhi[d]);
-      band_.clear();
-      band_x_.clear();
-      const double x_lo = lo[0], x_hi = hi[0];
-      const Vec<Dim>* __restrict fx = f.x.data();
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        if (!(fx[i][0] >= x_lo && fx[i][0] <= x_hi)) continue;  // most of the domain: one test
-        bool in = false;
-        for (const auto& [blo, bhi] : boxes) {
-          bool inside = true;
-          for (int d = 0; d < Dim; ++d) inside = inside && f.x[i][d] >= blo[d] && f.x[i][d] <= bhi[d];
-          in = in || inside;
-        }
-        if (!in) continue;
-        band_.push_back(static_cast<std::uint32_t>(i));
-        band_x_.push_back(f.x[i]);
-      }
-      band_cells_.configure(lo, hi, K.support());
-      band_cells_.build(band_x_);
-      cells = &band_cells_;
+      cells = &cells_near(xs);
     }
     const std::uint32_t* map = periodic ? nullptr : band_.data();
 #pragma omp parallel for schedule(dynamic, 16)
@@ -229,6 +189,53 @@ class Engine final : public EngineBase<Dim> {
         for (int d = 0; d < Dim; ++d) s.v[d] = bv[d][0] / M[0][0];
       }
     }
+  }
+  // sample_fluid's neighbour search: a cell list of the fluid within a support of the points, one box
+  // a cluster of points (a window's two interfaces are two boxes); band_ maps its entries to the fluid.
+  const CellList<Dim>& cells_near(const std::vector<Vec<Dim>>& xs) {
+    const auto& f = sys_.fluid();
+    const double support = sys_.kernel().support();
+    // One box a cluster of points (a window's two interfaces are two boxes), each a support wider.
+    const double reach = 1.001 * support;
+    std::vector<std::pair<Vec<Dim>, Vec<Dim>>> boxes;
+    for (const auto& x : xs) {
+      bool placed = false;
+      for (auto& [blo, bhi] : boxes) {
+        bool near = true;
+        for (int d = 0; d < Dim; ++d) near = near && x[d] >= blo[d] - 2.0 * reach && x[d] <= bhi[d] + 2.0 * reach;
+        if (!near) continue;
+        for (int d = 0; d < Dim; ++d) blo[d] = std::min(blo[d], x[d] - reach), bhi[d] = std::max(bhi[d], x[d] + reach);
+        placed = true;
+        break;
+      }
+      if (!placed) {
+        Vec<Dim> blo = x, bhi = x;
+        for (int d = 0; d < Dim; ++d) blo[d] -= reach, bhi[d] += reach;
+        boxes.emplace_back(blo, bhi);
+      }
+    }
+    Vec<Dim> lo = boxes[0].first, hi = boxes[0].second;
+    for (const auto& [blo, bhi] : boxes)
+      for (int d = 0; d < Dim; ++d) lo[d] = std::min(lo[d], blo[d]), hi[d] = std::max(hi[d], bhi[d]);
+    band_.clear();
+    band_x_.clear();
+    const double x_lo = lo[0], x_hi = hi[0];
+    const Vec<Dim>* __restrict fx = f.x.data();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (!(fx[i][0] >= x_lo && fx[i][0] <= x_hi)) continue;  // most of the domain: one test
+      bool in = false;
+      for (const auto& [blo, bhi] : boxes) {
+        bool inside = true;
+        for (int d = 0; d < Dim; ++d) inside = inside && fx[i][d] >= blo[d] && fx[i][d] <= bhi[d];
+        in = in || inside;
+      }
+      if (!in) continue;
+      band_.push_back(static_cast<std::uint32_t>(i));
+      band_x_.push_back(fx[i]);
+    }
+    band_cells_.configure(lo, hi, support);
+    band_cells_.build(band_x_);
+    return band_cells_;
   }
   FluidSet<Dim>& coupling_fluid() override { return sys_.fluid(); }
   std::size_t coupling_append(std::size_t n) override {
