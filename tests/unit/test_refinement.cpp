@@ -11,6 +11,7 @@
 
 #include "froude/case/parse.hpp"
 #include "froude/core/error.hpp"
+#include "froude/engine/refinement/coupling_domain.hpp"
 #include "froude/engine/simulation.hpp"
 #include "froude/io/binary_archive.hpp"
 #include "froude/flume/flume_scene.hpp"
@@ -237,6 +238,31 @@ TEST(Refinement, SurfaceOverAShearedCoarseLattice) {
       EXPECT_NEAR(p.depth[b], 0.4, 1e-9) << "bins " << width << " m, x = " << p.x[b];
     }
   }
+}
+
+// The buffer's rows keep a particle they add clear of every particle near it (coupled_engine.cpp,
+// keep_lattice): one put within a fraction of a spacing of a fluid particle barely pushes it (the
+// kernel's gradient vanishes at r = 0), and such pairs held at the seed's interface merged and blew up.
+// Rows 0.02 m apart from z = 0.01 m: a neighbour in the same row, in the row above (binned there, but
+// nearer than the rows' spacing) and outside the rows.
+TEST(Refinement, RowNeighboursSeeEveryParticleWithinASpacing) {
+  const double dx = 0.02;
+  refinement::RowNeighbours near(5, 0.01, dx);
+  near.add(Vec2{{1.0, 0.05}});             // row 2
+  near.add(Vec2{{2.0, 0.05 + 0.6 * dx}});  // row 3 (0.062 m), 0.6 dx above row 2
+  near.add(Vec2{{3.0, 0.5}});              // above the rows: not held
+  EXPECT_EQ(near.row(0.05), 2);
+  EXPECT_EQ(near.row(0.5), -1);
+  EXPECT_EQ(near.row(-0.02), -1);
+  // Same row: 0.4 dx away is too near at half a spacing, 0.6 dx is clear.
+  EXPECT_FALSE(near.clear_of_all(Vec2{{1.0 + 0.4 * dx, 0.05}}, 0.5 * dx));
+  EXPECT_TRUE(near.clear_of_all(Vec2{{1.0 + 0.6 * dx, 0.05}}, 0.5 * dx));
+  // Across rows: the particle binned in row 3 stands 0.6 dx above a point of row 2.
+  EXPECT_TRUE(near.clear_of_all(Vec2{{2.0, 0.05}}, 0.5 * dx));
+  EXPECT_FALSE(near.clear_of_all(Vec2{{2.0, 0.05}}, 0.75 * dx));
+  // Two rows away is beyond a spacing: never seen, never near.
+  EXPECT_TRUE(near.clear_of_all(Vec2{{1.0, 0.09}}, dx));
+  EXPECT_TRUE(near.clear_of_all(Vec2{{3.0, 0.09}}, 0.5 * dx));
 }
 
 // A refined flume restored from a checkpoint continues as the uninterrupted run, bit for bit (the

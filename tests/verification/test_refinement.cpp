@@ -163,9 +163,9 @@ TEST(Refinement, UniformStreamThroughTwoInterfaces) {
   std::printf("uniform stream, refined: mass %+.4f, kinetic energy %+.4f, worst mean depth over 0.5-1 s %.4f off "
               "0.2 m, interface mass %.3g of the start, after %.2f s\n",
               dm, dk, worst_depth, sim.engine().mass_interface() / m0, sim.time());
-  // Measured: mass +0.09 %, energy +1.0 %. Depth: each probe's mean over 0.5-1 s within 5 % (a
-  // probe reads the highest particle near its x plus dx/2, to about one spacing: 5 % of the depth in
-  // the window, 10 % outside it).
+  // Measured: mass +0.02 %, energy -0.4 %, depth within 2.7 %. Depth: each probe's mean over 0.5-1 s
+  // within 5 % (a probe reads the highest particle near its x plus dx/2, to about one spacing: 5 % of
+  // the depth in the window, 10 % outside it).
   EXPECT_LT(std::abs(dm), 0.005);
   EXPECT_LT(std::abs(dk), 0.02);
   EXPECT_LT(worst_depth, 0.05);

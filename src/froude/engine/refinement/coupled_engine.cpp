@@ -15,12 +15,15 @@ namespace froude {
 
 double coupling_buffer_depth(double dx, double support) { return std::ceil(support / dx - 1e-9) * dx; }
 
+
 namespace {
 
 using V = Vec<2>;
 using refinement::Domain;
 using refinement::Interface;
 using refinement::Row;
+using refinement::extend_columns;
+using refinement::make_rows;
 
 class CoupledEngine final : public EngineBase<2> {
  public:
@@ -45,9 +48,9 @@ class CoupledEngine final : public EngineBase<2> {
       for (std::size_t i = 0; i < f.size(); ++i)
         if (f.zone[i] == kZoneFluid && !d.interior(f.x[i][0]))
           f.zone[i] = kZoneCoupled;
-      make_rows(d);
+      make_rows(d, L.z_top);
     }
-    for (auto& d : d_) extend_columns(d);
+    for (auto& d : d_) extend_columns(d, L.z_top, L.eos.rho0);
     for (int k = 0; k < 2; ++k) fill_buffers(d_[k], *d_[1 - k].engine);
     // The merged view's wall ids: dense, fine walls first (walls are never added or removed, and
     // moving bodies move vertically only, so which side of an interface a wall lies on is fixed).
@@ -222,21 +225,6 @@ class CoupledEngine final : public EngineBase<2> {
     for (int k = 0; k < 2; ++k) fill_buffers(d_[k], *d_[1 - k].engine);
   }
 
-  // The interface's rows (a spacing apart, from the start's lowest buffer particle up to the domain's
-  // top), sampled half a spacing outside the interface.
-  void make_rows(Domain& d) {
-    const auto& f = d.engine->coupling_fluid();
-    d.rows.assign(d.faces.size(), {});
-    for (std::size_t q = 0; q < d.faces.size(); ++q) {
-      const Interface& face = d.faces[q];
-      double z0 = 1e300;
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (is_coupling_buffer(f.zone[i]) && &d.nearest(f.x[i][0]) == &face) z0 = std::min(z0, f.x[i][1]);
-      if (!(z0 < 1e300)) continue;
-      for (double z = z0; z < lay_.z_top - 0.5 * d.dx; z += d.dx)
-        d.rows[q].push_back(Row{V{{face.X - face.side * 0.5 * d.dx, z}}, {}, 0.0});
-    }
-  }
   void sample_rows(Domain& d, EngineBase<2>& other) {
     std::vector<V> at;
     for (const auto& rows : d.rows)
@@ -255,10 +243,15 @@ class CoupledEngine final : public EngineBase<2> {
     return &rows[r];
   }
 
-  // Zone changes of d: fluid past an interface is removed and its mass, spread over the height of its
-  // cell, goes to the other domain's rows of that interface (faces are listed in the same order in
-  // both domains); a buffer particle inside enters as fluid where its row's store covers its mass,
-  // else it is removed; past the buffer's far end it is removed.
+  bool wet(const FieldSample& s, double z) const { return s.shepard >= lay_.min_shepard && s.top > z; }
+
+  // Zone changes of d: fluid past an interface leaves the fluid and its mass, spread over the height
+  // of its cell, goes to the other domain's rows of that interface (faces are listed in the same
+  // order in both domains). Where its row's buffer is wet and flows outwards it stays where it is, a
+  // buffer particle (as fluid that enters an outlet's buffer does: Tafuni et al. 2018), so the buffer
+  // continues the fluid's own arrangement and no particle is put in front of the fluid; elsewhere it
+  // is removed. A buffer particle inside enters as fluid where its row's store covers its mass, else
+  // it is removed; past the buffer's far end it is removed.
   static constexpr double kFlowingInflow = 1e-3;  // of c0: an inflow faster than this is flowing
   void collect(Domain& d, Domain& to) {
     auto& f = d.engine->coupling_fluid();
@@ -273,8 +266,16 @@ class CoupledEngine final : public EngineBase<2> {
       if (f.zone[i] == kZoneFluid && out >= 0.0) {
         mass_exit_ += f.mass[i];
         to.hand_over(q, f.x[i][1], d.dx, f.mass[i]);
-        keep[i] = 0;
-        any_removed = true;
+        const Row* r = row_of(d, q, f.x[i][1]);
+        if (r && out < face.L && wet(r->sample, f.x[i][1]) && face.side * r->sample.v[0] < 0.0) {
+          f.zone[i] = kZoneCoupled;  // its state the other domain's from fill_buffers on
+          f.x_n[i] = f.x[i];
+          f.acc_prev[i] = V{};
+          f.drho_prev[i] = 0.0;
+        } else {
+          keep[i] = 0;
+          any_removed = true;
+        }
       } else if (is_coupling_buffer(f.zone[i]) && out < 0.0) {
         Row* r = row_of(d, q, f.x[i][1]);
         // A flowing inflow may run a debt of one particle (the other side's mass follows within a step
@@ -295,26 +296,37 @@ class CoupledEngine final : public EngineBase<2> {
     }
     if (any_removed) d.engine->coupling_remove(keep);
   }
-  // Each wet row's buffer stays a lattice a spacing apart moving with the flow: with an outflow, a
-  // particle is added a spacing behind the innermost one while that leaves room inside the buffer;
-  // with an inflow, a spacing beyond the outermost one while that stays inside it; a row with none
-  // gets one at the buffer's middle column.
+  // Each wet row's buffer is kept filled: with an inflow, a particle a spacing beyond the outermost
+  // one while that stays inside the buffer; with an outflow the fluid that crosses fills it (collect);
+  // a row with none gets one at the buffer's middle column. None of these is put within kClearance
+  // spacings of another particle (fluid or buffer): one put onto a fluid particle barely pushes it
+  // (the kernel's gradient vanishes at r = 0). When the outflow's rows were refilled a spacing behind
+  // their innermost particle, such pairs held still at the seed's interface, merged and blew up under
+  // its surge. The one exception is an inflow row's waiting mass: more than a particle's worth gets
+  // one more particle a quarter spacing outside the interface (where the innermost is more than half
+  // a spacing out), near the fluid or not; held back, the row's mass waits and the interface
+  // destroys water (the refined free jump: 12 % of it in 24 s).
+  static constexpr double kClearance = 0.5;
   void keep_lattice(Domain& d) {
     auto& f = d.engine->coupling_fluid();
     std::vector<std::vector<double>> lo(d.faces.size()), hi(d.faces.size());  // per row: innermost, outermost
+    std::vector<refinement::RowNeighbours> near;                                // per face: every particle by row
     for (std::size_t q = 0; q < d.faces.size(); ++q) {
       lo[q].assign(d.rows[q].size(), 1e300);
       hi[q].assign(d.rows[q].size(), -1e300);
+      near.emplace_back(d.rows[q].size(), d.rows[q].empty() ? 0.0 : d.rows[q].front().at[1], d.dx);
     }
     for (std::size_t i = 0; i < f.size(); ++i) {
-      if (!is_coupling_buffer(f.zone[i])) continue;
       const Interface& face = d.nearest(f.x[i][0]);
       const std::size_t q = static_cast<std::size_t>(&face - d.faces.data());
       if (d.rows[q].empty()) continue;
-      const double k = std::round((f.x[i][1] - d.rows[q].front().at[1]) / d.dx);
-      if (k < 0.0 || k >= static_cast<double>(d.rows[q].size())) continue;
-      const auto r = static_cast<std::size_t>(k);
       const double out = face.outside(f.x[i][0]);
+      if (out < -d.dx || out > face.L + d.dx) continue;
+      const long k = near[q].row(f.x[i][1]);
+      if (k < 0) continue;
+      const auto r = static_cast<std::size_t>(k);
+      near[q].add(f.x[i]);
+      if (!is_coupling_buffer(f.zone[i])) continue;
       lo[q][r] = std::min(lo[q][r], out);
       hi[q][r] = std::max(hi[q][r], out);
     }
@@ -328,25 +340,24 @@ class CoupledEngine final : public EngineBase<2> {
       for (std::size_t r = 0; r < d.rows[q].size(); ++r) {
         const Row& row = d.rows[q][r];
         const FieldSample& s = row.sample;
-        if (!(s.shepard >= lay_.min_shepard && s.top > row.at[1])) continue;
+        if (!wet(s, row.at[1])) continue;
         const double rho = buffer_density(s.p);
-        auto put = [&](double out) {
+        auto place = [&](double out) {
           V x = row.at;
           x[0] = face.X - face.side * out;
-          add.push_back({x, s.v, rho});
+          return NewParticle{x, s.v, rho};
+        };
+        auto put = [&](double out) {
+          const NewParticle p = place(out);
+          if (near[q].clear_of_all(p.x, kClearance * d.dx)) add.push_back(p);
         };
         if (lo[q][r] > 1e299) {
           put(std::floor(0.5 * face.L / d.dx) * d.dx + 0.5 * d.dx);
           continue;
         }
-        const bool inflow = face.side * s.v[0] > 0.0;
-        // More than a particle's mass waiting in the row (its buffer carries less in than the other
-        // side hands over): one more particle just outside the interface, where there is room.
-        if (inflow && row.store > rho * d.dx * d.dx && lo[q][r] > 0.5 * d.dx) put(0.25 * d.dx);
-        if (!inflow)
-          for (double o = lo[q][r] - d.dx; o >= 0.0; o -= d.dx) put(o);
-        else
-          for (double o = hi[q][r] + d.dx; o < face.L; o += d.dx) put(o);
+        if (!(face.side * s.v[0] > 0.0)) continue;  // an outflow: filled by the fluid that crosses
+        if (row.store > rho * d.dx * d.dx && lo[q][r] > 0.5 * d.dx) add.push_back(place(0.25 * d.dx));
+        for (double o = hi[q][r] + d.dx; o < face.L; o += d.dx) put(o);
       }
     }
     if (add.empty()) return;
@@ -366,37 +377,6 @@ class CoupledEngine final : public EngineBase<2> {
     }
   }
 
-  // The buffer's columns (its particles at the start, by x) continue upwards a spacing apart to the
-  // domain's top, dry (mass 0) until the water reaches them.
-  void extend_columns(Domain& d) {
-    auto& f = d.engine->coupling_fluid();
-    std::map<long, std::pair<double, double>> top;  // column (x / dx rounded) -> (x, highest z)
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      if (f.zone[i] != kZoneCoupled) continue;
-      const long c = std::lround(f.x[i][0] / d.dx);
-      auto it = top.find(c);
-      if (it == top.end()) top[c] = {f.x[i][0], f.x[i][1]};
-      else it->second.second = std::max(it->second.second, f.x[i][1]);
-    }
-    std::vector<V> add;
-    for (const auto& [c, xz] : top)
-      for (double z = xz.second + d.dx; z < lay_.z_top - 0.5 * d.dx; z += d.dx) add.push_back(V{{xz.first, z}});
-    if (add.empty()) return;
-    const std::size_t first = d.engine->coupling_append(add.size());
-    auto& F = d.engine->coupling_fluid();
-    for (std::size_t k = 0; k < add.size(); ++k) {
-      const std::size_t i = first + k;
-      F.x[i] = F.x_n[i] = add[k];
-      F.v[i] = F.v_n[i] = F.vmove[i] = F.vmove_n[i] = V{};
-      F.acc[i] = F.acc_n[i] = F.acc_prev[i] = V{};
-      F.drho[i] = F.drho_n[i] = F.drho_prev[i] = 0.0;
-      F.rho[i] = F.rho_n[i] = lay_.eos.rho0;
-      F.mass[i] = 0.0;
-      F.tau[i] = {};
-      F.nu_t[i] = 0.0;
-      F.zone[i] = kZoneCoupled;
-    }
-  }
 
   // Every buffer particle of d takes the other domain's velocity and pressure at its position, its
   // density from the pressure and the mass rho dx^2 of its lattice cell; one above the other's free
@@ -415,16 +395,16 @@ class CoupledEngine final : public EngineBase<2> {
     other.sample_fluid(at, s);
     for (std::size_t k = 0; k < idx.size(); ++k) {
       const std::size_t i = idx[k];
-      const bool wet = s[k].shepard >= lay_.min_shepard && s[k].top > f.x[i][1];
-      const double rho = wet ? buffer_density(s[k].p) : lay_.eos.rho0;
-      f.v[i] = f.v_n[i] = wet ? s[k].v : V{};  // v_n: verlet's v^{n-1} (kinematic)
+      const bool is_wet = wet(s[k], f.x[i][1]);
+      const double rho = is_wet ? buffer_density(s[k].p) : lay_.eos.rho0;
+      f.v[i] = f.v_n[i] = is_wet ? s[k].v : V{};  // v_n: verlet's v^{n-1} (kinematic)
       // The buffer moves with the other domain's flow through the interface (standing in an outflow it
       // is an obstacle the fluid piles up against); in water at rest it stands (moving, its particles
       // drift into disorder and a current grows at the interface).
       const bool flowing = std::abs(f.v[i][0]) > kFlowingInflow * lay_.eos.c0;
       f.vmove[i] = f.vmove_n[i] = flowing ? f.v[i] : V{};
       f.rho[i] = f.rho_n[i] = rho;
-      f.mass[i] = wet ? rho * d.dx * d.dx : 0.0;
+      f.mass[i] = is_wet ? rho * d.dx * d.dx : 0.0;
       f.acc[i] = f.acc_n[i] = V{};
       f.drho[i] = f.drho_n[i] = 0.0;
     }

@@ -9,13 +9,16 @@
 // the pressure by the equation of state and the mass rho dx^2 of their lattice cell. They move with
 // that velocity where it crosses the interface (a standing buffer is an obstacle an outflow piles up
 // against: +54 % pressure before the interface of a uniform stream) and stand where the water is at
-// rest (a moving one drifts into disorder and a current grows at a still tank's interface); each
-// row is kept a lattice a spacing apart (a particle added behind the innermost one with an outflow,
-// beyond the outermost with an inflow). Mass crosses exactly: fluid that crosses an interface
-// outwards is removed and its mass goes to the other domain's rows at that height; a buffer particle
+// rest (a moving one drifts into disorder and a current grows at a still tank's interface). Mass
+// crosses exactly: fluid that crosses an interface outwards leaves the fluid and its mass goes to the
+// other domain's rows at that height; where the buffer flows outwards the particle stays as a buffer
+// particle (as fluid entering an outlet's buffer does), elsewhere it is removed. A buffer particle
 // that crosses inwards enters as fluid where its row holds its mass (a flowing inflow may run a debt
-// of one particle), else it is removed. Both domains take the same time step (the smaller of their
-// estimates). Each buffer column reaches from the start's water up to the domain's top: a buffer
+// of one particle), else it is removed. An inflow's rows are refilled beyond their outermost
+// particle, never within half a spacing of another particle: one put onto a fluid particle barely
+// pushes it (the kernel's gradient vanishes at r = 0), and such pairs merged at the seed's interface
+// when outflow rows were refilled behind their innermost particle. Both domains take the same time
+// step (the smaller of their estimates). Each buffer column reaches from the start's water up to the domain's top: a buffer
 // particle above the other domain's free surface (the highest donor within a spacing of its vertical,
 // plus half that spacing) is dry, with mass 0, so that no sum sees it.
 //

@@ -29,6 +29,25 @@ struct Row {
   double store = 0.0;                     // mass the other domain handed over, not yet entered, kg/m
 };
 
+// The particles near one interface, binned by its buffer's rows (a spacing apart from z0), so that a
+// particle added to a row can be kept clear of every particle within a row of it.
+class RowNeighbours {
+ public:
+  RowNeighbours(std::size_t rows, double z0, double dx) : z0_(z0), dx_(dx), bins_(rows) {}
+  // The row holding height z (nearest), or -1 outside the rows.
+  long row(double z) const {
+    const double k = std::round((z - z0_) / dx_);
+    return k < 0.0 || k >= static_cast<double>(bins_.size()) ? -1 : static_cast<long>(k);
+  }
+  void add(const V& x);
+  // No particle closer to x than `distance` (at most a spacing: only the rows either side are seen).
+  bool clear_of_all(const V& x, double distance) const;
+
+ private:
+  double z0_, dx_;
+  std::vector<std::vector<V>> bins_;
+};
+
 struct Domain {
   std::unique_ptr<EngineBase<2>> engine;
   std::vector<std::vector<Row>> rows;  // per face
@@ -64,5 +83,12 @@ struct Domain {
     rs[nearest_row].store += m - given;
   }
 };
+
+// The interface's rows of d (a spacing apart, from the start's lowest buffer particle up to the
+// domain's top z_top), each sampled half a spacing outside its interface.
+void make_rows(Domain& d, double z_top);
+// The buffer's columns (its particles at the start, by x) continue upwards a spacing apart to z_top,
+// dry (mass 0, density rho0) until the water reaches them.
+void extend_columns(Domain& d, double z_top, double rho0);
 
 }  // namespace froude::refinement
