@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The seed's own case to its 30 s (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5, the staggered
+# array 13.88 m from the gate) in the configuration docs/performance.md costs: the verlet scheme and
+# variable resolution, fine to 25 m at coarse_ratio 4. One run per porosity given (default 0.85 and
+# 0.68), each in RUNS/seed_<porosity>; a run interrupted (Ctrl-C, a lost machine) continues from its
+# last checkpoint (every 10 minutes of wall time) when the script is run again, and a finished run is
+# not run again. Prints each run's status, simulated time, wall time and particle-steps per second
+# (summary.json), then its engineer's report. Hours of both cores each: not part of any test suite.
+# Usage: scripts/seed_case.sh [RUNS_DIR] [porosity ...]   e.g. scripts/seed_case.sh runs 0.85
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=${1:-runs}
+shift || true
+porosities=("$@")
+[ ${#porosities[@]} -eq 0 ] && porosities=(0.85 0.68)
+threads=$(nproc)
+shared=${FROUDE_SHARED_DIR:-$(cd .. && pwd)/shared}
+scripts/install-deps.sh
+cmake -S . -B build-dev -DCMAKE_BUILD_TYPE=Release -DFROUDE_WERROR=ON -DFROUDE_SHARED_DIR="$shared" > /dev/null
+cmake --build build-dev -j"$threads" --target froude
+mkdir -p "$runs"
+status_of() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("status", ""))' "$1"; }
+for p in "${porosities[@]}"; do
+  dir="$runs/seed_$p"
+  if [ -f "$dir/summary.json" ] && [ "$(status_of "$dir/summary.json")" = "completed" ]; then
+    echo "seed case, porosity $p: completed before ($dir)"
+  elif [ -f "$dir/checkpoint.bin" ]; then
+    build-dev/froude run --resume "$dir" --threads "$threads" || true
+  else
+    build-dev/froude run cases/porous_jump.toml --set flume.porous.porosity="$p" \
+      --set numerics.integrator=verlet --set numerics.verlet_euler_every=10 \
+      --set numerics.refinement.coarse_ratio=4 --set numerics.refinement.x_max=25 \
+      --threads "$threads" --out "$dir" --overwrite || true
+  fi
+  /usr/bin/python3 - "$dir/summary.json" "$p" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print(f"seed case, porosity {sys.argv[2]}: {s['status']} at t = {s['time']:.2f} of {s['t_end']:g} s, "
+      f"{s['wall_seconds'] / 3600:.2f} h of wall time on {s['threads']} threads, "
+      f"{s['particle_steps_per_second']:.3g} particle-steps/s ({s['version']})")
+PY
+done
