@@ -241,7 +241,7 @@ TEST(Refinement, SurfaceOverAShearedCoarseLattice) {
 }
 
 // The buffer's rows keep a particle they add clear of every particle near it (coupled_engine.cpp,
-// keep_lattice): one put within a fraction of a spacing of a fluid particle barely pushes it (the
+// refill_rows): one put within a fraction of a spacing of a fluid particle barely pushes it (the
 // kernel's gradient vanishes at r = 0), and such pairs held at the seed's interface merged and blew up.
 // Rows 0.02 m apart from z = 0.01 m: a neighbour in the same row, in the row above (binned there, but
 // nearer than the rows' spacing) and outside the rows.

@@ -15,7 +15,6 @@ namespace froude {
 
 double coupling_buffer_depth(double dx, double support) { return std::ceil(support / dx - 1e-9) * dx; }
 
-
 namespace {
 
 using V = Vec<2>;
@@ -214,14 +213,14 @@ class CoupledEngine final : public EngineBase<2> {
     return *d_[0].engine;
   }
 
-  // After both domains stepped: fluid that crossed an interface outwards leaves its domain and its
+  // After both domains stepped: fluid that crossed an interface outwards leaves the fluid and its
   // mass goes to the other domain's rows at that height; buffer particles that crossed inwards enter
-  // where their row holds their mass; each row's buffer is kept a lattice moving with the flow; the
-  // buffers take the other domain's state.
+  // where their row holds their mass; each row's buffer is refilled where it thins; the buffers take
+  // the other domain's state.
   void exchange() {
     for (int k = 0; k < 2; ++k) sample_rows(d_[k], *d_[1 - k].engine);
     for (int k = 0; k < 2; ++k) collect(d_[k], d_[1 - k]);
-    for (auto& d : d_) keep_lattice(d);
+    for (auto& d : d_) refill_rows(d);
     for (int k = 0; k < 2; ++k) fill_buffers(d_[k], *d_[1 - k].engine);
   }
 
@@ -307,7 +306,7 @@ class CoupledEngine final : public EngineBase<2> {
   // a spacing out), near the fluid or not; held back, the row's mass waits and the interface
   // destroys water (the refined free jump: 12 % of it in 24 s).
   static constexpr double kClearance = 0.5;
-  void keep_lattice(Domain& d) {
+  void refill_rows(Domain& d) {
     auto& f = d.engine->coupling_fluid();
     std::vector<std::vector<double>> lo(d.faces.size()), hi(d.faces.size());  // per row: innermost, outermost
     std::vector<refinement::RowNeighbours> near;                                // per face: every particle by row
