@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "froude/core/error.hpp"
@@ -260,16 +261,12 @@ class CoupledEngine final : public EngineBase<2> {
     const std::size_t n = f.size();
     std::vector<char> keep(n, 1);
     bool any_removed = false;
-    // The fluid within a spacing inside each interface, for the room an entering particle needs.
+    // The fluid within a spacing inside each interface (the room an entering particle needs) and the
+    // buffer particles inside, gathered in one pass and entered after it.
     std::vector<refinement::RowNeighbours> inside;
     for (std::size_t q = 0; q < d.faces.size(); ++q)
       inside.emplace_back(d.rows[q].size(), d.rows[q].empty() ? 0.0 : d.rows[q].front().at[1], d.dx);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (f.zone[i] != kZoneFluid) continue;
-      const Interface& face = d.nearest(f.x[i][0]);
-      const double out = face.outside(f.x[i][0]);
-      if (out < 0.0 && out >= -d.dx) inside[static_cast<std::size_t>(&face - d.faces.data())].add(f.x[i]);
-    }
+    std::vector<std::pair<std::size_t, std::size_t>> entering;  // (particle, face)
     for (std::size_t i = 0; i < n; ++i) {
       const double x = f.x[i][0];
       const Interface& face = d.nearest(x);
@@ -288,21 +285,27 @@ class CoupledEngine final : public EngineBase<2> {
           keep[i] = 0;
           any_removed = true;
         }
+      } else if (f.zone[i] == kZoneFluid && out >= -d.dx) {
+        inside[q].add(f.x[i]);
       } else if (is_coupling_buffer(f.zone[i]) && out < 0.0) {
-        Row* r = row_of(d, q, f.x[i][1]);
-        // A flowing inflow may run a debt of one particle (the other side's mass follows within a step
-        // or two); water at rest may not (a particle that only jittered across would create mass).
-        const bool flowing = r && face.side * r->sample.v[0] > kFlowingInflow * lay_.eos.c0;
-        if (r && f.mass[i] > 0.0 && (r->store >= f.mass[i] || (flowing && r->store > -f.mass[i])) &&
-            inside[q].clear_of_all(f.x[i], kClearance * d.dx)) {
-          r->store -= f.mass[i];
-          f.zone[i] = kZoneFluid;
-          mass_enter_ += f.mass[i];
-        } else {
-          keep[i] = 0;
-          any_removed = true;
-        }
+        entering.emplace_back(i, q);
       } else if (is_coupling_buffer(f.zone[i]) && out >= face.L) {
+        keep[i] = 0;
+        any_removed = true;
+      }
+    }
+    for (const auto& [i, q] : entering) {
+      const Interface& face = d.faces[q];
+      Row* r = row_of(d, q, f.x[i][1]);
+      // A flowing inflow may run a debt of one particle (the other side's mass follows within a step
+      // or two); water at rest may not (a particle that only jittered across would create mass).
+      const bool flowing = r && face.side * r->sample.v[0] > kFlowingInflow * lay_.eos.c0;
+      if (r && f.mass[i] > 0.0 && (r->store >= f.mass[i] || (flowing && r->store > -f.mass[i])) &&
+          inside[q].clear_of_all(f.x[i], kClearance * d.dx)) {
+        r->store -= f.mass[i];
+        f.zone[i] = kZoneFluid;
+        mass_enter_ += f.mass[i];
+      } else {
         keep[i] = 0;
         any_removed = true;
       }
