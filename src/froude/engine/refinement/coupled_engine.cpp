@@ -265,7 +265,7 @@ class CoupledEngine final : public EngineBase<2> {
     // buffer particles inside, gathered in one pass and entered after it.
     std::vector<refinement::RowNeighbours> inside;
     for (std::size_t q = 0; q < d.faces.size(); ++q)
-      inside.emplace_back(d.rows[q].size(), d.rows[q].empty() ? 0.0 : d.rows[q].front().at[1], d.dx);
+      inside.push_back(d.row_bins(q));
     std::vector<std::pair<std::size_t, std::size_t>> entering;  // (particle, face)
     for (std::size_t i = 0; i < n; ++i) {
       const double x = f.x[i][0];
@@ -330,7 +330,7 @@ class CoupledEngine final : public EngineBase<2> {
     for (std::size_t q = 0; q < d.faces.size(); ++q) {
       lo[q].assign(d.rows[q].size(), 1e300);
       hi[q].assign(d.rows[q].size(), -1e300);
-      near.emplace_back(d.rows[q].size(), d.rows[q].empty() ? 0.0 : d.rows[q].front().at[1], d.dx);
+      near.push_back(d.row_bins(q));
     }
     for (std::size_t i = 0; i < f.size(); ++i) {
       const Interface& face = d.nearest(f.x[i][0]);

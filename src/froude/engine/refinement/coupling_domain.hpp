@@ -55,6 +55,10 @@ struct Domain {
   double dx = 0.0;
   bool fine = false;
   double x_min = 0.0, x_max = 0.0;  // the window
+  // Empty neighbour bins over the rows of face q.
+  RowNeighbours row_bins(std::size_t q) const {
+    return RowNeighbours(rows[q].size(), rows[q].empty() ? 0.0 : rows[q].front().at[1], dx);
+  }
   bool interior(double x) const { return fine ? (x >= x_min && x < x_max) : (x < x_min || x >= x_max); }
   // The interface nearest to x (the one whose buffer x lies in or beyond).
   const Interface& nearest(double x) const {
