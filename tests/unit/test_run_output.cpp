@@ -252,3 +252,13 @@ TEST(RunOutput, TimeStepCollapseNamesAParticle) {
       << r.message;
   fs::remove_all(dir);
 }
+
+// The progress line's ETA after a resume: a run resumed at 4 s of 30 that took 100 s of wall time for
+// 0.5 s of simulated time has 25.5 s left at 200 s each: 5,100 s. (The time since t = 0 over the wall
+// time since the resume gave 100 (1 - 0.15) / 0.15 = 567 s, and grew as the run went on.)
+TEST(RunOutput, EtaAfterAResumeIsThePaceSinceTheResume) {
+  EXPECT_NEAR(remaining_wall_seconds(100.0, 4.0, 4.5, 30.0), 5100.0, 1e-9);
+  EXPECT_NEAR(remaining_wall_seconds(100.0, 0.0, 1.0, 30.0), 2900.0, 1e-9);  // from the start: the same rule
+  EXPECT_EQ(remaining_wall_seconds(0.0, 4.0, 4.0, 30.0), 0.0);              // nothing simulated yet
+  EXPECT_EQ(remaining_wall_seconds(10.0, 0.0, 31.0, 30.0), 0.0);            // past t_end
+}

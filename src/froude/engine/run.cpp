@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -178,6 +179,12 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& opt, const RunSetup& 
   }
 }
 
+double remaining_wall_seconds(double elapsed_s, double t_started, double t_now, double t_end) {
+  const double done = t_now - t_started;
+  if (!(done > 0.0) || !(elapsed_s > 0.0)) return 0.0;
+  return elapsed_s * std::max(t_end - t_now, 0.0) / done;
+}
+
 RunResult resume_run(const fs::path& run_dir, RunOptions opt, const std::function<RunSetup(const CaseSpec&)>& setup_for) {
   const fs::path resolved = run_dir / "resolved.toml";
   std::error_code ec;
@@ -277,6 +284,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   };
 
   const auto t_start = clock::now();
+  const double t_started = sim.time();  // 0, or the checkpoint's time on a resume
   auto last_progress = t_start, last_checkpoint = t_start;
   const double wall_before = pg.wall_seconds;  // this run's wall time before the checkpoint it resumed from
   // A checkpoint between two steps: the state, the driver's schedules and the files' lengths now;
@@ -335,7 +343,7 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
         const double el = std::chrono::duration<double>(now - t_start).count();
         const double frac = sim.time() / spec.t_end;
         const double rate = particle_steps / el;
-        const double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
+        const double eta = remaining_wall_seconds(el, t_started, sim.time(), spec.t_end);
         std::printf("t = %.4f / %.4f s (%5.1f %%)  steps %lld  dt %.3g s  %.3g particle-steps/s  ETA %.0f s\n",
                     sim.time(), spec.t_end, 100.0 * frac, static_cast<long long>(sim.steps()), sim.dt(), rate, eta);
         std::fflush(stdout);

@@ -75,6 +75,12 @@ RunResult run_case(const CaseSpec& spec, const RunOptions& options, const RunSet
 RunResult resume_run(const std::filesystem::path& run_dir, RunOptions options,
                      const std::function<RunSetup(const CaseSpec&)>& setup_for = {});
 
+// The progress line's ETA (s of wall time): the simulated time left at the pace of this start or
+// resume, `elapsed_s` of wall time for the simulated time from `t_started` to `t_now`. Zero before
+// any simulated time has passed. (The time since t = 0 over the wall time since a resume read low
+// and grew as a resumed run went on.)
+double remaining_wall_seconds(double elapsed_s, double t_started, double t_now, double t_end);
+
 // The resolved case as TOML: case_to_toml(spec) then a [derived] table (ignored when read back),
 // ending with `extra_derived` (a setup's derived_toml).
 std::string resolved_case_toml(const CaseSpec& spec, const struct DerivedValues& derived,
