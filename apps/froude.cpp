@@ -249,11 +249,11 @@ int main(int argc, char** argv) {
     opt.frames = !no_frames;
     opt.stop = &g_stop;
     opt.existing = overwrite ? froude::ExistingRun::replace : froude::ExistingRun::refuse;
-    std::printf("froude %s: case '%s', %d thread(s), output in %s\n", froude::version_string().c_str(),
-                spec.name.c_str(), omp_get_max_threads(), opt.out_dir.string().c_str());
+    if (resume) opt.out_dir = resume_dir;  // before the first line: a resumed run writes where it ran, not runs/<case>
+    std::printf("froude %s: case '%s', %d thread(s), %s %s\n", froude::version_string().c_str(), spec.name.c_str(),
+                omp_get_max_threads(), resume ? "resuming the run in" : "output in", opt.out_dir.string().c_str());
     std::fflush(stdout);
     opt.on_warning = [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); };
-    if (resume) opt.out_dir = resume_dir;
     const froude::RunResult r = resume ? froude::resume_flume_run(resume_dir, opt) : froude::run_flume_case(spec, opt);
     std::printf("\n%s: t = %.4g s in %lld steps, %.1f s wall, %zu fluid + %zu wall particles, %.3g particle-steps/s\n",
                 r.status == froude::RunStatus::completed     ? "completed"

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # The seed's own case to its 30 s (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5, the staggered
 # array 13.88 m from the gate) in the configuration docs/performance.md costs: the verlet scheme and
-# variable resolution, fine to 25 m at coarse_ratio 4. One run per porosity given (default 0.85 and
-# 0.68), each in RUNS/seed_<porosity>; a run interrupted (Ctrl-C, a lost machine) continues from its
-# last checkpoint (every 10 minutes of wall time) when the script is run again, and a finished run is
-# not run again. Prints each run's status, simulated time, wall time and particle-steps per second
-# (summary.json), then its engineer's report. Hours of both cores each: not part of any test suite.
+# variable resolution, fine to 25 m at coarse_ratio 4. The tailwater starts at the case's own
+# Belanger depth (studies/seed_porosity.toml starts porosity 0.85 at 0.8 of it); the toe control then
+# moves it. One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>; a run
+# interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
+# time) when the script is run again, and a finished run is not run again. A checkpoint resumes only
+# with the build that wrote it, so a run's binary is kept beside its folder (RUNS/seed_<porosity>.froude)
+# and the run resumes with it, whatever the checkout is now. Each run ends with froude's engineer's
+# report; the script then prints its status, simulated time, wall time and particle-steps per second
+# (summary.json). Hours of both cores each: not part of any test suite.
 # Usage: scripts/seed_case.sh [RUNS_DIR] [porosity ...]   e.g. scripts/seed_case.sh runs 0.85
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,15 +26,23 @@ mkdir -p "$runs"
 status_of() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("status", ""))' "$1"; }
 for p in "${porosities[@]}"; do
   dir="$runs/seed_$p"
+  bin="$runs/seed_$p.froude"  # the build this run started with, which its checkpoints resume with
+  rc=0
   if [ -f "$dir/summary.json" ] && [ "$(status_of "$dir/summary.json")" = "completed" ]; then
     echo "seed case, porosity $p: completed before ($dir)"
-  elif [ -f "$dir/checkpoint.bin" ]; then
-    build-dev/froude run --resume "$dir" --threads "$threads" || true
+  elif [ -f "$dir/checkpoint.bin" ] && [ -x "$bin" ]; then
+    "$bin" run --resume "$dir" --threads "$threads" || rc=$?
   else
-    build-dev/froude run cases/porous_jump.toml --set flume.porous.porosity="$p" \
+    cp build-dev/froude "$bin"
+    "$bin" run cases/porous_jump.toml --set flume.porous.porosity="$p" \
       --set numerics.integrator=verlet --set numerics.verlet_euler_every=10 \
       --set numerics.refinement.coarse_ratio=4 --set numerics.refinement.x_max=25 \
-      --threads "$threads" --out "$dir" --overwrite || true
+      --threads "$threads" --out "$dir" --overwrite || rc=$?
+  fi
+  # 0 completed, 3 unstable (its diagnosis above), 130 interrupted (run the script again to continue)
+  if [ $rc -ne 0 ] && [ $rc -ne 3 ] && [ $rc -ne 130 ]; then
+    echo "seed case, porosity $p: froude exited with $rc (see above)" >&2
+    exit $rc
   fi
   /usr/bin/python3 - "$dir/summary.json" "$p" <<'PY'
 import json, sys

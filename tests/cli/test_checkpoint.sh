@@ -73,6 +73,8 @@ exercise() {
   check "$label: a stopped run leaves a checkpoint" '[ -f "$b/checkpoint.bin" ]'
   "$froude" run --resume "$b" --threads 1 --quiet > "$work/$label.b3.log" 2>&1
   check "$label: the second resume completes" '[ $? -eq 0 ]'
+  check "$label: the resumed run's first line names its own folder (not runs/<case>)" \
+    'head -1 "$work/$label.b3.log" | grep -qF "resuming the run in $b"'
   compare_runs "$label" "$a" "$b"
 }
 

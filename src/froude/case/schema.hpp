@@ -211,10 +211,10 @@ inline constexpr KeyDef kRefinementKeys[] = {
      .meaning = "spacing outside the window / numerics.dx; 1 = uniform resolution (no window); an inlet outside "
                 "the window needs a depth of whole coarse spacings"},
     {.name = "x_min", .type = "float", .def = "none", .unit = "m",
-     .allowed = "< x_max - 8 coarse kernel supports; inside the domain; clear of the inlet's and outlet's buffers and of every wall body but the channel (by both coupling buffers); none = the domain's lower end",
+     .allowed = "< x_max - 8 coarse kernel supports; inside the domain, 4 coarse kernel supports from its ends; clear of the inlet's and outlet's buffers and of every wall body but the channel (by both coupling buffers); none = the domain's lower end",
      .meaning = "the fine window's upstream end"},
     {.name = "x_max", .type = "float", .def = "none", .unit = "m",
-     .allowed = "> x_min + 8 coarse kernel supports; inside the domain; clear of the inlet's and outlet's buffers and of every wall body but the channel (by both coupling buffers); none = the domain's upper end",
+     .allowed = "> x_min + 8 coarse kernel supports; inside the domain, 4 coarse kernel supports from its ends; clear of the inlet's and outlet's buffers and of every wall body but the channel (by both coupling buffers); none = the domain's upper end",
      .meaning = "the fine window's downstream end"}};
 
 inline constexpr KeyDef kBeemanKeys[] = {
