@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The seed's own case to its 30 s (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5, the staggered
 # array 13.88 m from the gate) in the configuration docs/performance.md costs: the verlet scheme and
-# variable resolution, fine to 25 m at coarse_ratio 4. The tailwater starts at the case's own
-# Belanger depth (studies/seed_porosity.toml starts porosity 0.85 at 0.8 of it); the toe control then
-# moves it. One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>; a run
+# variable resolution, fine to 25 m at coarse_ratio 4. The tailwater starts at the fraction of
+# Belanger's depth that studies/seed_porosity.toml starts each porosity at (0.85: 0.8, 0.68: 0.75;
+# the array takes part of the momentum that depth would hold back), and the toe control then moves
+# it. (From the full Belanger depth the start's surge ran up to the inlet and broke onto the stream:
+# a splash particle fell to 0.46 rho0 at 6.5 s and stopped the run.) One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>; a run
 # interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
 # time) when the script is run again, and a finished run is not run again. A checkpoint resumes only
 # with the build that wrote it, so a run's binary is kept beside its folder (RUNS/seed_<porosity>.froude)
@@ -33,8 +35,11 @@ for p in "${porosities[@]}"; do
   elif [ -f "$dir/checkpoint.bin" ] && [ -x "$bin" ]; then
     "$bin" run --resume "$dir" --threads "$threads" || rc=$?
   else
+    case "$p" in  # studies/seed_porosity.toml's overrides
+      0 | 0.0) frac=0.6 ;; 0.68) frac=0.75 ;; 0.78 | 0.85) frac=0.8 ;; *) frac=1.0 ;;
+    esac
     cp build-dev/froude "$bin"
-    "$bin" run cases/porous_jump.toml --set flume.porous.porosity="$p" \
+    "$bin" run cases/porous_jump.toml --set flume.porous.porosity="$p" --set flume.outlet.belanger_fraction=$frac \
       --set numerics.integrator=verlet --set numerics.verlet_euler_every=10 \
       --set numerics.refinement.coarse_ratio=4 --set numerics.refinement.x_max=25 \
       --threads "$threads" --out "$dir" --overwrite || rc=$?
