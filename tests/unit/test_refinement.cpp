@@ -265,6 +265,43 @@ TEST(Refinement, RowNeighboursSeeEveryParticleWithinASpacing) {
   EXPECT_TRUE(near.clear_of_all(Vec2{{3.0, 0.09}}, 0.5 * dx));
 }
 
+// Buffer particles move with the other domain's flow, not by their own forces, so they can gather;
+// refinement::crowded_buffer lists those within half a spacing of one nearer the interface (the
+// reference: the distances of the points laid out here).
+TEST(Refinement, CrowdedBufferParticlesAreListedFromTheInterfaceOut) {
+  const double dx = 0.02, X = 1.0;
+  refinement::Domain d;
+  d.dx = dx;
+  d.faces = {refinement::Interface{X, +1, 5 * dx}};  // interior x > 1, buffer [0.9, 1.0)
+  d.rows.assign(1, std::vector<refinement::Row>(10));
+  for (std::size_t k = 0; k < 10; ++k) d.rows[0][k].at = Vec2{{X - 0.5 * dx, 0.01 + dx * static_cast<double>(k)}};
+  const std::int8_t B = kZoneCoupled, F = kZoneFluid;
+  const double z = 0.05;
+  std::vector<Vec2> x;
+  std::vector<std::int8_t> zone;
+  auto put = [&](double out, double zz, std::int8_t zn) {
+    x.push_back(Vec2{{X - out, zz}});
+    zone.push_back(zn);
+    return x.size() - 1;
+  };
+  put(0.55 * dx, z, B);             // 0: 0.3 dx outside 1, nearer the interface: crowded
+  put(0.25 * dx, z, B);             // 1: the innermost, kept (though listed after 0)
+  put(1.5 * dx, z, B);              // 2: 0.95 dx from 1: kept
+  put(1.8 * dx, z, B);              // 3: 0.3 dx from 2: crowded
+  put(1.0 * dx, z, F);              // 4: fluid, never listed
+  put(2.5 * dx, z + 0.1 * dx, F);   // 5: fluid beside 6: not a buffer particle, 6 is kept
+  put(2.5 * dx, z, B);              // 6: 0.7 dx from 3 (gone), 1.0 dx from 2: kept
+  put(-0.2 * dx, z, B);             // 7: inside the interior (entering): not considered
+  put(5.1 * dx, z, B);              // 8: past the buffer: not considered
+  put(5.2 * dx, z, B);              // 9: past the buffer, 0.1 dx from 8: not considered
+  put(4.0 * dx, 0.09, B);           // 10: two rows up, alone
+  put(4.0 * dx, 0.09 + 0.2 * dx, B);  // 11: as far out as 10, 0.2 dx above it: crowded (ties by index)
+  const auto c = refinement::crowded_buffer(d, x, zone, 0.5 * dx);
+  EXPECT_EQ(c, (std::vector<std::size_t>{0, 3, 11}));
+  // At a clearance of 0.25 dx nothing is crowded but 11 (0.2 dx from 10).
+  EXPECT_EQ(refinement::crowded_buffer(d, x, zone, 0.25 * dx), (std::vector<std::size_t>{11}));
+}
+
 // A refined flume restored from a checkpoint continues as the uninterrupted run, bit for bit (the
 // reference: that run, step for step): the two engines' states, the coupling rows' mass stores and
 // the interface's books travel in the checkpoint (checkpoint_state of coupled_engine.cpp).

@@ -252,7 +252,8 @@ class CoupledEngine final : public EngineBase<2> {
   // continues the fluid's own arrangement and no particle is put in front of the fluid; elsewhere it
   // is removed. A buffer particle inside enters as fluid where its row's store covers its mass and
   // no fluid particle stands within kClearance spacings of it, else it is removed (its row keeps the
-  // mass for the next one); past the buffer's far end it is removed. (Entering onto the fluid, pairs
+  // mass for the next one); past the buffer's far end it is removed, and so is one crowded within
+  // kClearance of another buffer particle (refinement::crowded_buffer). (Entering onto the fluid, pairs
   // gathered where the seed's coarse side flows in along the bed: 71 closer than half a spacing
   // within 0.3 m of the interface at 6 s, 10 with the clearance.)
   static constexpr double kFlowingInflow = 1e-3;  // of c0: an inflow faster than this is flowing
@@ -260,7 +261,9 @@ class CoupledEngine final : public EngineBase<2> {
     auto& f = d.engine->coupling_fluid();
     const std::size_t n = f.size();
     std::vector<char> keep(n, 1);
-    bool any_removed = false;
+    const auto crowded = refinement::crowded_buffer(d, f.x, f.zone, kClearance * d.dx);
+    for (std::size_t i : crowded) keep[i] = 0;
+    bool any_removed = !crowded.empty();
     // The fluid within a spacing inside each interface (the room an entering particle needs) and the
     // buffer particles inside, gathered in one pass and entered after it.
     std::vector<refinement::RowNeighbours> inside;
@@ -305,6 +308,7 @@ class CoupledEngine final : public EngineBase<2> {
         r->store -= f.mass[i];
         f.zone[i] = kZoneFluid;
         mass_enter_ += f.mass[i];
+        inside[q].add(f.x[i]);  // the next to enter keeps clear of it too
       } else {
         keep[i] = 0;
         any_removed = true;

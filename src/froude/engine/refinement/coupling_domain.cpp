@@ -27,6 +27,35 @@ bool RowNeighbours::clear_of_all(const V& x, double distance) const {
   return true;
 }
 
+std::vector<std::size_t> crowded_buffer(const Domain& d, const std::vector<V>& x, const std::vector<std::int8_t>& zone,
+                                        double distance) {
+  struct Candidate {
+    double out;
+    std::size_t i, q;
+  };
+  std::vector<Candidate> in_buffer;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!is_coupling_buffer(zone[i])) continue;
+    const Interface& face = d.nearest(x[i][0]);
+    const double out = face.outside(x[i][0]);
+    if (out >= 0.0 && out < face.L)
+      in_buffer.push_back({out, i, static_cast<std::size_t>(&face - d.faces.data())});
+  }
+  std::sort(in_buffer.begin(), in_buffer.end(),
+            [](const Candidate& a, const Candidate& b) { return a.out < b.out || (a.out == b.out && a.i < b.i); });
+  std::vector<RowNeighbours> kept;
+  for (std::size_t q = 0; q < d.faces.size(); ++q) kept.push_back(d.row_bins(q));
+  std::vector<std::size_t> crowded;
+  for (const Candidate& c : in_buffer) {
+    if (kept[c.q].clear_of_all(x[c.i], distance))
+      kept[c.q].add(x[c.i]);
+    else
+      crowded.push_back(c.i);
+  }
+  std::sort(crowded.begin(), crowded.end());
+  return crowded;
+}
+
 void make_rows(Domain& d, double z_top) {
   const auto& f = d.engine->coupling_fluid();
   d.rows.assign(d.faces.size(), {});
