@@ -286,7 +286,7 @@ TEST(Refinement, CrowdedBufferParticlesAreListedFromTheInterfaceOut) {
   };
   put(0.55 * dx, z, B);             // 0: 0.3 dx outside 1, nearer the interface: crowded
   put(0.25 * dx, z, B);             // 1: the innermost, kept (though listed after 0)
-  put(1.5 * dx, z, B);              // 2: 0.95 dx from 1: kept
+  put(1.5 * dx, z, B);              // 2: 0.95 dx from 0 (gone), 1.25 dx from 1: kept
   put(1.8 * dx, z, B);              // 3: 0.3 dx from 2: crowded
   put(1.0 * dx, z, F);              // 4: fluid, never listed
   put(2.5 * dx, z + 0.1 * dx, F);   // 5: fluid beside 6: not a buffer particle, 6 is kept
