@@ -145,6 +145,12 @@ TEST(JumpReport, EachWarningOnItsCause) {
   EXPECT_FALSE(has(judge_jump(lim, context()), "limit for"));
   lim["toe_control_at_high_limit"] = 0.6;
   EXPECT_TRUE(has(judge_jump(lim, context()), "upper limit for 60 %"));
+  // The tailwater against the critical depth (q^2/g)^(1/3) = 0.2285 m at q = 0.342 m^2/s.
+  io::Json tw = clean_jump();
+  tw["basin_tailwater_depth"] = 0.22;
+  EXPECT_TRUE(has(judge_jump(tw, context()), "below the critical depth (0.228 m)"));
+  tw["basin_tailwater_depth"] = 0.24;
+  EXPECT_FALSE(has(judge_jump(tw, context()), "critical depth"));
   // No roller found: the jump's end, 1.62 + 2.6 = 4.22 m, stands for it, and the warning says so.
   io::Json nr = clean_jump();
   nr["roller_length"] = nullptr;

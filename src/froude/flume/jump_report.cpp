@@ -107,6 +107,14 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
                             outlet ? "tailwater" : "inflow",
                             outlet && c.porosity_asked < 1.0 ? "; the obstacle forces the jump upstream of it (docs/study-results.md)"
                                                              : ""));
+  // A tailwater below the critical depth y_c = (q^2/g)^(1/3) (Chow 1959, section 3-2) is not a
+  // subcritical tailwater: the basin's outflow is supercritical there, and the outlet no longer holds
+  // the jump (the toe control, at its floor, can drive y_t below y_c).
+  const double yt = num(&j, {"basin_tailwater_depth"}), qj = num(&j, {"q"});
+  if (std::isfinite(yt) && std::isfinite(qj) && qj > 0.0 && yt < std::cbrt(qj * qj / c.g))
+    w.push_back(fmt::format("the tailwater ({} m) is below the critical depth ({} m): the basin's outflow is "
+                            "supercritical and the outlet does not hold the jump",
+                            f3(yt), f3(std::cbrt(qj * qj / c.g))));
   if (std::isfinite(hi) && hi > kControlLimitShare)
     w.push_back(fmt::format("the toe control stayed at its upper limit for {:.0f} % of the window ({}): start it {}",
                             100.0 * hi,
