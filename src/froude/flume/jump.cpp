@@ -269,7 +269,7 @@ double belanger_ratio_beta(double F1, double beta1, double beta2) {
 // equals P + E_c, E_c = 1.5 y_c the least specific energy that passes q.
 double weir_crest_for_depth(double y, double q, double g) {
   if (!(q > 0.0)) return y;
-  return specific_energy(y, q, g) - 1.5 * std::cbrt(q * q / g);
+  return specific_energy(y, q, g) - 1.5 * critical_depth(q, g);
 }
 
 // Belanger sequent-depth ratio (validation-references 1.2; Chow 1959 eq. 3-21): Y = (sqrt(1 + 8 F1^2) - 1)/2.

@@ -10,6 +10,7 @@
 // Theory (shared/docs/validation-references.md, section 1): Belanger y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2,
 // E = y + q^2/(2 g y^2), head loss (y2 - y1)^3/(4 y1 y2), momentum per unit width (section 1.8).
 #pragma once
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -155,6 +156,7 @@ double belanger_ratio_moving(double V1, double y1, double c, double g);
 double belanger_ratio_beta(double F1, double beta1, double beta2);
 double belanger_loss_ratio(double F1);                           // (Y - 1)^3 / (4 Y (1 + F1^2/2))
 double specific_energy(double y, double q, double g);            // E = y + q^2/(2 g y^2)
+inline double critical_depth(double q, double g) { return std::cbrt(q * q / g); }  // y_c (Chow 1959, section 3-2)
 double head_loss(double y1, double y2);                          // (y2 - y1)^3 / (4 y1 y2)
 double momentum_function(double y, double q, double g);          // S = g y^2/2 + q^2/y  (m^3/s^2)
 // Crest height P of a weir that passes q per unit width at critical depth y_c = (q^2/g)^(1/3) over its

@@ -4,6 +4,7 @@
 
 #include <initializer_list>
 
+#include "froude/flume/jump.hpp"
 #include "froude/io/json_read.hpp"
 
 namespace froude {
@@ -107,20 +108,21 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
                             outlet ? "tailwater" : "inflow",
                             outlet && c.porosity_asked < 1.0 ? "; the obstacle forces the jump upstream of it (docs/study-results.md)"
                                                              : ""));
-  // A tailwater below the critical depth y_c = (q^2/g)^(1/3) (Chow 1959, section 3-2) is not a
-  // subcritical tailwater: the basin's outflow is supercritical there, and the outlet no longer holds
-  // the jump (the toe control, at its floor, can drive y_t below y_c).
-  const double yt = num(&j, {"basin_tailwater_depth"}), qj = num(&j, {"q"});
-  if (std::isfinite(yt) && std::isfinite(qj) && qj > 0.0 && yt < std::cbrt(qj * qj / c.g))
-    w.push_back(fmt::format("the tailwater ({} m) is below the critical depth ({} m): the basin's outflow is "
-                            "supercritical and the outlet does not hold the jump",
-                            f3(yt), f3(std::cbrt(qj * qj / c.g))));
   if (std::isfinite(hi) && hi > kControlLimitShare)
     w.push_back(fmt::format("the toe control stayed at its upper limit for {:.0f} % of the window ({}): start it {}",
                             100.0 * hi,
                             outlet ? fmt::format("tailwater {} of its start", f3(kOutletDepthMax))
                                    : fmt::format("V1 {} of the case's", f3(kInletVelocityMax)),
                             outlet ? "higher (flume.outlet.depth or belanger_fraction)" : "from a higher flume.inlet.froude"));
+  // A tailwater below the critical depth y_c = (q^2/g)^(1/3) (Chow 1959, section 3-2) is not a
+  // subcritical tailwater: the basin's outflow is supercritical there, and the outlet no longer holds
+  // the jump (the toe control, at its floor, can drive y_t below y_c).
+  const double yt = num(&j, {"basin_tailwater_depth"}), qj = num(&j, {"q"});
+  const double yc = qj > 0.0 ? diagnostics::critical_depth(qj, c.g) : std::nan("");
+  if (std::isfinite(yt) && std::isfinite(yc) && yt < yc)
+    w.push_back(fmt::format("the tailwater ({} m) is below the critical depth ({} m): the basin's outflow is "
+                            "supercritical and the outlet does not hold the jump",
+                            f3(yt), f3(yc)));
   if (!c.bed_shear_modelled)
     w.push_back("bed shear unavailable: no modelled stress (physics.laminar_viscosity, physics.turbulence = \"sps\"); "
                 "bed_shear.csv's tau_av_mean is what the artificial viscosity transmits (numerical)");

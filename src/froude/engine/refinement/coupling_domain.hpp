@@ -93,8 +93,9 @@ struct Domain {
 // of another buffer particle: taken from the innermost outwards (by how far each lies outside its
 // interface, ties by index), one within `distance` of a particle kept is listed, so that the kept
 // ones stand at least `distance` apart and an inflow row's innermost (its mass-delivery particle)
-// stays, unless a particle of the row below or above stands nearer the interface within `distance`. Only particles inside a buffer (0 <= outside < L) are considered. Buffer particles move
-// with the other domain's flow, not by their own forces, so where that flow converges they gather
+// stays, unless a particle of the row below or above stands nearer the interface within `distance`.
+// Only particles inside a buffer (0 <= outside < L) are considered. Buffer particles move with the
+// other domain's flow, not by their own forces, so where that flow converges they gather
 // (17 within a spacing at the seed's interface under its surface, where one entered as fluid 0.2 dx
 // from another and blew up).
 std::vector<std::size_t> crowded_buffer(const Domain& d, const std::vector<V>& x, const std::vector<std::int8_t>& zone,
