@@ -5,7 +5,12 @@
 # Belanger's depth that studies/seed_porosity.toml starts each porosity at (0.85: 0.8, 0.68: 0.75;
 # the array takes part of the momentum that depth would hold back), and the toe control then moves
 # it. (From the full Belanger depth the start's surge ran up to the inlet and broke onto the stream:
-# a splash particle fell to 0.46 rho0 at 6.5 s and stopped the run.)
+# a splash particle fell to 0.46 rho0 at 6.5 s and stopped the run.) The seed's sluice gate stands over
+# the inflow (flume.inlet.gate), so that the roller the array pushes back cannot spill over it, and
+# spray whose density leaves 0.5-1.5 rho0 is removed and booked as lost (numerics.density_out =
+# "remove"; the run still stops above numerics.max_fluid_loss, 1 % of the mass): without them the
+# runs stopped at 12.7 s (the roller over the inflow) and 1.2 s (spray off the array's face, through
+# the gate, at 0.5 rho0).
 # One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>. A run
 # interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
 # time) when the script is run again; a finished or unstable run is not run again (delete its
@@ -52,6 +57,7 @@ for p in "${porosities[@]}"; do
     "$bin" run cases/porous_jump.toml --set flume.porous.porosity="$p" --set flume.outlet.belanger_fraction=$frac \
       --set numerics.integrator=verlet --set numerics.verlet_euler_every=10 \
       --set numerics.refinement.coarse_ratio=4 --set numerics.refinement.x_max=25 \
+      --set flume.inlet.gate=true --set numerics.density_out=remove \
       --threads "$threads" --out "$dir" --overwrite || rc=$?
   fi
   # 0 completed, 3 unstable (its diagnosis above), 130 interrupted (run the script again to continue)

@@ -140,6 +140,13 @@ TEST(CaseChecks, MaxFluidLossRange) {
   EXPECT_EQ(parse_case_string(kTank).max_fluid_loss, 0.01);
 }
 
+TEST(CaseChecks, DensityOutNamesItsChoices) {
+  const std::string e = case_error(kTank, {"numerics.density_out=\"delete\""});
+  EXPECT_TRUE(has(e, "numerics.density_out | ") && has(e, "\"stop\"") && has(e, "\"remove\"")) << e;
+  EXPECT_EQ(parse_case_string(kTank).density_out, DensityOut::stop);
+  EXPECT_EQ(parse_case_string(kTank, {"numerics.density_out=\"remove\""}).density_out, DensityOut::remove);
+}
+
 TEST(CaseChecks, WallDensityFloorRangeAndWalls) {
   const std::string e = case_error(kTank, {"numerics.wall_density_floor=0.5"});
   EXPECT_TRUE(has(e, "numerics.wall_density_floor | ") && has(e, "[0.9, 1]")) << e;

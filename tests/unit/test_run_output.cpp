@@ -18,7 +18,10 @@
 #include "froude/engine/run.hpp"
 #include "froude/engine/run_summary.hpp"
 #include "froude/engine/simulation.hpp"
+#include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/sph_system.hpp"
 #include "froude/engine/state_check.hpp"
+#include "flat_bed.hpp"
 
 using namespace froude;
 namespace fs = std::filesystem;
@@ -217,6 +220,52 @@ TEST(RunOutput, WallParticlesAreInTheInstabilityCheck) {
 
 // The refined run's quick check of its domains' fluid (fluid_is_sound) flags exactly what the full
 // check names, coupling-buffer particles aside (they are not in the merged view it names them from).
+// numerics.density_out = "remove" (DualSPHysics's RhopOut): fluid particles whose density lies outside
+// the instability check's bounds, 1 -+ max_density_deviation rho0 (0.5-1.5 rho0), are removed and
+// booked in the loss's density slot; a particle on the bound, a non-finite one (check_state's to
+// report) and an open-boundary buffer particle stay; with the option off nothing is removed.
+TEST(RunOutput, FluidOutOfTheDensityBoundsIsRemovedAndBooked) {
+  const double dx = 0.01, rho0 = 1000.0;
+  SphParams<2> p = test::bed_params(dx, rho0, 20.0, 1.0, Vec2{{-1.0, -1.0}}, Vec2{{1.0, 1.0}});
+  const double rho[] = {1.0, 0.49, 1.51, 0.5, 1.5, std::nan(""), 0.3};
+  const std::size_t n = std::size(rho);
+  auto make = [&](bool remove) {
+    p.remove_density_out = remove;
+    FluidSet<2> f;
+    f.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      f.x[i] = Vec2{{0.1 * static_cast<double>(i), 0.05}};
+      f.rho[i] = rho[i] * rho0;
+      f.mass[i] = 0.1 * static_cast<double>(i + 1);  // kg/m, distinct: the sum names who went
+      f.id[i] = static_cast<std::int64_t>(i);
+    }
+    f.zone[n - 1] = kZoneInlet;
+    return SphSystem<2, WendlandC2<2>>(p, f, WallSet<2>{});
+  };
+  auto off = make(false);
+  double mass = 0.0;
+  DomainLoss<2> loss;
+  EXPECT_EQ(off.remove_density_out(mass, loss), 0u);
+  EXPECT_EQ(off.fluid().size(), n);
+  auto on = make(true);
+  EXPECT_EQ(on.remove_density_out(mass, loss), 2u);
+  EXPECT_NEAR(mass, 0.2 + 0.3, 1e-12);  // particles 1 (0.49 rho0) and 2 (1.51 rho0)
+  EXPECT_NEAR(loss.mass[DomainLoss<2>::kDensity], 0.5, 1e-12);
+  EXPECT_EQ(loss.count[DomainLoss<2>::kDensity], 2u);
+  EXPECT_EQ(loss.total_count(), 2u);
+  EXPECT_NEAR(loss.lo[0], 0.1, 1e-12);
+  EXPECT_NEAR(loss.hi[0], 0.2, 1e-12);
+  ASSERT_EQ(on.fluid().size(), n - 2);
+  for (std::size_t i = 0; i < on.fluid().size(); ++i) {
+    EXPECT_NE(on.fluid().id[i], 1);
+    EXPECT_NE(on.fluid().id[i], 2);
+  }
+  // What stays is what the instability check reads: the NaN still stops the run.
+  const auto d = find_unstable_particle(on.fluid(), WallSet<2>{}, rho0);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_TRUE(has(*d, "non-finite")) << *d;
+}
+
 TEST(RunOutput, QuickFluidCheckAgreesWithTheFullCheck) {
   const Simulation sim(parse_case_string(kTank));
   FluidSet<2> f = sim.engine().fluid();

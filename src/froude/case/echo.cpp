@@ -143,6 +143,7 @@ std::string case_to_toml(const CaseSpec& s) {
   w.integer("volume_correction_every", s.volume_correction_every);
   w.num("volume_correction_blend", s.volume_correction_blend);
   w.num("max_fluid_loss", s.max_fluid_loss);
+  w.str("density_out", to_string(s.density_out));
   w.num("max_particles", s.max_particles);
   w.num("max_memory_gb", s.max_memory_gb);
   w.table("numerics.beeman");

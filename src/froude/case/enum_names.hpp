@@ -74,6 +74,10 @@ inline constexpr std::array<EnumName<VolumeCorrection>, 2> volume_correction{{
     {"none", VolumeCorrection::none},
     {"summation", VolumeCorrection::summation},
 }};
+inline constexpr std::array<EnumName<DensityOut>, 2> density_out{{
+    {"stop", DensityOut::stop},
+    {"remove", DensityOut::remove},
+}};
 inline constexpr std::array<EnumName<WallKind>, 2> walls{{
     {"dynamic", WallKind::dynamic},
     {"monaghan_kos", WallKind::monaghan_kos},
@@ -140,6 +144,7 @@ constexpr std::span<const EnumName<WallDensity>> enum_names(WallDensity) { retur
 constexpr std::span<const EnumName<VolumeCorrection>> enum_names(VolumeCorrection) {
   return enum_tables::volume_correction;
 }
+constexpr std::span<const EnumName<DensityOut>> enum_names(DensityOut) { return enum_tables::density_out; }
 constexpr std::span<const EnumName<Periodicity>> enum_names(Periodicity) { return enum_tables::periodicity; }
 constexpr std::span<const EnumName<Turbulence>> enum_names(Turbulence) { return enum_tables::turbulence; }
 constexpr std::span<const EnumName<FlumeEnd>> enum_names(FlumeEnd) { return enum_tables::flume_end; }
@@ -195,6 +200,7 @@ constexpr std::string_view to_string(DensityFilterKind v) { return enum_to_strin
 constexpr std::string_view to_string(VolumeCorrection v) { return enum_to_string(v); }
 constexpr std::string_view to_string(WallDensity v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Periodicity v) { return enum_to_string(v); }
+constexpr std::string_view to_string(DensityOut v) { return enum_to_string(v); }
 constexpr std::string_view to_string(Turbulence v) { return enum_to_string(v); }
 constexpr std::string_view to_string(FlumeEnd v) { return enum_to_string(v); }
 constexpr std::string_view to_string(DensityDiffusion v) { return enum_to_string(v); }

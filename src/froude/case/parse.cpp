@@ -203,6 +203,7 @@ void read_numerics(const Reader& top, CaseSpec& s) {
   r.read("volume_correction_every", s.volume_correction_every, case_limits::volume_correction_every);
   r.read("volume_correction_blend", s.volume_correction_blend);
   r.read("max_fluid_loss", s.max_fluid_loss);
+  r.read_enum("density_out", s.density_out);
   r.read("max_particles", s.max_particles);
   r.read("max_memory_gb", s.max_memory_gb);
   const Reader b(r.table("beeman"), r.key("beeman"));

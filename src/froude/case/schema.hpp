@@ -195,6 +195,8 @@ inline constexpr KeyDef kNumericsKeys[] = {
     {.name = "max_fluid_loss", .type = "float", .def = "0.01", .range = &lim::max_fluid_loss,
      .meaning = "fluid leaving the domain box (not through an outlet) above this fraction of the initial + inflow "
                 "mass stops the run (exit 3); 1 = never"},
+    {.name = "density_out", .type = "string", .def = "\"stop\"", .choices = names_of<enum_tables::density_out>,
+     .meaning = "a fluid particle outside 0.5-1.5 rho0 (spray flown apart, fluid through a wall): \"stop\" the run, or \"remove\" it and book its mass as fluid that left the domain (under max_fluid_loss; summary.json mass_left_domain_by_side.density), as DualSPHysics's RhopOut; a non-finite or wall particle always stops the run"},
     {.name = "max_particles", .type = "float", .def = "5e6", .range = &lim::max_particles,
      .meaning = "particle budget: a larger count estimated from the geometry is a case error naming numerics.dx"},
     {.name = "max_memory_gb", .type = "float", .def = "8.0", .unit = "GB (10⁹ B)", .range = &lim::max_memory_gb,

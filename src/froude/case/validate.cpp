@@ -336,6 +336,7 @@ void check_numerics_rest(const CaseSpec& s) {
   if (s.wall_density_floor < 1.0 && s.walls != WallKind::dynamic)
     throw CaseError("numerics.wall_density_floor", "applies to dynamic walls only (numerics.walls = \"dynamic\"); "
                                                    "Monaghan-Kos walls carry no density");
+  if (to_string(s.density_out) == "<invalid>") throw CaseError("numerics.density_out", "invalid enum value");
   if (to_string(s.wall_density) == "<invalid>") throw CaseError("numerics.wall_density", "invalid enum value");
   if (s.wall_density == WallDensity::mdbc && s.walls != WallKind::dynamic)
     throw CaseError("numerics.wall_density", "\"mdbc\" applies to dynamic walls only (numerics.walls = \"dynamic\"); "

@@ -38,6 +38,7 @@ class Engine final : public EngineBase<Dim> {
     sys_.wrap_periodic();
     open_boundaries(dt);
     removed_last_ = sys_.remove_outside(mass_lost_, loss_);
+    removed_last_ += sys_.remove_density_out(mass_lost_, loss_);
     removed_ += removed_last_;
     // Density filter between steps, every N steps (seed-methods 1.2 item 8); it leaves the rate history alone.
     if (filter_ != DensityFilterKind::none && steps_ % filter_every_ == 0) {

@@ -360,7 +360,8 @@ RunResult run_loop(const CaseSpec& spec, Simulation& sim, RunObserver* observer,
   if (pg.last_row_time < sim.time()) write_row();
   if (surface && pg.last_surface_time < sim.time()) write_surface();
 
-  if (const auto w = sim.buffer_wall_warning()) {  // a run's own named warning
+  for (const auto& w : {sim.buffer_wall_warning(), sim.density_out_warning()}) {  // a run's own named warnings
+    if (!w) continue;
     js["warnings"].push_back(*w);  // the head's list (summary_head)
     if (opt.on_warning) opt.on_warning(*w);
   }

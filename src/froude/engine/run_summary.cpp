@@ -41,7 +41,7 @@ constexpr KeyUnit kUnits[] = {
     {"potential_energy", "J/m"},
 };
 
-constexpr const char* kSides[] = {"x_min", "x_max", "z_min", "z_max"};
+constexpr const char* kSides[] = {"x_min", "x_max", "z_min", "z_max", "density"};
 
 }  // namespace
 
@@ -69,7 +69,7 @@ void add_domain_loss(const Simulation& sim, io::Json& js) {
   js["mass_left_domain"] = sim.engine().mass_lost();
   js["mass_left_domain_fraction"] = sim.fluid_loss_fraction();
   io::Json mass = io::Json::object(), count = io::Json::object();
-  for (std::size_t k = 0; k < 4; ++k) {
+  for (std::size_t k = 0; k < 5; ++k) {
     mass[kSides[k]] = L.mass[k];
     count[kSides[k]] = L.count[k];
   }

@@ -171,6 +171,7 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
     p.wall_diffusion = spec.wall_density_diffusion;
     p.wall_density_floor = spec.wall_density_floor;
     p.mdbc = spec.wall_density == WallDensity::mdbc;
+    p.remove_density_out = spec.density_out == DensityOut::remove;
     p.xsph_eps = spec.xsph_epsilon;
     p.nu = spec.laminar_viscosity;
     p.sps = spec.turbulence == Turbulence::sps;
@@ -378,16 +379,29 @@ std::optional<std::string> Simulation::buffer_wall_warning() const {
                      buffer_walls_.where, buffer_walls_time_);
 }
 
+std::optional<std::string> Simulation::density_out_warning() const {
+  const auto& L = engine_->domain_loss();
+  const std::size_t n = L.count[DomainLoss<2>::kDensity];
+  if (n == 0) return std::nullopt;
+  const double m = L.mass[DomainLoss<2>::kDensity], total = mass0_ + engine_->mass_in();
+  return fmt::format("numerics.density_out: {} fluid particles ({:.4g} kg/m, {:.2g} % of the initial + inflow mass) "
+                     "left the density bounds {:.2g}-{:.2g} rho0 and were removed (spray flown apart, or fluid pushed "
+                     "through a wall); every removal lay within [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m, with the fluid "
+                     "that left the domain",
+                     n, m, total > 0.0 ? 100.0 * m / total : 0.0, 1.0 - max_density_deviation,
+                     1.0 + max_density_deviation, L.lo[0], L.hi[0], L.lo[1], L.hi[1]);
+}
+
 double Simulation::fluid_loss_fraction() const {
   const double total = mass0_ + engine_->mass_in();
   return total > 0.0 ? engine_->mass_lost() / total : 0.0;
 }
 
 std::string Simulation::domain_loss_text() const {
-  static constexpr const char* kSide[] = {"x min", "x max", "z min", "z max"};
+  static constexpr const char* kSide[] = {"x min", "x max", "z min", "z max", "density out of bounds"};
   const auto& L = engine_->domain_loss();
   std::string s;
-  for (std::size_t k = 0; k < 4; ++k)
+  for (std::size_t k = 0; k < 5; ++k)
     if (L.count[k] > 0)
       s += fmt::format("{}{} {:.6g} kg/m ({} particles)", s.empty() ? "" : ", ", kSide[k], L.mass[k], L.count[k]);
   return s.empty() ? "none" : s;

@@ -75,6 +75,9 @@ class Simulation {
   // A named warning when wall particles that only the open-boundary buffers meet (deeper inside a
   // buffer than the kernel support; the flow does not feel them) left the density bounds.
   std::optional<std::string> buffer_wall_warning() const;
+  // numerics.density_out = "remove": how many fluid particles were removed for a density out of
+  // bounds, their mass against the initial + inflow mass, and where; none when nothing was removed.
+  std::optional<std::string> density_out_warning() const;
   std::vector<double> probe_values();  // in spec().probes order
 
   // Bodies that move vertically as rigid bodies (a sluice gate on a schedule, an adjusted tailgate):

@@ -9,6 +9,7 @@
 #include "froude/engine/fluid_pair_momentum.hpp"
 #include "froude/engine/kernels/cubic_spline.hpp"
 #include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/state_check.hpp"
 
 namespace froude {
 
@@ -396,6 +397,25 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>
   if (removed == 0) return 0;
   if (loss)
     record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
+  mass += remove(keep);
+  return removed;
+}
+
+template <int Dim, class Kernel>
+std::size_t SphSystem<Dim, Kernel>::remove_density_out(double& mass, DomainLoss<Dim>& loss) {
+  if (!p_.remove_density_out) return 0;
+  const std::size_t n = fluid_.size();
+  const double lo = (1.0 - max_density_deviation) * p_.eos.rho0, hi = (1.0 + max_density_deviation) * p_.eos.rho0;
+  std::vector<char> keep(n, 1);
+  std::size_t removed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : removed)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = fluid_.rho[i];  // NaN fails both tests and stays: check_state reports it
+    if (fluid_.zone[i] == kZoneFluid && (r < lo || r > hi)) keep[i] = 0, ++removed;
+  }
+  if (removed == 0) return 0;
+  for (std::size_t i = 0; i < n; ++i)  // serial, in index order: sums independent of the thread count
+    if (!keep[i]) add_loss(loss, DomainLoss<Dim>::kDensity, fluid_.x[i], fluid_.mass[i]);
   mass += remove(keep);
   return removed;
 }

@@ -53,6 +53,7 @@ struct SphParams {
   bool wall_av = true;      // artificial viscosity in fluid-wall pairs too (dynamic walls); off = free-slip bed
   bool wall_diffusion = false;  // dynamic walls: the density-diffusion term from the fluid neighbours in their continuity
   double wall_density_floor = 1.0;  // dynamic walls: rho >= this x rho0 (after_density_update), p >= 0
+  bool remove_density_out = false;  // fluid outside the density bounds is removed (numerics.density_out)
   bool mdbc = false;        // dynamic walls: one-sided wall particles take their density from a ghost node (engine/mdbc_walls.cpp)
   double xsph_eps = 0.0;    // XSPH (seed eq. 9)
   DensityDiffusionTerm diffusion;  // delta-SPH (coef 0 = off)
@@ -121,6 +122,10 @@ class SphSystem {
   std::size_t remove_outside(double& mass);
   // The same, also recording by side and place in `loss` (the mass added to `mass` is unchanged).
   std::size_t remove_outside(double& mass, DomainLoss<Dim>& loss);
+  // numerics.density_out = "remove": removes the fluid particles (not buffers) whose finite density
+  // lies outside 1 -+ max_density_deviation rho0 (engine/state_check.hpp), records them in loss's
+  // density slot, adds their mass to `mass`, returns how many (0 when the option is off).
+  std::size_t remove_density_out(double& mass, DomainLoss<Dim>& loss);
 
  private:
   std::size_t remove_outside(double& mass, DomainLoss<Dim>* loss);

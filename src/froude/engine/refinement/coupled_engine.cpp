@@ -136,7 +136,7 @@ class CoupledEngine final : public EngineBase<2> {
     const auto& b = d_[1].engine->domain_loss();
     loss_ = a.total_count() ? a : b;
     if (a.total_count() && b.total_count()) {
-      for (std::size_t s = 0; s < 4; ++s) {
+      for (std::size_t s = 0; s < loss_.mass.size(); ++s) {
         loss_.mass[s] = a.mass[s] + b.mass[s];
         loss_.count[s] = a.count[s] + b.count[s];
       }
