@@ -10,7 +10,10 @@
 # spray whose density leaves 0.5-1.5 rho0 is removed and booked as lost (numerics.density_out =
 # "remove"; the run still stops above numerics.max_fluid_loss, 1 % of the mass): without them the
 # runs stopped at 12.7 s (the roller over the inflow) and 1.2 s (spray off the array's face, through
-# the gate, at 0.5 rho0).
+# the gate, at 0.5 rho0). The inflow starts gently (flume.inlet.ramp_time = 5 s: from the velocity
+# whose conjugate depth is the starting tailwater, so that the start's step is a jump at rest, up to
+# V1): with V1 from the start, spray thrown off the array's face onto the gate cut the time step
+# from 5.3e-5 s to 2.3e-5 s from 0.8 s on.
 # One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>. A run
 # interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
 # time) when the script is run again; a finished or unstable run is not run again (delete its
@@ -57,7 +60,7 @@ for p in "${porosities[@]}"; do
     "$bin" run cases/porous_jump.toml --set flume.porous.porosity="$p" --set flume.outlet.belanger_fraction=$frac \
       --set numerics.integrator=verlet --set numerics.verlet_euler_every=10 \
       --set numerics.refinement.coarse_ratio=4 --set numerics.refinement.x_max=25 \
-      --set flume.inlet.gate=true --set numerics.density_out=remove \
+      --set flume.inlet.gate=true --set numerics.density_out=remove --set flume.inlet.ramp_time=5 \
       --threads "$threads" --out "$dir" --overwrite || rc=$?
   fi
   # 0 completed, 3 unstable (its diagnosis above), 130 interrupted (run the script again to continue)

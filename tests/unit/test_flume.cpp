@@ -133,6 +133,60 @@ TEST(Flume, TailwaterStartsAtAFractionOfBelanger) {
   EXPECT_NE(r.find("[0.3, 1.5]"), std::string::npos) << r;
 }
 
+// flume.inlet.ramp_time, the gentler start. At belanger_fraction 0.7 the tailwater starts at 0.32 m
+// (above); the start's stream moves at V_a, whose conjugate depth (Belanger, validation-references 1.1)
+// is those 0.32 m: y1 (sqrt(1 + 8 F_a^2) - 1) / 2 = y_t, and the tailwater at V_a y1 / y_t. Then the
+// inflow follows V_a + (V1 - V_a)(1 - cos(pi t/T))/2, taken at each step's middle: at t = T/2 it is
+// halfway, within the ramp's largest change over one step; from T on it is V1 exactly. The outlet
+// passes the inflow of the moment during the ramp. Refused: a ramp without an outlet, a ramp with the
+// inflow's toe control, a ramp past the averaging window's start.
+TEST(Flume, InflowRampStartsFromTheConjugateVelocity) {
+  const CaseSpec s = parse_case_string(
+      kInletFlume, {"flume.outlet.belanger_fraction=0.7", "flume.inlet.ramp_time=0.04", "time.end=0.05"}, "test");
+  const FlumeScene scene = flume_scene(s);
+  const geometry::FlumeLayout& L = *scene.layout;
+  const double y1 = L.in_depth, V1 = L.in_velocity, yt = L.out_depth, g = 9.81;
+  ASSERT_NEAR(yt, 0.32, 1e-12);
+  const double Va = L.in_start_velocity, Fa = Va / std::sqrt(g * y1);
+  EXPECT_NEAR(y1 * 0.5 * (std::sqrt(1.0 + 8.0 * Fa * Fa) - 1.0), yt, 1e-9);
+  EXPECT_LT(Va, V1);
+  EXPECT_GT(Fa, 1.0);
+  EXPECT_NEAR(L.out_velocity, Va * y1 / yt, 1e-12);
+  EXPECT_NEAR(L.q, y1 * V1, 1e-12);  // the case's discharge: the diagnostics' q
+  Simulation sim = flume_simulation(s);
+  {
+    const auto& f = sim.engine().fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double x = f.x[i][0];
+      if (x < 0.75) {
+        ASSERT_NEAR(f.v[i][0], Va, 1e-12) << "x = " << x;
+      } else if (x > 0.85 && x < 2.4) {
+        ASSERT_NEAR(f.v[i][0], Va * y1 / yt, 1e-12) << "x = " << x;
+      }
+    }
+    EXPECT_NEAR(sim.engine().inlet_velocity(), Va, 1e-12);
+  }
+  const double T = 0.04, rate = (V1 - Va) * M_PI / (2.0 * T);  // the ramp's largest dV/dt
+  while (sim.time() < 0.5 * T) sim.step();
+  EXPECT_NEAR(sim.engine().inlet_velocity(), Va + 0.5 * (V1 - Va), rate * 2.0 * sim.dt());
+  while (sim.time() < T + 0.002) sim.step();
+  EXPECT_EQ(sim.engine().inlet_velocity(), V1);
+  const auto& f = sim.engine().fluid();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.zone[i] == kZoneInlet) {
+      ASSERT_EQ(f.v[i][0], V1) << i;
+    }
+  std::string bare = kInletFlume;
+  bare.erase(bare.find("[flume.outlet]"));
+  const std::string no_outlet = expect_case_error(bare, {"flume.inlet.ramp_time=0.04"});
+  EXPECT_TRUE(no_outlet.find("flume.inlet.ramp_time | ") == 0 && no_outlet.find("outlet") != std::string::npos)
+      << no_outlet;
+  const std::string held = expect_case_error(kInletFlume, {"flume.inlet.ramp_time=0.04", "flume.inlet.hold_toe_at=1.0"});
+  EXPECT_TRUE(held.find("flume.inlet.ramp_time | ") == 0 && held.find("hold_toe_at") != std::string::npos) << held;
+  const std::string late = expect_case_error(kInletFlume, {"flume.inlet.ramp_time=0.06", "time.average_from=0.05"});
+  EXPECT_TRUE(late.find("flume.inlet.ramp_time | ") == 0 && late.find("[0, 0.05]") != std::string::npos) << late;
+}
+
 TEST(Flume, InletInsertsColumnsAndCountsMass) {
   // After the buffer has moved n dx, n new columns have been created: mass_in = n * rows * rho dx^2,
   // and held = initial + in - out - lost exactly (a conservation identity of the bookkeeping).

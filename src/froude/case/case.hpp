@@ -97,6 +97,8 @@ struct Inlet {                         // prescribed supercritical inflow: depth
   double toe_response_time = 1.5;      // s, time scale of that control
   bool gate = false;                   // a sluice gate's lip above the inflow: a wall over the buffer from
                                        // z = y1 up, so that a roller pushed upstream cannot spill back over it
+  double ramp_time = 0.0;              // s: the inflow starts at the velocity V_a that holds the start's step
+                                       // against the tailwater and rises to V1 over this time (flume/flume.cpp)
 };
 struct Outlet {                        // downstream end: the flow leaves through a buffer moving at q / y_t
   double depth = 0.0;                  // m, tailwater depth y_t held; 0 = Belanger's conjugate of the inlet

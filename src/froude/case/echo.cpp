@@ -264,6 +264,7 @@ std::string case_to_toml(const CaseSpec& s) {
       w.num("hold_toe_at", f.inlet->hold_toe_at);
       w.num("toe_response_time", f.inlet->toe_response_time);
       w.boolean("gate", f.inlet->gate);
+      w.num("ramp_time", f.inlet->ramp_time);
     }
     if (f.outlet) {
       w.table("flume.outlet");

@@ -101,6 +101,7 @@ void read_flume(const Reader& top, CaseSpec& s) {
     t.read("hold_toe_at", v.hold_toe_at);
     t.read("toe_response_time", v.toe_response_time);
     t.read("gate", v.gate);
+    t.read("ramp_time", v.ramp_time);
     const int given = (t.has("depth") ? 1 : 0) + (t.has("velocity") ? 1 : 0) + (t.has("froude") ? 1 : 0) +
                       (t.has("discharge") ? 1 : 0);
     if (given != 2 || (t.has("velocity") && !t.has("depth")))

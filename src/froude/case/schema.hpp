@@ -402,8 +402,9 @@ inline constexpr KeyDef kInletKeys[] = {
                 "controls; series column inlet_velocity"},
     {.name = "toe_response_time", .type = "float", .def = "1.5", .unit = "s", .range = &lim::positive_value,
      .allowed = "≥ the time step's floor", .meaning = "τ of that control"},
-    {.name = "gate", .type = "bool", .def = "false",
-     .meaning = "a sluice gate's lip over the inflow from z = y1 up, so that a roller cannot spill back over it"}};
+    {.name = "gate", .type = "bool", .def = "false", .meaning = "a sluice gate's lip over the inflow from z = y1 up, so that a roller cannot spill back over it"},
+    {.name = "ramp_time", .type = "float", .def = "0.0", .unit = "s", .allowed = "[0, time.average_from] ([0, time.end] without averaging)",
+     .meaning = "a gentler start: V1 starts at V_a, the velocity whose conjugate depth is the starting tailwater (Belanger; F_a >= 1), the stream and tailwater move with q_a = V_a y1, and V1 rises to its value over this time (half cosine); the toe controls start after it; 0 = V1 from the start"}};
 
 inline constexpr KeyDef kOutletKeys[] = {
     {.name = "depth", .type = "float", .def = "0.0", .unit = "m", .allowed = "[0, flume.wall_height]",

@@ -220,6 +220,15 @@ void check_flume(const CaseSpec& s) {
     }
     check_range("flume.inlet.toe_response_time", f.inlet->toe_response_time, pos);
     check_interval(s, "flume.inlet.toe_response_time", f.inlet->toe_response_time);
+    // The ramp ends before the averaging window opens (time.average_from > 0) and before the run ends.
+    const double ramp_max = s.average_from > 0.0 ? std::min(s.average_from, s.t_end) : s.t_end;
+    check_range("flume.inlet.ramp_time", f.inlet->ramp_time, case_detail::closed(0.0, ramp_max));
+    if (f.inlet->ramp_time > 0.0 && !f.outlet)
+      throw CaseError("flume.inlet.ramp_time", "needs an outlet (flume.outlet): the ramp starts from the velocity whose "
+                                               "conjugate depth is the outlet's starting tailwater");
+    if (f.inlet->ramp_time > 0.0 && f.inlet->hold_toe_at)
+      throw CaseError("flume.inlet.ramp_time", "the inflow's velocity is either ramped at the start or held to the toe "
+                                               "(flume.inlet.hold_toe_at), not both");
   }
   if (f.outlet) {
     check_range("flume.outlet.depth", f.outlet->depth, case_detail::closed(0.0, f.wall_height));

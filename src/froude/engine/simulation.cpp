@@ -254,6 +254,8 @@ Simulation::Simulation(const CaseSpec& in, const Scene& scene) {
   // spacing: wall particles on the lattice exactly one support in must not depend on round-off.
   const double reach = d.support - 0.25 * spec.dx;
   if (p.open.inlet) felt_x_lo_ = p.open.in_x_hi - reach;
+  if (p.open.inlet && p.open.in_ramp_time > 0.0)
+    ramp_from_ = p.open.in_velocity, ramp_to_ = p.open.in_ramp_to, ramp_time_ = p.open.in_ramp_time;
   if (p.open.outlet && p.open.out_x_start < 1e299) felt_x_hi_ = p.open.out_x_start + reach;
   inlet_key_ = scene.inlet_key;
   outlet_key_ = scene.outlet_key;
@@ -274,6 +276,14 @@ void Simulation::step() {
   double dt = dt_;
   if (t_ + dt > spec_.t_end) dt = std::max(spec_.t_end - t_, 0.0);  // land on t_end
   move_bodies(dt);
+  if (ramp_time_ > 0.0 && (t_ <= ramp_time_ || engine_->inlet_velocity() != ramp_to_)) {
+    // The inflow's start: V(t) = V_a + (V1 - V_a) (1 - cos(pi t / T)) / 2 at the step's middle, V1 from T on;
+    // its acceleration (V1 - V_a) pi / (2 T) at most, no jump in V or in dV/dt at either end.
+    const double tm = t_ + 0.5 * dt;
+    const double v = tm >= ramp_time_ ? ramp_to_
+                                       : ramp_from_ + (ramp_to_ - ramp_from_) * 0.5 * (1.0 - std::cos(M_PI * tm / ramp_time_));
+    engine_->set_inlet_velocity(v);
+  }
   engine_->step(dt);
   for (auto& b : moving_) b.offset += b.velocity * dt;
   t_ += dt;

@@ -109,6 +109,7 @@ class Simulation {
   // Wall particles with x outside [felt_x_lo_, felt_x_hi_] meet only buffer particles (engine/state_check.hpp).
   double felt_x_lo_ = -std::numeric_limits<double>::infinity(), felt_x_hi_ = std::numeric_limits<double>::infinity();
   std::string inlet_key_, outlet_key_;  // the buffers' key paths, for the warning
+  double ramp_from_ = 0.0, ramp_to_ = 0.0, ramp_time_ = 0.0;  // the inflow's start (OpenBoundaryParams)
   BufferWalls buffer_walls_;
   double buffer_walls_time_ = 0.0;  // when their worst density was seen
   std::int64_t steps_ = 0;

@@ -33,6 +33,9 @@ struct OpenBoundaryParams {
   bool inlet = false;
   double in_x_lo = 0.0, in_x_hi = 0.0;   // buffer [x_lo, x_hi]; particles are released at x_hi
   double in_z_bed = 0.0, in_depth = 0.0, in_velocity = 0.0;
+  // The inflow's start (flume.inlet.ramp_time): in_velocity rises to in_ramp_to over in_ramp_time s
+  // along a half cosine (Simulation::step); 0 = none.
+  double in_ramp_time = 0.0, in_ramp_to = 0.0;
   bool outlet = false;
   double out_x_start = 0.0, out_x_end = 0.0;  // buffer [x_start, x_end]; particles past x_end leave
   double out_velocity = 0.0;

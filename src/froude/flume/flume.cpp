@@ -301,17 +301,29 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     L.in_velocity = V1;
     L.in_step_x = x_jump;
     L.expected_speed = V1;
-    FluidBlock sup = fluid_strip(f, x_left, x_jump, y1, V1, Lattice::square);
+    if (f.outlet) yt = std::max(3.0, std::round(yt / dx)) * dx;  // whole particle spacings, so that the fill matches it
+    // The gentler start (flume.inlet.ramp_time): the stream starts at V_a, whose conjugate depth is the
+    // starting tailwater, so that the start's step is a jump at rest (Belanger solved for F:
+    // F_a^2 = ((2 y_t/y1 + 1)^2 - 1) / 8, validation-references 1.1), within [sqrt(g y1), V1]; the
+    // tailwater moves with its discharge V_a y1 (the conjugate start of Federico et al. 2012), and
+    // Simulation::step raises V to V1 over the ramp.
+    double Va = V1;
+    if (f.inlet->ramp_time > 0.0 && f.outlet) {
+      const double r = 2.0 * yt / y1 + 1.0;
+      Va = std::min(F1, std::max(1.0, std::sqrt((r * r - 1.0) / 8.0))) * std::sqrt(g * y1);
+    }
+    L.in_ramp_time = f.inlet->ramp_time;
+    L.in_start_velocity = Va;
+    const double q_start = Va * y1;
+    FluidBlock sup = fluid_strip(f, x_left, x_jump, y1, Va, Lattice::square);
     L.fluid.push_back(sup);
     if (f.outlet) {
-      // The tailwater depth, rounded to whole particle spacings so that the fill matches it.
-      yt = std::max(3.0, std::round(yt / dx)) * dx;
       L.outlet = true;
       L.out_x_start = f.length;
       L.out_x_end = x_right;
       L.out_depth = yt;
-      L.out_velocity = L.q / yt;
-      if (x_jump < f.length) L.fluid.push_back(fluid_strip(f, x_jump, x_right, yt, L.q / yt, Lattice::square));
+      L.out_velocity = q_start / yt;
+      if (x_jump < f.length) L.fluid.push_back(fluid_strip(f, x_jump, x_right, yt, q_start / yt, Lattice::square));
     }
   }
   if (f.initial_depth > 0.0) {

@@ -32,6 +32,8 @@ struct FlumeLayout {
   bool inlet = false, outlet = false;
   double in_x_lo = 0.0, in_x_hi = 0.0, in_depth = 0.0, in_velocity = 0.0;
   double in_step_x = 0.0;              // m, the start's step from y1 to the tailwater (flume.jump_start or its default)
+  double in_ramp_time = 0.0;           // s, flume.inlet.ramp_time: the inflow starts at in_start_velocity
+  double in_start_velocity = 0.0;      // m/s, V_a (= in_velocity without a ramp)
   double out_x_start = 0.0, out_x_end = 0.0, out_depth = 0.0, out_velocity = 0.0;
   double q = 0.0;                      // m^2/s, discharge per unit width of the inlet (0 = not prescribed)
   double x_min = 0.0, x_max = 0.0;     // extent of the flume's walls and fluid

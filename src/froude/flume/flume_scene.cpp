@@ -40,7 +40,8 @@ FlumeScene flume_scene(const CaseSpec& in) {
   s.open.in_x_hi = L.in_x_hi;
   s.open.in_z_bed = 0.0;
   s.open.in_depth = L.in_depth;
-  s.open.in_velocity = L.in_velocity;
+  s.open.in_velocity = L.in_start_velocity;  // V1, or V_a with a ramp (Simulation::step takes it to V1)
+  if (L.in_ramp_time > 0.0) s.open.in_ramp_time = L.in_ramp_time, s.open.in_ramp_to = L.in_velocity;
   s.open.outlet = L.outlet;
   s.open.out_x_start = L.out_x_start;
   s.open.out_x_end = L.out_x_end;

@@ -114,7 +114,11 @@ void JumpMonitor::control(Simulation& sim) {
   if (!outlet_) return;
   const double t = sim.time(), dt = t - last_time_;
   last_time_ = t;
-  if (control_ && std::isfinite(last_toe_)) {  // no toe in this sample: keep the setting
+  // During the inflow's ramp (flume.inlet.ramp_time) the outlet passes the inflow of the moment, and
+  // the toe control holds its start: the toe then only follows the ramp.
+  const bool ramping = t < layout_.in_ramp_time;
+  const double q = ramping ? sim.engine().inlet_velocity() * layout_.in_depth : q_inlet_;
+  if (control_ && !ramping && std::isfinite(last_toe_)) {  // no toe in this sample: keep the setting
     low_pass(toe_filtered_, last_toe_, dt, 0.5 * tau_);
     const double e = toe_filtered_ - target_;
     yt_ = std::clamp(yt0_ + gain_ * e, kOutletDepthMin * yt0_, kOutletDepthMax * yt0_);
@@ -124,7 +128,7 @@ void JumpMonitor::control(Simulation& sim) {
   // relaxes to it five times faster than with a fixed u = q / y_t (time scale L / (5 u)).
   if (std::isfinite(h_out_)) low_pass(h_filtered_, h_out_, dt, 0.25);
   const double r = std::isfinite(h_filtered_) ? std::clamp(h_filtered_ / yt_, 0.7, 1.3) : 1.0;
-  sim.engine().set_outlet_velocity(q_inlet_ / yt_ * std::pow(r, 4.0));
+  sim.engine().set_outlet_velocity(q / yt_ * std::pow(r, 4.0));
 }
 
 }  // namespace froude
