@@ -117,7 +117,7 @@ std::vector<std::string> JumpMonitor::columns() const {
   for (const auto& b : bodies_) c.push_back("force_x_" + b);
   c.insert(c.end(), {"mass_in", "mass_out", "mass_lost", "outlet_depth"});
   c.insert(c.end(), moving_cols_.begin(), moving_cols_.end());
-  if (in_control_) c.push_back("inlet_velocity");
+  if (in_control_ || layout_.in_ramp_time > 0.0) c.push_back("inlet_velocity");  // held to the toe, or ramped
   if (tg_toe_) c.push_back("tailgate_target_depth");
   return c;
 }
@@ -199,7 +199,7 @@ std::vector<double> JumpMonitor::sample(Simulation& sim, bool average) {
   const auto& e = sim.engine();
   row.insert(row.end(), {e.mass_in(), e.mass_out(), e.mass_lost(), outlet_ ? yt_ : std::nan("")});
   for (std::size_t k = 0; k < moving_base_.size(); ++k) row.push_back(position(sim, k));
-  if (in_control_) row.push_back(e.inlet_velocity());
+  if (in_control_ || layout_.in_ramp_time > 0.0) row.push_back(e.inlet_velocity());
   if (tg_toe_) row.push_back(tg_y_star_);
   last_toe_ = a.x_toe;
   if (std::isfinite(a.y1)) last_y1_ = a.y1;
