@@ -12,8 +12,8 @@
 # runs stopped at 12.7 s (the roller over the inflow) and 1.2 s (spray off the array's face, through
 # the gate, at 0.5 rho0). The inflow starts gently (flume.inlet.ramp_time = 5 s: from the velocity
 # whose conjugate depth is the starting tailwater, so that the start's step is a jump at rest, up to
-# V1): with V1 from the start, spray thrown off the array's face onto the gate cut the time step
-# from 5.3e-5 s to 2.3e-5 s from 0.8 s on.
+# V1). Spray from the start's collapsing step still strikes the gate and halves the time step
+# (docs/performance.md): about 360 s of wall time a simulated second on 2 cores.
 # One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>. A run
 # interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
 # time) when the script is run again; a finished or unstable run is not run again (delete its

@@ -28,8 +28,8 @@ enum class Turbulence { none, sps };                              // sub-particl
 enum class DensityFilterKind { none, shepard, mls };              // periodic density re-initialisation
 enum class WallDensity { continuity, mdbc };                      // dynamic walls: own continuity, or from a mirrored ghost node
 enum class VolumeCorrection { none, summation };                  // continuity density relaxed to the particles' spacing
-enum class FlumeEnd { wall, open };
-enum class DensityOut { stop, remove };                         // a fluid particle outside the density bounds                               // downstream end of a flume without an outlet
+enum class FlumeEnd { wall, open };                               // downstream end of a flume without an outlet
+enum class DensityOut { stop, remove };                           // a fluid particle outside the density bounds
 
 using Point2 = std::array<double, 2>;
 
@@ -195,7 +195,7 @@ struct CaseSpec {
   double max_fluid_loss = 0.01;
   // A fluid particle whose density leaves the run's bounds (engine/state_check.hpp): the run stops as
   // unstable ("stop"), or the particle is removed and its mass counted with the fluid that left the
-  // domain, under max_fluid_loss ("remove": DualSPHysics's RhopOut, Dominguez et al. 2022).
+  // domain, under max_fluid_loss ("remove", as DualSPHysics's RhopOutMin/RhopOutMax do).
   DensityOut density_out = DensityOut::stop;
   // Largest particle count (fluid + walls, estimated from the geometry before anything is built).
   double max_particles = 5e6;
