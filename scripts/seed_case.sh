@@ -13,7 +13,7 @@
 # the gate, at 0.5 rho0). The inflow starts gently (flume.inlet.ramp_time = 5 s: from the velocity
 # whose conjugate depth is the starting tailwater, so that the start's step is a jump at rest, up to
 # V1). Spray from the start's collapsing step still strikes the gate and halves the time step
-# (docs/performance.md): about 360 s of wall time a simulated second on 2 cores.
+# (docs/performance.md): about 370 s of wall time a simulated second on 2 cores.
 # One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>. A run
 # interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
 # time) when the script is run again; a finished or unstable run is not run again (delete its
