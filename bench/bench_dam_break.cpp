@@ -80,7 +80,10 @@ void BM_PorousFlume(benchmark::State& state) {
   const int ratio = static_cast<int>(state.range(2));
   const std::string precision = state.range(3) == 0 ? "double" : "mixed";
   const char* dir = std::getenv("FROUDE_CASE_DIR");
-  std::vector<std::string> over = {"numerics.integrator=" + integrator, "numerics.precision=" + precision};
+  // The flume as benchmarked since its first figures: no gate over the inflow, V1 from the start (the
+  // case's ramp would time a slower stream), so that the figures of docs/performance.md compare.
+  std::vector<std::string> over = {"numerics.integrator=" + integrator, "numerics.precision=" + precision,
+                                   "flume.inlet.gate=false", "flume.inlet.ramp_time=0"};
   // Variable resolution: fine (dx = 0.024 m) up to 25 m (the inlet's stream, the array at 13.88-17.88 m
   // and the jump), coarse_ratio x dx in the tailwater beyond.
   if (ratio > 1) over.insert(over.end(), {"numerics.refinement.coarse_ratio=" + std::to_string(ratio),

@@ -1,27 +1,18 @@
 #!/usr/bin/env bash
-# The seed's own case to its 30 s (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5, the staggered
-# array 13.88 m from the gate) in the configuration docs/performance.md costs: the verlet scheme and
-# variable resolution, fine to 25 m at coarse_ratio 4. The tailwater starts at the fraction of
-# Belanger's depth that studies/seed_porosity.toml starts each porosity at (0.85: 0.8, 0.68: 0.75;
-# the array takes part of the momentum that depth would hold back), and the toe control then moves
-# it. (From the full Belanger depth the start's surge ran up to the inlet and broke onto the stream:
-# a splash particle fell to 0.46 rho0 at 6.5 s and stopped the run.) The seed's sluice gate stands over
-# the inflow (flume.inlet.gate), so that the roller the array pushes back cannot spill over it, and
-# spray whose density leaves 0.5-1.5 rho0 is removed and booked as lost (numerics.density_out =
-# "remove"; the run still stops above numerics.max_fluid_loss, 1 % of the mass): without them the
-# runs stopped at 12.7 s (the roller over the inflow) and 1.2 s (spray off the array's face, through
-# the gate, at 0.5 rho0). The inflow starts gently (flume.inlet.ramp_time = 5 s: from the velocity
-# whose conjugate depth is the starting tailwater, so that the start's step is a jump at rest, up to
-# V1). Spray from the start's collapsing step still strikes the gate and halves the time step
-# (docs/performance.md): about 370 s of wall time a simulated second on 2 cores.
+# The seed's own case to its 30 s (cases/porous_jump.toml: q = 10.96 m^2/s, F1 = 3.5 under the seed's
+# sluice gate, the staggered array 13.88 m from the gate; its verlet scheme, spray removal and 5 s
+# inflow ramp) in the configuration docs/performance.md costs: variable resolution, fine to 25 m at
+# coarse_ratio 4, and the tailwater from the fraction of Belanger's depth that
+# studies/seed_porosity.toml starts each porosity at (0.85: 0.8, 0.68: 0.75; the array takes part of
+# the momentum that depth would hold back; from the full depth the start's surge ran up to the inlet).
+# The toe control then moves the tailwater. About 3 h of both cores a porosity; not part of any test.
 # One run per porosity given (default 0.85 and 0.68), each in RUNS/seed_<porosity>. A run
 # interrupted (Ctrl-C, a lost machine) continues from its last checkpoint (every 10 minutes of wall
 # time) when the script is run again; a finished or unstable run is not run again (delete its
 # folder to). A checkpoint resumes only with the build that wrote it, so a run's binary is kept
 # beside its folder (RUNS/seed_<porosity>.froude) and the run resumes with it, whatever the checkout
 # is now. Each run ends with froude's engineer's report; the script then prints its status,
-# simulated time, wall time and particle-steps per second (summary.json). Hours of both cores each:
-# not part of any test suite.
+# simulated time, wall time and particle-steps per second (summary.json).
 # Usage: scripts/seed_case.sh [RUNS_DIR] [porosity ...]   e.g. scripts/seed_case.sh runs 0.85
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -58,9 +49,7 @@ for p in "${porosities[@]}"; do
   else
     cp build-dev/froude "$bin"
     "$bin" run cases/porous_jump.toml --set flume.porous.porosity="$p" --set flume.outlet.belanger_fraction=$frac \
-      --set numerics.integrator=verlet --set numerics.verlet_euler_every=10 \
       --set numerics.refinement.coarse_ratio=4 --set numerics.refinement.x_max=25 \
-      --set flume.inlet.gate=true --set numerics.density_out=remove --set flume.inlet.ramp_time=5 \
       --threads "$threads" --out "$dir" --overwrite || rc=$?
   fi
   # 0 completed, 3 unstable (its diagnosis above), 130 interrupted (run the script again to continue)

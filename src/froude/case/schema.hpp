@@ -410,7 +410,7 @@ inline constexpr KeyDef kOutletKeys[] = {
     {.name = "depth", .type = "float", .def = "0.0", .unit = "m", .allowed = "[0, flume.wall_height]",
      .meaning = "tailwater y_t held; 0 = Belanger's conjugate of the inlet, rounded to whole dx"},
     {.name = "belanger_fraction", .type = "float", .def = "1.0", .range = &lim::belanger_fraction,
-     .allowed = "[0.3, 1.5]; only with depth = 0",
+     .allowed = "only with depth = 0",
      .meaning = "with depth = 0: y_t starts at this fraction of Belanger's conjugate depth (an array or block at the "
                 "toe takes part of the jump's momentum: about 0.6-0.8; the toe control adjusts it)"},
     {.name = "length", .type = "float", .def = "0.0", .unit = "m", .range = &lim::non_negative,
