@@ -1,7 +1,8 @@
 // Particle storage (particles/particle_set.hpp): removing particles by filling each removed place
 // with the last kept particle keeps exactly the kept particles, each with all its fields, and moves
-// no more particles than were removed.
+// no more particles than were removed; select_indices picks the same particles on any thread count.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "froude/engine/particles/particle_set.hpp"
+#include "froude/engine/particles/select_indices.hpp"
 
 using namespace froude;
 
@@ -71,4 +73,23 @@ TEST(ParticleSet, RemoveUnorderedKeepsExactlyTheKept) {
   for (std::size_t i = 0; i < alternate.size(); ++i) alternate[i] = i % 2 ? 1 : 0;
   check_removal(alternate, "every other");
   check_removal({}, "an empty set");
+}
+
+// select_indices: the indices that pass, in increasing order, the same on 1 and 2 threads and for
+// sets below and above its parallel threshold (4096).
+TEST(ParticleSet, SelectIndicesIsTheSerialListOnAnyThreadCount) {
+  std::mt19937_64 rng(11u);
+  std::bernoulli_distribution pick(0.03);
+  for (std::size_t n : {std::size_t{0}, std::size_t{100}, std::size_t{4095}, std::size_t{50001}}) {
+    std::vector<char> pass(n);
+    std::vector<std::size_t> serial;
+    for (std::size_t i = 0; i < n; ++i)
+      if ((pass[i] = pick(rng) ? 1 : 0)) serial.push_back(i);
+    const int before = omp_get_max_threads();
+    for (int t : {1, 2}) {
+      omp_set_num_threads(t);
+      EXPECT_EQ(select_indices(n, [&](std::size_t i) { return pass[i] != 0; }), serial) << n << " on " << t;
+    }
+    omp_set_num_threads(before);
+  }
 }

@@ -218,8 +218,6 @@ TEST(RunOutput, WallParticlesAreInTheInstabilityCheck) {
   EXPECT_TRUE(has(*find_unstable_particle(f, w, rho0), "fluid particle id"));
 }
 
-// The refined run's quick check of its domains' fluid (fluid_is_sound) flags exactly what the full
-// check names, coupling-buffer particles aside (they are not in the merged view it names them from).
 // numerics.density_out = "remove" (DualSPHysics's RhopOut): fluid particles whose density lies outside
 // the instability check's bounds, 1 -+ max_density_deviation rho0 (0.5-1.5 rho0), are removed and
 // booked in the loss's density slot; a particle on the bound, a non-finite one (check_state's to
@@ -266,6 +264,8 @@ TEST(RunOutput, FluidOutOfTheDensityBoundsIsRemovedAndBooked) {
   EXPECT_TRUE(has(*d, "non-finite")) << *d;
 }
 
+// The refined run's quick check of its domains' fluid (fluid_is_sound) flags exactly what the full
+// check names, coupling-buffer particles aside (they are not in the merged view it names them from).
 TEST(RunOutput, QuickFluidCheckAgreesWithTheFullCheck) {
   const Simulation sim(parse_case_string(kTank));
   FluidSet<2> f = sim.engine().fluid();
@@ -286,6 +286,35 @@ TEST(RunOutput, QuickFluidCheckAgreesWithTheFullCheck) {
   f.v[9][0] = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(fluid_is_sound(f, rho0));
   EXPECT_TRUE(agree());
+}
+
+// Its walls' counterpart (walls_are_sound, each step of a refined run without the merged wall view):
+// false exactly when the full check names a wall or would raise the buffer walls' worst, among the
+// walls it is asked about; true of a bad wall outside them (the other domain's).
+TEST(RunOutput, QuickWallCheckAgreesWithTheFullCheck) {
+  const Simulation sim(parse_case_string(kTank));
+  const FluidSet<2> none;
+  WallSet<2> w = sim.engine().walls();
+  const double rho0 = 1000.0, inf = std::numeric_limits<double>::infinity();
+  const double x7 = w.x[7][0], lo = x7 + 0.01;  // wall 7 unfelt (x < lo)
+  auto all = [](double) { return true; };
+  auto full = [&](double worst) {
+    BufferWalls note;
+    note.deviation = worst;
+    const bool named = find_unstable_particle(none, w, rho0, {}, lo, inf, &note).has_value();
+    return !named && note.deviation == worst;  // nothing named, the worst not raised
+  };
+  for (double rho : {1.0, 1.4, 1.6, 0.45}) {
+    w.rho[7] = rho * rho0;
+    for (double worst : {0.0, 0.55, 0.7})
+      EXPECT_EQ(walls_are_sound(w, rho0, lo, inf, worst, all), full(worst)) << rho << " " << worst;
+  }
+  w.rho[7] = 1.6 * rho0;
+  EXPECT_FALSE(walls_are_sound(w, rho0, -inf, inf, inf, all));  // felt: a stop
+  EXPECT_TRUE(walls_are_sound(w, rho0, -inf, inf, inf, [&](double x) { return x != x7; }));
+  w.rho[7] = rho0;
+  w.v[3][1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(walls_are_sound(w, rho0, -inf, inf, inf, all));
 }
 
 // velocity = [1e300, 0] stopped as "dt fell below dt_min" with no particle (issue 18): the

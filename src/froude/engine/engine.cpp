@@ -250,8 +250,8 @@ class Engine final : public EngineBase<Dim> {
     sys_.remove(keep);
     cells_step_ = -1;
   }
-  void coupling_done() override {
-    sys_.update_eos();
+  void coupling_done(const std::vector<std::size_t>& changed) override {
+    sys_.update_eos_at(changed);
     cells_step_ = -1;
   }
   void save_state(io::BinaryWriter& out) override { checkpoint_state(out); }

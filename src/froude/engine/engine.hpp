@@ -98,8 +98,9 @@ class EngineBase {
   virtual std::size_t coupling_append(std::size_t n) = 0;
   // Remove the particles with keep[i] == 0.
   virtual void coupling_remove(const std::vector<char>& keep) = 0;
-  // After the coupling edited the particles: the EoS at the new densities.
-  virtual void coupling_done() = 0;
+  // After the coupling set the densities of the particles `changed` (the rest are as the step left
+  // them, its EoS with them): their EoS.
+  virtual void coupling_done(const std::vector<std::size_t>& changed) = 0;
 
   // Checkpoints: the whole state between two steps (particles in their storage order, integrator,
   // counters, open-boundary and moving-body state), written and read back bit for bit.

@@ -383,18 +383,21 @@ std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>
 template <int Dim, class Kernel>
 std::size_t SphSystem<Dim, Kernel>::remove_outside(double& mass, DomainLoss<Dim>* loss) {
   const std::size_t n = fluid_.size();
-  std::vector<char> keep(n, 1);
-  std::size_t removed = 0;
-#pragma omp parallel for schedule(static) reduction(+ : removed)
-  for (std::size_t i = 0; i < n; ++i) {
+  auto outside = [&](std::size_t i) {
     for (int d = 0; d < Dim; ++d) {
-      const double xd = fluid_.x[i][d];
-      if (p_.periodic[static_cast<std::size_t>(d)]) continue;
-      if (xd < p_.domain_lo[d] || xd > p_.domain_hi[d]) keep[i] = 0;  // NaN stays: check_state reports it
+      const double xd = fluid_.x[i][d];  // NaN stays: check_state reports it
+      if (!p_.periodic[static_cast<std::size_t>(d)] && (xd < p_.domain_lo[d] || xd > p_.domain_hi[d]))
+        return true;
     }
-    removed += keep[i] ? 0 : 1;
-  }
+    return false;
+  };
+  std::size_t removed = 0;  // counted first: most steps remove nothing, and then no flags are filled
+#pragma omp parallel for schedule(static) reduction(+ : removed)
+  for (std::size_t i = 0; i < n; ++i) removed += outside(i) ? 1 : 0;
   if (removed == 0) return 0;
+  std::vector<char> keep(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) keep[i] = outside(i) ? 0 : 1;
   if (loss)
     record_domain_loss<Dim>(fluid_.x, fluid_.mass, keep, p_.domain_lo, p_.domain_hi, p_.periodic, *loss);
   mass += remove(keep);
@@ -406,14 +409,17 @@ std::size_t SphSystem<Dim, Kernel>::remove_density_out(double& mass, DomainLoss<
   if (!p_.remove_density_out) return 0;
   const std::size_t n = fluid_.size();
   const double lo = (1.0 - max_density_deviation) * p_.eos.rho0, hi = (1.0 + max_density_deviation) * p_.eos.rho0;
-  std::vector<char> keep(n, 1);
-  std::size_t removed = 0;
-#pragma omp parallel for schedule(static) reduction(+ : removed)
-  for (std::size_t i = 0; i < n; ++i) {
+  auto out = [&](std::size_t i) {
     const double r = fluid_.rho[i];  // NaN fails both tests and stays: check_state reports it
-    if (fluid_.zone[i] == kZoneFluid && (r < lo || r > hi)) keep[i] = 0, ++removed;
-  }
+    return fluid_.zone[i] == kZoneFluid && (r < lo || r > hi);
+  };
+  std::size_t removed = 0;  // counted first, as in remove_outside
+#pragma omp parallel for schedule(static) reduction(+ : removed)
+  for (std::size_t i = 0; i < n; ++i) removed += out(i) ? 1 : 0;
   if (removed == 0) return 0;
+  std::vector<char> keep(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) keep[i] = out(i) ? 0 : 1;
   for (std::size_t i = 0; i < n; ++i)  // serial, in index order: sums independent of the thread count
     if (!keep[i]) add_loss(loss, DomainLoss<Dim>::kDensity, fluid_.x[i], fluid_.mass[i]);
   mass += remove(keep);

@@ -179,6 +179,14 @@ class SphSystem {
 
   // Pressure and sound speed from the current densities (EoS); sweep() calls it first.
   void update_eos();
+  // The same for the fluid particles idx alone (whose densities were set from outside: a coupling's
+  // buffer), where the rest are as the last update_eos left them; the same values.
+  void update_eos_at(const std::vector<std::size_t>& idx) {
+    for (const std::size_t i : idx) {
+      fluid_.p[i] = p_.eos.pressure(fluid_.rho[i]);
+      fluid_.c[i] = p_.eos.sound_speed(fluid_.rho[i]);
+    }
+  }
 
   // Checkpoints (io/binary_archive.hpp): every particle array in its current order, the open
   // boundaries' velocities, the moving bodies, the last sweep's maxima and the counters. After a

@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <numeric>
 #include <utility>
 #include <vector>
 
 #include "froude/core/error.hpp"
+#include "froude/engine/particles/select_indices.hpp"
 
 namespace froude {
 
@@ -46,8 +48,7 @@ class CoupledEngine final : public EngineBase<2> {
     for (auto& d : d_) {
       auto& f = d.engine->coupling_fluid();
       for (std::size_t i = 0; i < f.size(); ++i)
-        if (f.zone[i] == kZoneFluid && !d.interior(f.x[i][0]))
-          f.zone[i] = kZoneCoupled;
+        if (f.zone[i] == kZoneFluid && !d.interior(f.x[i][0])) f.zone[i] = kZoneCoupled;
       make_rows(d, L.z_top);
     }
     for (auto& d : d_) extend_columns(d, L.z_top, L.eos.rho0);
@@ -61,7 +62,7 @@ class CoupledEngine final : public EngineBase<2> {
       for (auto id : w.id) top = std::max(top, id + 1);
       wall_view_id_[k].assign(static_cast<std::size_t>(top), -1);
       std::vector<std::size_t> order(w.size());
-      for (std::size_t j = 0; j < w.size(); ++j) order[j] = j;
+      std::iota(order.begin(), order.end(), std::size_t{0});
       std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return w.id[a] < w.id[b]; });
       for (std::size_t j : order)
         if (d_[k].interior(w.x[j][0])) wall_view_id_[k][static_cast<std::size_t>(w.id[j])] = next++;
@@ -95,13 +96,16 @@ class CoupledEngine final : public EngineBase<2> {
     if (walls_step_ != steps_) build_walls_view();
     return view_walls_;
   }
-  // Each step's check without the merged fluid view (a copy of every particle): the domains' fluid is
-  // checked where it stands, and the view is built only to name a culprit, so the diagnosis is the same.
+  // Each step's check without the merged views (copies): each domain's particles are checked where they
+  // stand, and the views are built only to name a culprit, so the diagnosis is the same.
   std::optional<std::string> find_unstable(double rho0, const std::vector<std::string>& bodies, double lo, double hi,
                                            BufferWalls* bw) const override {
+    const double unfelt = bw ? bw->deviation : std::numeric_limits<double>::infinity();
     for (const auto& d : d_)
-      if (!fluid_is_sound(d.engine->fluid(), rho0)) return EngineBase<2>::find_unstable(rho0, bodies, lo, hi, bw);
-    return find_unstable_particle(no_fluid_, walls(), rho0, bodies, lo, hi, bw);
+      if (!fluid_is_sound(d.engine->fluid(), rho0) ||
+          !walls_are_sound(d.engine->walls(), rho0, lo, hi, unfelt, [&d](double x) { return d.interior(x); }))
+        return EngineBase<2>::find_unstable(rho0, bodies, lo, hi, bw);
+    return std::nullopt;
   }
   const SphParams<2>& params() const override { return d_[0].engine->params(); }
   const SweepStats& last_stats() const override {
@@ -184,7 +188,7 @@ class CoupledEngine final : public EngineBase<2> {
   FluidSet<2>& coupling_fluid() override { throw Error("variable resolution: nested coupling"); }
   std::size_t coupling_append(std::size_t) override { throw Error("variable resolution: nested coupling"); }
   void coupling_remove(const std::vector<char>&) override { throw Error("variable resolution: nested coupling"); }
-  void coupling_done() override {}
+  void coupling_done(const std::vector<std::size_t>&) override {}
   void save_state(io::BinaryWriter& out) override {
     for (auto& d : d_) d.engine->save_state(out);
     checkpoint_state(out);
@@ -204,8 +208,7 @@ class CoupledEngine final : public EngineBase<2> {
       for (auto& rows : d.rows)
         for (auto& r : rows) ar(r.store);
   }
-  // Density of a buffer particle from the other domain's pressure (the equation of state's floor in
-  // tension: -B/2).
+  // Density of a buffer particle from the other domain's pressure (the EoS's floor in tension: -B/2).
   double buffer_density(double p) const { return lay_.eos.density(std::max(p, -0.5 * lay_.eos.B)); }
   Domain& owner(double x) { return d_[0].interior(x) ? d_[0] : d_[1]; }
   const EngineBase<2>& open_owner(bool inlet) const {
@@ -253,24 +256,23 @@ class CoupledEngine final : public EngineBase<2> {
   // is removed. A buffer particle inside enters as fluid where its row's store covers its mass and
   // no fluid particle stands within kClearance spacings of it, else it is removed (its row keeps the
   // mass for the next one); past the buffer's far end it is removed, and so is one crowded within
-  // kClearance of another buffer particle (refinement::crowded_buffer). (Entering onto the fluid, pairs
-  // gathered where the seed's coarse side flows in along the bed: 71 closer than half a spacing
-  // within 0.3 m of the interface at 6 s, 10 with the clearance.)
+  // kClearance of another buffer particle (refinement::crowded_buffer). (Entering onto the fluid, 71
+  // pairs closer than half a spacing gathered within 0.3 m of the seed's interface by 6 s; 10 with it.)
   static constexpr double kFlowingInflow = 1e-3;  // of c0: an inflow faster than this is flowing
   void collect(Domain& d, Domain& to) {
     auto& f = d.engine->coupling_fluid();
     const std::size_t n = f.size();
-    std::vector<char> keep(n, 1);
-    const auto crowded = refinement::crowded_buffer(d, f.x, f.zone, kClearance * d.dx);
-    for (std::size_t i : crowded) keep[i] = 0;
-    bool any_removed = !crowded.empty();
+    std::vector<std::size_t> drop = refinement::crowded_buffer(d, f.x, f.zone, kClearance * d.dx);
     // The fluid within a spacing inside each interface (the room an entering particle needs) and the
     // buffer particles inside, gathered in one pass and entered after it.
     std::vector<refinement::RowNeighbours> inside;
-    for (std::size_t q = 0; q < d.faces.size(); ++q)
-      inside.push_back(d.row_bins(q));
+    for (std::size_t q = 0; q < d.faces.size(); ++q) inside.push_back(d.row_bins(q));
     std::vector<std::pair<std::size_t, std::size_t>> entering;  // (particle, face)
-    for (std::size_t i = 0; i < n; ++i) {
+    auto may_change = [&](std::size_t i) {  // the buffer, and the fluid a spacing inside (a parallel pass)
+      const double x = f.x[i][0];
+      return is_coupling_buffer(f.zone[i]) || (f.zone[i] == kZoneFluid && d.nearest(x).outside(x) >= -d.dx);
+    };
+    for (const std::size_t i : select_indices(n, may_change)) {
       const double x = f.x[i][0];
       const Interface& face = d.nearest(x);
       const std::size_t q = static_cast<std::size_t>(&face - d.faces.data());
@@ -285,16 +287,14 @@ class CoupledEngine final : public EngineBase<2> {
           f.acc_prev[i] = V{};
           f.drho_prev[i] = 0.0;
         } else {
-          keep[i] = 0;
-          any_removed = true;
+          drop.push_back(i);
         }
       } else if (f.zone[i] == kZoneFluid && out >= -d.dx) {
         inside[q].add(f.x[i]);
       } else if (is_coupling_buffer(f.zone[i]) && out < 0.0) {
         entering.emplace_back(i, q);
       } else if (is_coupling_buffer(f.zone[i]) && out >= face.L) {
-        keep[i] = 0;
-        any_removed = true;
+        drop.push_back(i);
       }
     }
     for (const auto& [i, q] : entering) {
@@ -310,11 +310,13 @@ class CoupledEngine final : public EngineBase<2> {
         mass_enter_ += f.mass[i];
         inside[q].add(f.x[i]);  // the next to enter keeps clear of it too
       } else {
-        keep[i] = 0;
-        any_removed = true;
+        drop.push_back(i);
       }
     }
-    if (any_removed) d.engine->coupling_remove(keep);
+    if (drop.empty()) return;
+    std::vector<char> keep(n, 1);
+    for (const std::size_t i : drop) keep[i] = 0;
+    d.engine->coupling_remove(keep);
   }
   // Each wet row's buffer is kept filled: with an inflow, a particle a spacing beyond the outermost
   // one while that stays inside the buffer; with an outflow the fluid that crosses fills it (collect);
@@ -324,8 +326,8 @@ class CoupledEngine final : public EngineBase<2> {
   // their innermost particle, such pairs held still at the seed's interface, merged and blew up under
   // its surge. The one exception is an inflow row's waiting mass: more than a particle's worth gets
   // one more particle a quarter spacing outside the interface (where the innermost is more than half
-  // a spacing out), near the fluid or not; held back, the row's mass waits and the interface
-  // destroys water (the refined free jump: 12 % of it in 24 s).
+  // a spacing out), near the fluid or not; held back, the row's mass waited and the interface
+  // destroyed water (the refined free jump: 12 % of it in 24 s).
   static constexpr double kClearance = 0.5;
   void refill_rows(Domain& d) {
     auto& f = d.engine->coupling_fluid();
@@ -336,12 +338,16 @@ class CoupledEngine final : public EngineBase<2> {
       hi[q].assign(d.rows[q].size(), -1e300);
       near.push_back(d.row_bins(q));
     }
-    for (std::size_t i = 0; i < f.size(); ++i) {
+    auto near_face = [&](std::size_t i) {  // within a spacing of a buffer (a parallel pass)
+      const Interface& face = d.nearest(f.x[i][0]);
+      const double out = face.outside(f.x[i][0]);
+      return !(out < -d.dx || out > face.L + d.dx);
+    };
+    for (const std::size_t i : select_indices(f.size(), near_face)) {
       const Interface& face = d.nearest(f.x[i][0]);
       const std::size_t q = static_cast<std::size_t>(&face - d.faces.data());
       if (d.rows[q].empty()) continue;
       const double out = face.outside(f.x[i][0]);
-      if (out < -d.dx || out > face.L + d.dx) continue;
       const long k = near[q].row(f.x[i][1]);
       if (k < 0) continue;
       const auto r = static_cast<std::size_t>(k);
@@ -397,20 +403,15 @@ class CoupledEngine final : public EngineBase<2> {
     }
   }
 
-
   // Every buffer particle of d takes the other domain's velocity and pressure at its position, its
   // density from the pressure and the mass rho dx^2 of its lattice cell; one above the other's free
   // surface (FieldSample::top), or with too few donors (their sum V W below min_shepard), is dry:
   // mass 0, at rest.
   void fill_buffers(Domain& d, EngineBase<2>& other) {
     auto& f = d.engine->coupling_fluid();
-    std::vector<std::size_t> idx;
+    const auto idx = select_indices(f.size(), [&](std::size_t i) { return is_coupling_buffer(f.zone[i]); });
     std::vector<V> at;
-    for (std::size_t i = 0; i < f.size(); ++i)
-      if (is_coupling_buffer(f.zone[i])) {
-        idx.push_back(i);
-        at.push_back(f.x[i]);
-      }
+    for (const std::size_t i : idx) at.push_back(f.x[i]);
     std::vector<FieldSample> s;
     other.sample_fluid(at, s);
     for (std::size_t k = 0; k < idx.size(); ++k) {
@@ -428,7 +429,7 @@ class CoupledEngine final : public EngineBase<2> {
       f.acc[i] = f.acc_n[i] = V{};
       f.drho[i] = f.drho_n[i] = 0.0;
     }
-    d.engine->coupling_done();
+    d.engine->coupling_done(idx);
   }
 
   // The merged view: each domain's particles inside its own interior, appended into the view's
@@ -469,8 +470,7 @@ class CoupledEngine final : public EngineBase<2> {
     for (auto& d : d_) {
       const auto forces = per_domain(*d.engine);
       const auto& w = d.engine->walls();
-      for (std::size_t k = 0; k < w.size(); ++k)
-        if (d.interior(w.x[k][0])) out.push_back(forces[k]);
+      for (std::size_t k = 0; k < w.size(); ++k) if (d.interior(w.x[k][0])) out.push_back(forces[k]);
     }
     return out;
   }
@@ -481,7 +481,6 @@ class CoupledEngine final : public EngineBase<2> {
   double mass_enter_ = 0.0, mass_exit_ = 0.0;
   std::array<std::vector<std::int64_t>, 2> wall_view_id_;  // per domain: wall id -> id in the view (-1: not in it)
   mutable std::int64_t view_step_ = -1, walls_step_ = -1;
-  const FluidSet<2> no_fluid_;
   mutable FluidSet<2> view_fluid_;
   mutable WallSet<2> view_walls_;
   mutable std::vector<char> view_keep_;

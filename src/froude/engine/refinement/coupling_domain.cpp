@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "froude/engine/particles/select_indices.hpp"
+
 namespace froude::refinement {
 
 void RowNeighbours::add(const V& x) {
@@ -34,8 +36,8 @@ std::vector<std::size_t> crowded_buffer(const Domain& d, const std::vector<V>& x
     std::size_t i, q;
   };
   std::vector<Candidate> in_buffer;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!is_coupling_buffer(zone[i])) continue;
+  const auto buffer = select_indices(x.size(), [&](std::size_t i) { return is_coupling_buffer(zone[i]); });
+  for (const std::size_t i : buffer) {
     const Interface& face = d.nearest(x[i][0]);
     const double out = face.outside(x[i][0]);
     if (out >= 0.0 && out < face.L)
