@@ -7,6 +7,7 @@
 #include "froude/engine/integrators/integrators.hpp"
 #include "froude/engine/kernels/cubic_spline.hpp"
 #include "froude/engine/kernels/wendland_c2.hpp"
+#include "froude/engine/particles/select_indices.hpp"
 
 namespace froude {
 
@@ -218,19 +219,21 @@ class Engine final : public EngineBase<Dim> {
     Vec<Dim> lo = boxes[0].first, hi = boxes[0].second;
     for (const auto& [blo, bhi] : boxes)
       for (int d = 0; d < Dim; ++d) lo[d] = std::min(lo[d], blo[d]), hi[d] = std::max(hi[d], bhi[d]);
-    band_.clear();
-    band_x_.clear();
     const double x_lo = lo[0], x_hi = hi[0];
     const Vec<Dim>* __restrict fx = f.x.data();
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      if (!(fx[i][0] >= x_lo && fx[i][0] <= x_hi)) continue;  // most of the domain: one test
+    auto in_a_box = [&](std::size_t i) {
+      if (!(fx[i][0] >= x_lo && fx[i][0] <= x_hi)) return false;  // most of the domain: one test
       bool in = false;
       for (const auto& [blo, bhi] : boxes) {
         bool inside = true;
         for (int d = 0; d < Dim; ++d) inside = inside && fx[i][d] >= blo[d] && fx[i][d] <= bhi[d];
         in = in || inside;
       }
-      if (!in) continue;
+      return in;
+    };
+    band_.clear();
+    band_x_.clear();
+    for (const std::size_t i : select_indices(f.size(), in_a_box)) {  // both threads, in index order
       band_.push_back(static_cast<std::uint32_t>(i));
       band_x_.push_back(fx[i]);
     }
