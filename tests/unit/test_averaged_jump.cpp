@@ -86,7 +86,7 @@ TEST(AveragedJump, SplitsTheDepthFormsErrorIntoVelocityProfileAndPressure) {
   ASSERT_TRUE(r.a.depths_found) << r.a.message;
   io::Json js = io::Json::object();
   std::string report;
-  jump_summary(r, q, 0.0, std::nan(""), kG, js, report);
+  jump_summary(r, q, std::nan(""), 0.0, std::nan(""), kG, js, report);
   const io::Json& mb = *js.find("momentum_balance");
   auto num = [&](const char* k) {
     const io::Json* v = mb.find(k);
@@ -126,7 +126,7 @@ TEST(AveragedJump, NoSplitWithoutTheAdvectivePart) {
   ASSERT_TRUE(r.a.depths_found);
   io::Json js = io::Json::object();
   std::string report;
-  jump_summary(r, q, 0.0, std::nan(""), kG, js, report);
+  jump_summary(r, q, std::nan(""), 0.0, std::nan(""), kG, js, report);
   EXPECT_EQ(js.find("momentum_balance")->find("beta2"), nullptr);
   // Belanger's depths with no force: the depth form closes (M = 0 to the step's rounding).
   EXPECT_NEAR(js.find("momentum_balance")->find("M")->as_number(), 0.0,

@@ -466,7 +466,17 @@ TEST(Flume, AnalyseReadsBackTheRunsAnalysis) {
     EXPECT_GE(j.find(k)->as_number(), 0.0) << k;
   }
   ASSERT_NE(j.find("roller_length_spread"), nullptr);
+  // The instantaneous toe's mean is series.csv's jump_toe over the window (every row here: the window
+  // starts at 0), its samples where a toe was found.
+  const io::CsvTable series = io::read_csv(o.out_dir / "series.csv");
+  double toe_sum = 0.0;
+  int toe_n = 0;
+  for (const double x : series.col("jump_toe"))
+    if (std::isfinite(x)) toe_sum += x, ++toe_n;
+  ASSERT_GT(toe_n, 0);
+  EXPECT_NEAR(j.find("x_toe_instantaneous")->as_number(), toe_sum / toe_n, 1e-9);
   const Reanalysis a = reanalyse_run(o.out_dir, {});
+  EXPECT_NEAR(a.json.find("x_toe_instantaneous")->as_number(), toe_sum / toe_n, 1e-6);
   for (const char* k : {"x_toe", "y1", "y2", "F1", "y2_over_y1", "EL_over_E1", "jump_length"})
     EXPECT_NEAR(a.json.find(k)->as_number(), j.find(k)->as_number(), 1e-7 * std::abs(j.find(k)->as_number())) << k;
   const io::Json& mb = *j.find("momentum_balance");

@@ -35,6 +35,7 @@ io::Json clean_jump() {
   j["roller_length"] = 1.4;
   j["x_toe"] = 1.62;
   j["x_toe_spread"] = 0.05;
+  j["x_toe_instantaneous"] = 1.63;
   j["toe_velocity"] = 0.04;
   io::Json m = io::Json::object();
   m["window_out_over_in"] = 1.02;
@@ -70,6 +71,8 @@ TEST(JumpReport, CleanJumpIsSteadyWithoutWarnings) {
   EXPECT_LE(std::count(r.begin(), r.end(), '\n'), 9);
   EXPECT_NE(r.find("y2/y1 = 4.4 (Belanger 4.4: +0.0 %)"), std::string::npos) << r;
   EXPECT_NE(r.find("steady   yes"), std::string::npos) << r;
+  // The time-averaged profile's toe, then the instantaneous toe's mean and spread.
+  EXPECT_NE(r.find("toe      x = 1.62 m (instantaneous 1.63 +- 0.05 m), held at 1.6 m"), std::string::npos) << r;
 }
 
 TEST(JumpReport, SteadyCriterionAtItsThresholds) {

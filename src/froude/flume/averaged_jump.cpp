@@ -136,14 +136,17 @@ AveragedJump analyse_averaged(const AveragedProfile& p, double q, d::JumpOptions
   return r;
 }
 
-void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_toe, double g, io::Json& js,
-                  std::string& report) {
+void jump_summary(const AveragedJump& r, double q, double toe_mean, double toe_spread, double c_toe, double g,
+                  io::Json& js, std::string& report) {
   const d::JumpAnalysis& a = r.a;
   js["toe_found"] = a.toe_found;
   js["depths_found"] = a.depths_found;
   if (!a.message.empty()) js["message"] = a.message;
   js["x_toe"] = json_num(a.x_toe);
   js["x_toe_spread"] = json_num(toe_spread);
+  // A toe that wanders to the gate and back: the time-averaged profile's toe (x_toe) can stand metres
+  // from the instantaneous toe's mean (the seed's case at porosity 0.68: 6.1 m against 1.8 m).
+  js["x_toe_instantaneous"] = json_num(toe_mean);
   js["y1"] = json_num(a.y1);
   js["y1_section"] = pair(a.y1_section.lo, a.y1_section.hi);
   js["y2"] = json_num(a.y2);
@@ -278,8 +281,8 @@ void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_t
     report += fmt::format("  no jump found: {}\n", a.message);
     return;
   }
-  report += fmt::format("  toe at x = {:.3f} m (+- {:.3f}); y1 = {:.4f} m, y2 = {:.4f} m, q = {:.4f} m^2/s\n", a.x_toe,
-                        toe_spread, a.y1, a.y2, q);
+  report += fmt::format("  toe at x = {:.3f} m (instantaneous {:.3f} +- {:.3f}); y1 = {:.4f} m, y2 = {:.4f} m, q = {:.4f} m^2/s\n",
+                        a.x_toe, toe_mean, toe_spread, a.y1, a.y2, q);
   report += fmt::format("  sections: y1 over [{:.3f}, {:.3f}] m, y2 over [{:.3f}, {:.3f}] m\n", a.y1_section.lo,
                         a.y1_section.hi, a.y2_section.lo, a.y2_section.hi);
   report += fmt::format("  F1 = {:.3f}   y2/y1 = {:.3f}  (Belanger {:.3f}, {:+.1f} %)\n", a.F1, a.y2 / a.y1, a.Y_B,

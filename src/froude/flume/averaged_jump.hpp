@@ -25,6 +25,7 @@ struct AveragedProfile {
   std::vector<double> discharge;          // per bin: time mean of the discharge sum V_i u_i / w (empty: not measured)
   std::vector<double> wall_x, wall_fx;    // each wall particle's x and mean streamwise force from the fluid, N/m
   double toe_spread = 0.0;                // standard deviation of the instantaneous toe over the window
+  double toe_mean = std::nan("");         // mean of the instantaneous toe over the window
   double y1_mean = std::nan("");          // mean instantaneous y1 over the window
 };
 struct AveragedJump {
@@ -58,10 +59,10 @@ diagnostics::Bins jump_bins(const CaseSpec& spec, double basin_x0, double basin_
 diagnostics::JumpOptions jump_options(const CaseSpec& spec, double g);
 // o carries g, rho and the case's sections; the y1 section's margin (2 toe_spread) is set here.
 AveragedJump analyse_averaged(const AveragedProfile& p, double q, diagnostics::JumpOptions o);
-// Summary keys and printed lines of the jump's characteristics (toe to the flux-form balance); c_toe is
-// the toe's drift over the window.
-void jump_summary(const AveragedJump& r, double q, double toe_spread, double c_toe, double g, io::Json& js,
-                  std::string& report);
+// Summary keys and printed lines of the jump's characteristics (toe to the flux-form balance); toe_mean
+// and toe_spread are the instantaneous toe's mean and standard deviation, c_toe its drift over the window.
+void jump_summary(const AveragedJump& r, double q, double toe_mean, double toe_spread, double c_toe, double g,
+                  io::Json& js, std::string& report);
 
 namespace jump_json {
 // Non-finite numbers as NaN (written as null); a two-number array.

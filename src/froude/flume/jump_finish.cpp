@@ -87,6 +87,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
   ap.S_advective = adv_avg_.mean();
   ap.discharge = q_avg_.mean();
   ap.toe_spread = toe_.count() > 1 ? toe_.stddev() : 0.0;
+  ap.toe_mean = toe_.count() ? toe_.mean() : std::nan("");
   ap.y1_mean = y1_.count() ? y1_.mean() : std::nan("");
   std::vector<Vec2> mean_force(w.size());
   for (std::size_t k = 0; k < w.size(); ++k) {
@@ -164,7 +165,7 @@ io::Json JumpMonitor::finish(Simulation& sim, const std::filesystem::path& dir, 
 
   auto spread = [](const d::RunningStats& st) { return st.count() ? json_num(st.stddev()) : std::nan(""); };
   std::string lines;
-  jump_summary(aj, q, ap.toe_spread, toe_trend_.slope(), g_, js, lines);
+  jump_summary(aj, q, ap.toe_mean, ap.toe_spread, toe_trend_.slope(), g_, js, lines);
   // The basin's energy loss, from the inflow to the tailwater, whether or not a free jump stands between
   // them (a submerged or drowned jump has no toe): E = y + q^2/(2 g y^2) (specific energy, Chow 1959,
   // section 3-1), E_in at the inlet's y1 and the window's mean V1, E_t at the time-averaged depth over

@@ -149,7 +149,10 @@ std::string engineer_report(const io::Json& j, const JumpContext& c, const JumpV
   const double Lj = num(&j, {"jump_length"});
   r += fmt::format("  length   L_j = {} m = {} y2 (classical free jump about 6 y2); roller {} m\n", f3(Lj), f3(Lj / y2),
                    f3(num(&j, {"roller_length"})));
-  r += fmt::format("  toe      x = {} +- {} m", f3(num(&j, {"x_toe"})), f3(num(&j, {"x_toe_spread"})));
+  // The time-averaged profile's toe, and the instantaneous toe's mean and spread (metres apart when it
+  // wanders to the gate and back).
+  r += fmt::format("  toe      x = {} m (instantaneous {} +- {} m)", f3(num(&j, {"x_toe"})),
+                   f3(num(&j, {"x_toe_instantaneous"})), f3(num(&j, {"x_toe_spread"})));
   r += std::isfinite(c.toe_target) ? fmt::format(", held at {} m", f3(c.toe_target)) : std::string();
   r += std::isfinite(c.array_x) ? fmt::format(" (array {}-{} m)\n", f3(c.array_x), f3(c.array_x + c.array_length)) : "\n";
   if (const io::Json* p = j.find("porous")) {

@@ -222,6 +222,7 @@ Reanalysis reanalyse_run(const fs::path& dir, const std::vector<std::string>& ov
                                        t_first, t_last, w0, w1));
   }
   p.toe_spread = toe.count() > 1 ? toe.stddev() : 0.0;
+  p.toe_mean = toe.count() ? toe.mean() : std::nan("");
   p.y1_mean = y1.count() ? y1.mean() : std::nan("");
 
   const d::JumpOptions o = jump_options(spec, sim.derived().g);
@@ -244,7 +245,7 @@ Reanalysis reanalyse_run(const fs::path& dir, const std::vector<std::string>& ov
   out.json = io::Json::object();
   out.report = fmt::format("hydraulic jump re-analysed from {} (averages over {} samples, t = {:.3g}..{:.3g} s):\n", dir.string(), n,
                            t_first, t_last);
-  jump_summary(r, q, p.toe_spread, trend.slope(), o.g, out.json, out.report);
+  jump_summary(r, q, p.toe_mean, p.toe_spread, trend.slope(), o.g, out.json, out.report);
   out.json["q_source"] = q_source;
   out.json["samples"] = static_cast<double>(n);
   return out;

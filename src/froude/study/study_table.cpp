@@ -70,8 +70,9 @@ std::vector<Column> study_columns(const StudySpec& study) {
       {"jump_length", "m", "jump length L_j (toe to the end of the surface's rise)"},
       {"roller_length", "m", "roller length L_r"},
       {"Lj_over_y2", "-", "L_j / y2 (about 6 for a classical free jump)"},
-      {"x_toe", "m", "toe position, time-averaged"},
-      {"x_toe_spread", "m", "its standard deviation over the window"},
+      {"x_toe", "m", "toe of the time-averaged depth profile"},
+      {"x_toe_instantaneous", "m", "the instantaneous toe's mean over the window"},
+      {"x_toe_spread", "m", "the instantaneous toe's standard deviation over the window"},
       {"toe_target", "m", "where the toe control holds the toe"},
       {"array_x", "m", "upstream face of the array or block"},
       {"array_length", "m", "its length along the flow"},
@@ -134,6 +135,7 @@ io::Json case_row(const StudySpec& study, std::size_t index, const CasePlan& pla
     row[k] = num(j, {k});
   row["Lj_over_y2"] = num(j, {"jump_length"}) / y2;
   row["x_toe"] = x_toe;
+  row["x_toe_instantaneous"] = num(j, {"x_toe_instantaneous"});
   row["x_toe_spread"] = num(j, {"x_toe_spread"});
   row["toe_target"] = toe_target;
   row["array_x"] = ax;
