@@ -188,3 +188,48 @@ TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
   test::expect_refined_books(m, ref, 0.04);
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
 }
+
+// Variable resolution on a porous flume with a jump (cases/porous_jump_inlet.toml: the low porous array
+// of porous_jump_resolved.toml, 1.25 y1 high, porosity 0.85, gaps 3.9 dx at y1/dx = 12, set 0.4 m past
+// the toe the inlet's control holds at 0.6 m, so that a jump forms in front of it and its y1 section
+// lies upstream of the toe): uniform, and with the window x < 3.0 m at coarse_ratio 2 (the inlet, the
+// toe, the array and the roller fine; the tailwater's last 1.7 m and the outlet coarse), each to 16 s,
+// averaged over 8-16 s, 2 threads.
+// References and tolerances (variable resolution's check on the porous flume, against the uniform run):
+//  - each jump diagnostic of the refined run (the toe, y1, y2, y2/y1, E_L/E1) within the uniform run's
+//    spread over its window (the standard deviation of the instantaneous values; summary.json *_spread);
+//  - the jump forms where it is held in both runs: the mean toe within 0.15 m (1.5 y1) of the target;
+//  - mass: the refined books to round-off, the interface's debt at most a particle per coarse row.
+// Printed: both runs' inflow velocity (the control's answer to the array's drag) and wall times.
+TEST(HydraulicJump, RefinedPorousJumpAgainstUniform) {
+  const CaseSpec uni = test::load_case("porous_jump_inlet.toml");
+  const CaseSpec ref = test::load_case("porous_jump_inlet.toml", {"numerics.refinement.coarse_ratio=2",
+                                                                  "numerics.refinement.x_max=3.0"});
+  const io::Json su = run(uni, "porous_uniform");
+  const io::Json sr = run(ref, "porous_refined");
+  const io::Json& ju = obj(su, "jump");
+  const io::Json& jr = obj(sr, "jump");
+  const double target = *uni.flume->inlet->hold_toe_at;
+  struct Diagnostic {
+    const char* key;
+    const char* spread;
+    const char* what;
+  };
+  for (const Diagnostic d : {Diagnostic{"x_toe_instantaneous", "x_toe_spread", "toe refined - uniform (m)"},
+                             Diagnostic{"y1", "y1_spread", "y1 refined - uniform (m)"},
+                             Diagnostic{"y2", "y2_spread", "y2 refined - uniform (m)"},
+                             Diagnostic{"y2_over_y1", "y2_over_y1_spread", "y2/y1 refined - uniform"},
+                             Diagnostic{"EL_over_E1", "EL_over_E1_spread", "E_L/E1 refined - uniform"}}) {
+    const double diff = num(jr, {d.key}) - num(ju, {d.key}), spread = num(ju, {d.spread});
+    measured("RefinedPorousJumpAgainstUniform", d.what, diff, "within the uniform run's spread");
+    measured("RefinedPorousJumpAgainstUniform", d.spread, spread, "the uniform run's");
+    EXPECT_LE(std::abs(diff), spread) << d.key << ": refined " << num(jr, {d.key}) << ", uniform " << num(ju, {d.key});
+  }
+  for (const io::Json* j : {&ju, &jr})
+    EXPECT_NEAR(num(*j, {"x_toe_instantaneous"}), target, 0.15);
+  measured("RefinedPorousJumpAgainstUniform", "V1 refined / uniform - 1",
+           num(jr, {"inlet_velocity_mean"}) / num(ju, {"inlet_velocity_mean"}) - 1.0, "printed");
+  measured("RefinedPorousJumpAgainstUniform", "wall time refined / uniform",
+           num(sr, {"wall_seconds"}) / num(su, {"wall_seconds"}), "printed");
+  test::expect_refined_books(obj(jr, "mass_balance"), ref, 2.0 * uni.dx);
+}
