@@ -190,21 +190,23 @@ TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
 }
 
 // Variable resolution on a porous flume with a jump (cases/porous_jump_inlet.toml: the low porous array
-// of porous_jump_resolved.toml, 1.25 y1 high, porosity 0.85, gaps 3.9 dx at y1/dx = 12, set 0.4 m past
-// the toe the inlet's control holds at 0.6 m, so that a jump forms in front of it and its y1 section
-// lies upstream of the toe): uniform, and with the window x < 3.0 m at coarse_ratio 2 (the inlet, the
-// toe, the array and the roller fine; the tailwater's last 1.7 m and the outlet coarse), each to 16 s,
-// averaged over 8-16 s, 2 threads.
+// of porous_jump_resolved.toml, 1.25 y1 high, porosity 0.85, gaps 3.9 dx at y1/dx = 12, 1.8 m past the
+// gate; the jump it holds stands in front of it, its toe held at 1.25 m by the inlet's control, with
+// 1.25 m of supercritical stream upstream for the y1 section): uniform, and with the window x < 3.8 m at
+// coarse_ratio 2 (the inlet, the toe, the array and its lee fine; the tailwater's last 1.7 m and the
+// outlet coarse), each to 20 s, averaged over 10-20 s, 2 threads.
 // References and tolerances (variable resolution's check on the porous flume, against the uniform run):
 //  - each jump diagnostic of the refined run (the toe, y1, y2, y2/y1, E_L/E1) within the uniform run's
 //    spread over its window (the standard deviation of the instantaneous values; summary.json *_spread);
 //  - the jump forms where it is held in both runs: the mean toe within 0.15 m (1.5 y1) of the target;
+//  - the y1 section in uniform supercritical flow in both runs: beta1 within 5 % of 1 (the velocity
+//    profile's Boussinesq coefficient; a section the toe's excursions reach reads 1.2-1.3);
 //  - mass: the refined books to round-off, the interface's debt at most a particle per coarse row.
 // Printed: both runs' inflow velocity (the control's answer to the array's drag) and wall times.
 TEST(HydraulicJump, RefinedPorousJumpAgainstUniform) {
   const CaseSpec uni = test::load_case("porous_jump_inlet.toml");
   const CaseSpec ref = test::load_case("porous_jump_inlet.toml", {"numerics.refinement.coarse_ratio=2",
-                                                                  "numerics.refinement.x_max=3.0"});
+                                                                  "numerics.refinement.x_max=3.8"});
   const io::Json su = run(uni, "porous_uniform");
   const io::Json sr = run(ref, "porous_refined");
   const io::Json& ju = obj(su, "jump");
@@ -225,8 +227,13 @@ TEST(HydraulicJump, RefinedPorousJumpAgainstUniform) {
     measured("RefinedPorousJumpAgainstUniform", d.spread, spread, "the uniform run's");
     EXPECT_LE(std::abs(diff), spread) << d.key << ": refined " << num(jr, {d.key}) << ", uniform " << num(ju, {d.key});
   }
-  for (const io::Json* j : {&ju, &jr})
+  for (const io::Json* j : {&ju, &jr}) {
+    const double beta1 = num(obj(*j, "momentum_balance"), {"beta1"});
+    measured("RefinedPorousJumpAgainstUniform", "toe - target (m)", num(*j, {"x_toe_instantaneous"}) - target, "within 0.15");
+    measured("RefinedPorousJumpAgainstUniform", "beta1 at the y1 section", beta1, "within 0.05 of 1");
     EXPECT_NEAR(num(*j, {"x_toe_instantaneous"}), target, 0.15);
+    EXPECT_NEAR(beta1, 1.0, 0.05) << "the y1 section is not in uniform supercritical flow";
+  }
   measured("RefinedPorousJumpAgainstUniform", "V1 refined / uniform - 1",
            num(jr, {"inlet_velocity_mean"}) / num(ju, {"inlet_velocity_mean"}) - 1.0, "printed");
   measured("RefinedPorousJumpAgainstUniform", "wall time refined / uniform",
