@@ -191,8 +191,8 @@ TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
 
 // Variable resolution on a porous flume with a jump (cases/porous_jump_inlet.toml: the low porous array
 // of porous_jump_resolved.toml, 1.25 y1 high, porosity 0.85, gaps 3.9 dx at y1/dx = 12, 1.8 m past the
-// gate; the jump it holds stands in front of it, its toe held at 0.9 m by the inlet's control, with
-// 0.9 m of supercritical stream upstream for the y1 section): uniform, and with the window x < 3.8 m at
+// gate; the jump it holds stands in front of it, its toe held towards 1.25 m by the inlet's control,
+// with about 0.8 m of supercritical stream upstream for the y1 section): uniform, and with the window x < 3.8 m at
 // coarse_ratio 2 (the inlet, the toe, the array and its lee fine; the tailwater's last 1.7 m and the
 // outlet coarse), each to 20 s, averaged over 10-20 s, 2 threads.
 // References and tolerances (variable resolution's check on the porous flume, against the uniform run):
