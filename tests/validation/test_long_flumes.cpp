@@ -192,9 +192,9 @@ TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
 // Variable resolution on a porous flume with a jump (cases/porous_jump_inlet.toml: the low porous array
 // of porous_jump_resolved.toml, 1.25 y1 high, porosity 0.85, gaps 3.9 dx at y1/dx = 12, 1.8 m past the
 // gate; the jump it holds stands in front of it, its toe held towards 1.25 m by the inlet's control,
-// with about 0.8 m of supercritical stream upstream for the y1 section): uniform, and with the window x < 3.8 m at
-// coarse_ratio 2 (the inlet, the toe, the array and its lee fine; the tailwater's last 1.7 m and the
-// outlet coarse), each to 20 s, averaged over 10-20 s, 2 threads.
+// with about 0.8 m of supercritical stream upstream for the y1 section): uniform, and with the window
+// x < 3.8 m at coarse_ratio 2 (the inlet, the toe, the array and its lee fine; the tailwater's last
+// 1.7 m and the outlet coarse), each to 20 s, averaged over 10-20 s, 2 threads.
 // References and tolerances (variable resolution's check on the porous flume, against the uniform run):
 //  - each jump diagnostic of the refined run (the toe, y1, y2, y2/y1, E_L/E1) within the uniform run's
 //    spread over its window (the standard deviation of the instantaneous values; summary.json *_spread);
@@ -203,7 +203,8 @@ TEST(HydraulicJump, RefinedFreeJumpAgainstUniform) {
 //    array's face (the toe's distance from the control's target is printed: the control is
 //    proportional, so a target the array does not let the toe reach leaves it offset by tau dV1);
 //  - the y1 section in uniform supercritical flow in both runs: beta1 within 5 % of 1 (the velocity
-//    profile's Boussinesq coefficient; a section the toe's excursions reach reads 1.2-1.3);
+//    profile's Boussinesq coefficient, 1 for a uniform stream: the free jump's y1 section reads
+//    1.00-1.03, a section the toe's excursions reach 1.2-1.3);
 //  - mass: the refined books to round-off, the interface's debt at most a particle per coarse row.
 // Printed: both runs' inflow velocity (the control's answer to the array's drag) and wall times.
 TEST(HydraulicJump, RefinedPorousJumpAgainstUniform) {
