@@ -132,6 +132,17 @@ TEST(JumpReport, EachWarningOnItsCause) {
   EXPECT_TRUE(has(judge_jump(clean_jump(), c), "the roller reaches 3.02 m"));
   c.fine_x_max = 4.0;
   EXPECT_FALSE(has(judge_jump(clean_jump(), c), "the roller reaches"));
+  // The obstacle's lee: the context's array ends at array_x + array_length; the window must reach 2 y2
+  // beyond it.
+  c = context();
+  const double end = c.array_x + c.array_length, y2 = 0.44;  // clean_jump()'s y2
+  c.fine_x_max = end + 1.9 * y2;
+  EXPECT_TRUE(has(judge_jump(clean_jump(), c), "the obstacle's lee"));
+  c.fine_x_max = end + 2.1 * y2;
+  EXPECT_FALSE(has(judge_jump(clean_jump(), c), "the obstacle's lee"));
+  c.porosity_asked = 1.0;  // no obstacle
+  c.fine_x_max = end;
+  EXPECT_FALSE(has(judge_jump(clean_jump(), c), "the obstacle's lee"));
   // No jump found in the averaged profile: not steady, whatever the window's books (a roller drowned
   // at the gate can hold outflow = inflow and a still "toe").
   io::Json none = clean_jump();

@@ -90,6 +90,15 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
                             "(numerics.refinement.x_max): variable resolution is verified with the roller inside it",
                             std::isfinite(Lr) ? "roller" : "jump (no roller found)", f3(reach), f3(kRollerMargin_y2),
                             f3(c.fine_x_max)));
+  // The obstacle's lee outside the window: its end kRollerMargin_y2 y2 short of the window's end. With the
+  // porous check's interface 0.3 m (1.2 y2) past its array, E_L/E1 moved 0.8 of the uniform run's spread,
+  // 34 times as far as with the lee inside (docs/validation.md, the interface in the array's lee).
+  const double array_end = c.array_x + c.array_length;
+  if (c.porosity_asked < 1.0 && std::isfinite(c.fine_x_max) && std::isfinite(array_end) && std::isfinite(y2) &&
+      array_end + kRollerMargin_y2 * y2 > c.fine_x_max)
+    w.push_back(fmt::format("the obstacle's lee (its end at {} m) lies within {} y2 of the fine window's end at {} m "
+                            "(numerics.refinement.x_max): variable resolution is verified with the lee inside it",
+                            f3(array_end), f3(kRollerMargin_y2), f3(c.fine_x_max)));
   if (std::isfinite(c.fine_x_min) && std::isfinite(x_toe) && x_toe - (std::isfinite(spread) ? spread : 0.0) < c.fine_x_min)
     w.push_back(fmt::format("the toe ({} m) wanders upstream of the fine window's start at {} m "
                             "(numerics.refinement.x_min): variable resolution is verified with the toe inside it",
