@@ -84,8 +84,10 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
   const double y2 = num(&j, {"y2"}), spread = num(&j, {"x_toe_spread"});
   const double Lr = num(&j, {"roller_length"}), Lj = num(&j, {"jump_length"});
   const double reach = x_toe + (std::isfinite(Lr) ? Lr : Lj);
-  if (std::isfinite(c.fine_x_max) && std::isfinite(reach) && std::isfinite(y2) &&
-      reach + kRollerMargin_y2 * y2 > c.fine_x_max)
+  const auto near_fine_end = [&](double x) {
+    return std::isfinite(c.fine_x_max) && std::isfinite(x) && std::isfinite(y2) && x + kRollerMargin_y2 * y2 > c.fine_x_max;
+  };
+  if (near_fine_end(reach))
     w.push_back(fmt::format("the {} reaches {} m, within {} y2 of the fine window's end at {} m "
                             "(numerics.refinement.x_max): variable resolution is verified with the roller inside it",
                             std::isfinite(Lr) ? "roller" : "jump (no roller found)", f3(reach), f3(kRollerMargin_y2),
@@ -94,8 +96,7 @@ JumpVerdict judge_jump(const io::Json& j, const JumpContext& c) {
   // porous check's interface 0.3 m (1.2 y2) past its array, E_L/E1 moved 0.8 of the uniform run's spread,
   // 34 times as far as with the lee inside (docs/validation.md, the interface in the array's lee).
   const double array_end = c.array_x + c.array_length;
-  if (c.porosity_asked < 1.0 && std::isfinite(c.fine_x_max) && std::isfinite(array_end) && std::isfinite(y2) &&
-      array_end + kRollerMargin_y2 * y2 > c.fine_x_max)
+  if (c.porosity_asked < 1.0 && near_fine_end(array_end))
     w.push_back(fmt::format("the obstacle's lee (its end at {} m) lies within {} y2 of the fine window's end at {} m "
                             "(numerics.refinement.x_max): variable resolution is verified with the lee inside it",
                             f3(array_end), f3(kRollerMargin_y2), f3(c.fine_x_max)));
