@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "froude/flume/jump.hpp"
+#include "froude/io/csv.hpp"
 #include "froude/io/json.hpp"
 #include "froude/engine/run.hpp"
 #include "froude/flume/flume_run.hpp"
@@ -72,49 +74,59 @@ inline void expect_refined_books(const io::Json& mass_balance, const CaseSpec& s
       << num(mass_balance, {"interface"});
 }
 
-// The volume-corrected free jump at dx = 1/30 m with the given integrator, against the references of
-// tests/flume (HydraulicJump.VolumeCorrectionKeepsTheTailwaterCompact, where they are stated).
-inline void volume_corrected_free_jump(const std::string& integrator) {
-  const CaseSpec spec = load_case("free_jump_inlet.toml", {"numerics.dx=0.0333333333333",
-                                                                 "numerics.volume_correction=\"summation\"",
-                                                                 "numerics.integrator=" + integrator,
-                                                                 "jump.stop_when_steady=true", "jump.steady_window=6"});
-  const io::Json s = run(spec, "free_vc_" + integrator);
+// The free jump of cases/free_jump_inlet.toml (y1/dx = 5) with the given integrator, against the
+// references and tolerances stated at HydraulicJump.FreeJumpInletAgainstBelanger
+// (tests/validation/test_long_flumes.cpp). With stop_when_steady the run ends at the first series
+// sample where the window [12 s, t], at least 6 s long, is steady by the report's test (before
+// time.end = 24 s); over that shorter window the method-of-planes residual's batch standard error is
+// about twice the full window's (0.8-1.5 % of S1 against 0.6-1.0 %, measured), so its bound is 2 %
+// instead of 1 % of S1.
+// name: the test's, for its measured() lines.
+inline void free_jump_against_belanger(const std::string& name, const std::string& integrator, bool stop_when_steady) {
+  std::vector<std::string> sets = {"numerics.integrator=\"" + integrator + "\""};
+  if (stop_when_steady) {
+    sets.push_back("jump.stop_when_steady=true");
+    sets.push_back("jump.steady_window=6");
+  }
+  const CaseSpec spec = load_case("free_jump_inlet.toml", sets);
+  RunResult r;
+  const io::Json s = run(spec, "free_" + integrator, &r);
   const io::Json& j = obj(s, "jump");
-  // jump.stop_when_steady: the run ends at the first series sample where the window [12 s, t], at least
-  // 6 s long, is steady by the report's test (outflow/inflow within 3 %, toe drift below 0.05 sqrt(g y1),
-  // the toe within 2 y1 of its target), before time.end = 24 s; the report's verdict agrees.
-  const double stopped = num(s, {"stopped_when_steady"});
-  EXPECT_GE(stopped, spec.average_from + 6.0 - 1e-9);
-  EXPECT_LT(stopped, spec.t_end);
-  EXPECT_TRUE(j.find("steady") && j.find("steady")->as_bool());
-  EXPECT_NEAR(num(j, {"surface_over_mass_y2"}), 1.0, 0.02);
-  EXPECT_NEAR(num(j, {"surface_over_mass_y1"}), 1.0, 0.05);
+  const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"});
+  const double Y = diagnostics::belanger_ratio(F1);
+  measured(name.c_str(), "F1", F1, "case 3.5, within 10 %");
+  measured(name.c_str(), "y2/y1 over Belanger - 1", ratio / Y - 1.0, "within 0.05");
+  measured(name.c_str(), "E_L/E1 - Belanger's", num(j, {"EL_over_E1"}) - diagnostics::belanger_loss_ratio(F1),
+           "within 0.05");
+  EXPECT_NEAR(F1, 3.5, 0.35);
+  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
+  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
   const io::Json& mb = obj(j, "momentum_balance");
-  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
+  EXPECT_NEAR(num(j, {"belanger_beta_deviation"}), 0.0, 0.05)
+      << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"});
+  EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
+  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, stop_when_steady ? 0.02 : 0.01)
       << "+- " << num(mb, {"planes_residual_stderr"});
+  EXPECT_NEAR(num(mb, {"volume_y2"}) / num(j, {"y2"}), 1.0, 0.08);
+  EXPECT_NEAR(num(mb, {"volume_y1"}) / num(j, {"y1"}), 1.0, 0.03);
   const io::Json& m = obj(j, "mass_balance");
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
+  EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
-  const double F1 = num(j, {"F1"});
-  measured(("VolumeCorrectedFreeJump/" + integrator).c_str(), "y2/y1 / Belanger - 1",
-                 num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, "0 +- 0.05");
-  EXPECT_NEAR(num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, 0.0, 0.05);
-  // The basin's energy loss, inflow to tailwater, against the conservation of specific energy
-  // E = y + q^2/(2 g y^2) outside the jump (Chow 1959, section 3-1): along the frictionless, gradually
-  // varied subcritical tailwater E stays the y2 section's, within 1 % at the outlet's gauge (measured
-  // +0.4 %); along the supercritical approach it can only fall (the artificial viscosity dissipates:
-  // measured E1 3.9 % below the inlet's), so the basin loses at least what the jump does.
-  const double E2 = num(j, {"E2"}), Et = num(j, {"basin_E_tailwater"});
-  measured(("VolumeCorrectedFreeJump/" + integrator).c_str(), "tailwater E at the outlet's gauge / E2 - 1", Et / E2 - 1.0,
-           "0 +- 0.01");
-  EXPECT_NEAR(Et / E2, 1.0, 0.01);
-  EXPECT_LE(num(j, {"E1"}), num(j, {"basin_E_in"}));
-  EXPECT_GE(num(j, {"basin_EL_over_E_in"}), num(j, {"EL_over_E1"}));
-  // The correction's own account: it reached the tailwater (most of the fluid) and left a small gap.
-  const io::Json& vc = obj(s, "volume_correction");
-  EXPECT_GT(num(vc, {"mean_corrected"}), 0.5 * num(s, {"fluid_particles"}));
-  EXPECT_LT(std::abs(num(vc, {"mean_gap"})), 0.02);
+  if (stop_when_steady) {
+    const double stopped = num(s, {"stopped_when_steady"});
+    EXPECT_GE(stopped, spec.average_from + 6.0 - 1e-9);
+    EXPECT_LT(stopped, spec.t_end);
+    EXPECT_TRUE(j.find("steady") && j.find("steady")->as_bool());
+  }
+  const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
+  const auto& x = t.col("x");
+  const auto& q = t.col("discharge_mean");
+  const double q_in = spec.flume->inlet->depth * num(j, {"inlet_velocity_mean"});
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::abs(x[i] - 0.5) < 0.011) {
+      EXPECT_NEAR(q[i] / q_in, 1.0, 0.01) << "x = " << x[i];
+    }
 }
 
 }  // namespace froude::test

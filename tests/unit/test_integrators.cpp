@@ -229,6 +229,70 @@ TEST(Integrator, VerletRestartMakesAFirstOrderStep) {
   }
 }
 
+// Verlet with a change of the fluid's density between steps every 10 steps (the volume correction's
+// numerics.volume_correction_every default). With shift_leapfrog_density the leap goes on: a change of
+// zero leaves the run bit for bit the run without it. A restart instead (the density filter's) makes
+// every 10th step a first-order one: at N = 400 the oscillators' velocity error is 1.7 x the plain
+// scheme's (measured; the global order stays 2 on this smooth system).
+namespace {
+Errors verlet_with_changes(int N, bool change, bool shift) {
+  const SingleThread one;
+  Oscillators sys;
+  TimeIntegrator ti(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 100000);
+  const double dt = 1.0 / N;
+  for (int n = 1; n <= N; ++n) {
+    ti.step(sys, dt);
+    if (!change || n % 10 != 0) continue;
+    if (shift) {
+      const std::vector<double> before = sys.fluid().rho;
+      ti.shift_leapfrog_density(sys, before);
+    } else {
+      ti.restart_leapfrog();
+    }
+  }
+  return Errors{sys.x_error(1.0), sys.v_error(1.0), sys.rho_error(1.0)};
+}
+}  // namespace
+
+TEST(Integrator, VerletDensityShiftKeepsTheLeap) {
+  const Errors plain = verlet_with_changes(400, false, false);
+  const Errors shifted = verlet_with_changes(400, true, true);
+  const Errors restarted = verlet_with_changes(400, true, false);
+  std::printf("    N=400 err_v: plain %.3e, shift every 10 steps %.3e, restart every 10 steps %.3e\n", plain.v, shifted.v,
+              restarted.v);
+  EXPECT_EQ(shifted.x, plain.x);
+  EXPECT_EQ(shifted.v, plain.v);
+  EXPECT_EQ(shifted.rho, plain.rho);
+  EXPECT_GT(restarted.v, 1.3 * plain.v);
+}
+
+TEST(Integrator, VerletDensityShiftCarriesTheChange) {
+  // A change delta of particle 0's density after step k, added to both levels, decays as the exact
+  // solution of drho/dt = -lambda (rho - rho_eq) says: delta e^{-lambda (T - t_k)} at T, within 1 %
+  // (dt = 1/400), after an odd and an even number of steps (the change on the current level alone
+  // would live on one of the leapfrog's two levels: after one of the two it is almost gone).
+  const SingleThread one;
+  for (const int k : {100, 101}) {
+    Oscillators a, b;
+    TimeIntegrator ta(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 100000);
+    TimeIntegrator tb(IntegratorKind::verlet, BeemanPosition::sphysics, BeemanStart::copy_rates, 100000);
+    const int N = 400;
+    const double dt = 1.0 / N, delta = 5.0;
+    for (int n = 1; n <= N; ++n) {
+      ta.step(a, dt);
+      tb.step(b, dt);
+      if (n == k) {
+        const std::vector<double> before = b.fluid().rho;
+        b.fluid().rho[0] += delta;
+        tb.shift_leapfrog_density(b, before);
+      }
+    }
+    const double expected = delta * std::exp(-kLambda * (1.0 - k * dt));
+    EXPECT_NEAR(b.fluid().rho[0] - a.fluid().rho[0], expected, 0.01 * expected) << "k = " << k;
+    EXPECT_EQ(b.fluid().rho[1], a.fluid().rho[1]) << "k = " << k;
+  }
+}
+
 TEST(Integrator, BeemanPrimingStepEqualsCopyRates) {
   // Header of integrators.hpp: the zero-length priming step leaves the state unchanged and sets the
   // history F^{-1} = F^0, so both starts give bit-identical states.

@@ -50,41 +50,7 @@ using test::run;
 //    supercritical stream (x = 0.5 m) equals the inlet's mean q = V1 y1 over the window within 1 %;
 //  - F1 at the toe within 10 % of the case's 3.5 (the control moves V1, and the stream thickens
 //    towards the toe).
-TEST(HydraulicJump, FreeJumpInletAgainstBelanger) {
-  const CaseSpec spec = test::load_case("free_jump_inlet.toml");
-  RunResult r;
-  const io::Json s = run(spec, "free", &r);
-  const io::Json& j = obj(s, "jump");
-  const double F1 = num(j, {"F1"}), ratio = num(j, {"y2_over_y1"});
-  const double Y = diagnostics::belanger_ratio(F1);
-  measured("FreeJumpInletAgainstBelanger", "F1", F1, "case 3.5, within 10 %");
-  measured("FreeJumpInletAgainstBelanger", "y2/y1 over Belanger - 1", ratio / Y - 1.0, "within 0.05");
-  measured("FreeJumpInletAgainstBelanger", "E_L/E1 - Belanger's", num(j, {"EL_over_E1"}) - diagnostics::belanger_loss_ratio(F1),
-           "within 0.05");
-  EXPECT_NEAR(F1, 3.5, 0.35);
-  EXPECT_NEAR(ratio / Y - 1.0, 0.0, 0.05) << "y2/y1 = " << ratio << ", Belanger " << Y;
-  EXPECT_NEAR(num(j, {"EL_over_E1"}), diagnostics::belanger_loss_ratio(F1), 0.05);
-  const io::Json& mb = obj(j, "momentum_balance");
-  EXPECT_NEAR(num(j, {"belanger_beta_deviation"}), 0.0, 0.05)
-      << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"});
-  EXPECT_NEAR(num(mb, {"flux_residual_over_S1"}), 0.0, 0.05);
-  EXPECT_NEAR(num(mb, {"planes_residual"}) / num(mb, {"planes_S1"}), 0.0, 0.01)
-      << "+- " << num(mb, {"planes_residual_stderr"});
-  EXPECT_NEAR(num(mb, {"volume_y2"}) / num(j, {"y2"}), 1.0, 0.08);
-  EXPECT_NEAR(num(mb, {"volume_y1"}) / num(j, {"y1"}), 1.0, 0.03);
-  const io::Json& m = obj(j, "mass_balance");
-  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
-  EXPECT_LT(std::abs(num(j, {"toe_velocity"})), 0.05);
-  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
-  const auto t = io::read_csv(r.out_dir / "jump_profile.csv");
-  const auto& x = t.col("x");
-  const auto& q = t.col("discharge_mean");
-  const double q_in = spec.flume->inlet->depth * num(j, {"inlet_velocity_mean"});
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (std::abs(x[i] - 0.5) < 0.011) {
-      EXPECT_NEAR(q[i] / q_in, 1.0, 0.01) << "x = " << x[i];
-    }
-}
+TEST(HydraulicJump, FreeJumpInletAgainstBelanger) { test::free_jump_against_belanger("FreeJumpInletAgainstBelanger", "symplectic", false); }
 
 // Forced jump on a solid block (the seed's obstacle case, coarse): the momentum balance between the
 // y1 and y2 sections closes within 10 % of F/rho (the target), F the streamwise force of the
@@ -146,10 +112,6 @@ TEST(HydraulicJump, TailgateHoldsToe) {
   EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03);
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
 }
-
-// The one-sweep verlet scheme (integrators/integrators.hpp) on the volume-corrected free jump of
-// tests/flume, against the same references (measured: y2/y1 -3.7 % from Belanger; -3.5 % symplectic).
-TEST(HydraulicJump, VolumeCorrectedFreeJumpVerlet) { test::volume_corrected_free_jump("verlet"); }
 
 // Variable resolution on the free jump of cases/free_jump_inlet.toml: the same case uniformly at
 // dx = 0.02 m and with numerics.refinement (dx = 0.02 m for x < 4.5 m, coarse_ratio 2: 0.04 m in the

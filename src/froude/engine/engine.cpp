@@ -48,8 +48,9 @@ class Engine final : public EngineBase<Dim> {
     }
     // Volume correction, likewise between steps (filters/volume_correction.hpp).
     if (sys_.params().volume_correction && steps_ % volume_every_ == 0) {
+      rho_before_ = sys_.fluid().rho;
       const VolumeCorrectionStats st = sys_.correct_volume();
-      integ_.restart_leapfrog();
+      integ_.shift_leapfrog_density(sys_, rho_before_);
       ++volume_.applications;
       volume_.corrected += static_cast<double>(st.corrected);
       volume_.gap_sum += st.mean_gap * static_cast<double>(st.corrected);
@@ -377,6 +378,7 @@ class Engine final : public EngineBase<Dim> {
   std::vector<Vec<Dim>> band_x_;
   CellList<Dim> band_cells_;
   std::size_t removed_ = 0, removed_last_ = 0;
+  std::vector<double> rho_before_;  // the fluid's density before a volume correction (scratch)
   std::int64_t next_id_ = 0;
   double phase_ = 0.0, mass_in_ = 0.0, mass_out_ = 0.0, mass_lost_ = 0.0;
   DomainLoss<Dim> loss_;  // mass_lost_ by side

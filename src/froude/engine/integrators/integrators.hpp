@@ -26,14 +26,16 @@
 // verlet: the leapfrog Verlet scheme of Verlet (1967) in the form used for WCSPH by Monaghan (1989)
 //   and DualSPHysics (Crespo et al. 2015, eqs. 29-31): one sweep at n, then
 //   x^{n+1} = x^n + dt V^n + dt^2/2 F^n,  v^{n+1} = v^{n-1} + 2 dt F^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n.
-//   Every euler_every-th step, the first step, and the step after a density filter or a volume
-//   correction (restart_leapfrog()) are first-order steps v^{n+1} = v^n + dt F^n, rho^{n+1} = rho^n +
+//   Every euler_every-th step, the first step, and the step after a density filter (restart_leapfrog())
+//   are first-order steps v^{n+1} = v^n + dt F^n, rho^{n+1} = rho^n +
 //   dt D^n, which couple the leapfrog's odd and even solutions again. (v, rho)^{n-1} are kept in
 //   v_n, rho_n between steps. With a variable dt the leap is 2 dt of the current step, as in
-//   DualSPHysics. Second order between the first-order steps.
+//   DualSPHysics. Second order between the first-order steps. The volume correction's small relaxation
+//   of rho is added to both levels instead (shift_leapfrog_density).
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "froude/case/case.hpp"
 
@@ -59,6 +61,16 @@ class TimeIntegrator {
   // verlet: the state was changed outside the scheme (density filter, volume correction), so
   // (v, rho)^{n-1} no longer belong to it: the next step is a first-order one.
   void restart_leapfrog() { leap_ready_ = false; }
+  // verlet: a change of the fluid's density between steps that is a small relaxation, not a new state
+  // (the volume correction, rho <- rho + delta), is added to rho^{n-1} too, so that both of the
+  // leapfrog's levels carry it and the leap rho^{n+1} = rho^{n-1} + 2 dt D^n goes on (a restart would
+  // make every volume_correction_every-th step a first-order one). rho_before: the density before it.
+  template <class Sys>
+  void shift_leapfrog_density(Sys& sys, const std::vector<double>& rho_before) {
+    if (kind_ != IntegratorKind::verlet || !leap_ready_) return;
+    auto& f = sys.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) f.rho_n[i] += f.rho[i] - rho_before[i];
+  }
   int sweeps_per_step() const { return kind_ == IntegratorKind::verlet ? 1 : 2; }
   // The integrator's own state between steps, for checkpoints (io/binary_archive.hpp): every member
   // that changes during a run must be listed here (the rate history lives in the particle arrays).
