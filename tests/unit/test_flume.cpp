@@ -111,6 +111,20 @@ TEST(Flume, InletVelocityAndBuffers) {
     }
 }
 
+// flume.jump_start between lattice points (0.81 m, dx = 0.02 m): the step moves onto the lattice, so the
+// stream's last column and the tailwater's first stand one spacing apart (dx/2 apart before: verlet's
+// start blew up there), and no two fluid particles are closer than dx.
+TEST(Flume, JumpStartBetweenLatticePointsKeepsTheSpacing) {
+  const CaseSpec s = parse_case_string(kInletFlume, {"flume.jump_start=0.81"}, "test");
+  Simulation sim = flume_simulation(s);
+  const auto& f = sim.engine().fluid();
+  double closest = 1e300;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t j = i + 1; j < f.size(); ++j)
+      if (std::abs(f.x[i][0] - f.x[j][0]) < 0.03) closest = std::min(closest, std::sqrt(norm2(f.x[i] - f.x[j])));
+  EXPECT_NEAR(closest, 0.02, 1e-9);
+}
+
 // flume.outlet.belanger_fraction: the tailwater starts at that fraction of Belanger's conjugate depth
 // (validation-references 1.1: y2/y1 = (sqrt(1 + 8 F1^2) - 1)/2 = 4.475 at F1 = 3.5), rounded to whole dx:
 // 0.7 x 0.4475 = 0.313 m -> 16 dx = 0.32 m, and the basin is filled to it. With a depth given, the

@@ -291,9 +291,13 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     // case's fraction (an obstacle at the toe takes part of the momentum that depth would hold back).
     double yt = f.outlet && f.outlet->depth > 0.0 ? f.outlet->depth
                 : y1 * diagnostics::belanger_ratio(F1) * (f.outlet ? f.outlet->belanger_fraction : 1.0);
-    const double x_jump = f.jump_start ? *f.jump_start : 0.3 * f.length;
-    if (!(x_jump >= 0.0 && x_jump <= f.length))
-      throw CaseError("flume.jump_start", fmt::format("value {:.4g} m is outside the basin [0, {:.4g}] m", x_jump, f.length));
+    const double x_given = f.jump_start ? *f.jump_start : 0.3 * f.length;
+    if (!(x_given >= 0.0 && x_given <= f.length))
+      throw CaseError("flume.jump_start", fmt::format("value {:.4g} m is outside the basin [0, {:.4g}] m", x_given, f.length));
+    // On the stream's lattice (whole spacings from x_left), so that the two blocks meet a spacing apart:
+    // between lattice points the stream's last column and the tailwater's first stood dx/2 apart, and
+    // verlet's start blew up there (jump_start 1.45 m at dx = 0.02 m: 0.485 rho0 at 0.14 s).
+    const double x_jump = std::min(f.length, x_left + std::round((x_given - x_left) / dx) * dx);
     L.inlet = true;
     L.in_x_lo = x_left;
     L.in_x_hi = 0.0;
