@@ -1,6 +1,6 @@
-// Long validation runs (label "validation": 4-20 minutes each on 2 cores, not in the test suite; run by
+// Long validation runs (label "validation": 2-45 minutes each on 2 cores, not in the test suite; run by
 // scripts/validate.sh, which writes their numbers to docs/validation.md with the commit): the
-// free jump at y1/dx = 5 against Belanger, the seed's obstacle case's momentum balance and the tailgate
+// free jump at y1/dx = 5 against Belanger, the momentum balance of the seed's obstacle in a weir basin and the tailgate
 // holding the toe. References: shared/docs/validation-references.md (Belanger 1.2, the momentum balance
 // of a forced jump 1.8), mass conservation of the open boundaries.
 #include <gtest/gtest.h>
@@ -52,30 +52,42 @@ using test::run;
 //    towards the toe).
 TEST(HydraulicJump, FreeJumpInletAgainstBelanger) { test::free_jump_against_belanger("FreeJumpInletAgainstBelanger", "symplectic", false); }
 
-// Forced jump on a solid block (the seed's obstacle case, coarse): the momentum balance between the
-// y1 and y2 sections closes within 10 % of F/rho (the target), F the streamwise force of the
-// fluid on the block and the bed in between (validation-references 1.8). Asserted in flux form,
-// S1 - S2 = F/rho with S = sum V (p/rho + u^2) measured at the sections, and with the method-of-planes
-// flux (the momentum the discrete system carries through the section planes; measured +2.7 % +- 5 % of
-// F/rho); and in depth form with the measured Boussinesq coefficients, g(y1^2 - y2^2)/2 +
-// q^2 (beta1/y1 - beta2/y2) (Chow 1959, Open-Channel Hydraulics, section 3-7; hydrostatic pressure on
-// the surface depths; measured -4.7 % of F/rho with beta1 = 1.99, beta2 = 1.70: the block's jet and the
-// wandering roller). The depth form with beta = 1, g(y1^2 - y2^2)/2 + q^2 (1/y1 - 1/y2), is printed; it
-// misses here (closure -79 %: residual -100 against F/rho = 127 m^3/s^2) because the sections' velocity
-// profiles are far from uniform (docs/validation.md).
-TEST(HydraulicJump, ObstacleMomentumBalance) {
-  const CaseSpec spec = test::load_case("obstacle_habibzadeh2011.toml");
-  const io::Json s = run(spec, "obstacle");
-  const io::Json& mb = obj(obj(s, "jump"), "momentum_balance");
+// Forced jump on a solid block (the seed's Fig. 3 obstacle: y1 = 1 m, F1 = 5, the 0.79 x 1.58 m block
+// at 13.88 m, dx = 0.2) in a 75 m basin held by a fixed weir (cases/obstacle_weir.toml): 120 s,
+// averages over 80-120 s, once the basin is steady. The momentum balance between the y1 section and
+// the uniform reach past the second jump (y2 section [57, 67] m) closes within 10 % of F/rho (the
+// issue's target), F the streamwise force of the fluid on the block and the bed in between
+// (validation-references 1.8), in three forms:
+//  - the method of planes P1 - P2 = F/rho: the pair forces and the advected momentum through the
+//    section planes, the discrete system's own momentum conservation (exact for a steady window);
+//  - the particle-pressure flux S1 - S2 = F/rho, S = sum V (p/rho + u^2);
+//  - the depth form with the measured Boussinesq coefficients, g(y1^2 - y2^2)/2 + q^2 (beta1/y1 -
+//    beta2/y2) (Chow 1959, section 3-7; hydrostatic pressure on the surface depths).
+// Measured at 33d8ccd: +0.9 %, +1.1 %, -3.3 %. The plain depth form (beta = 1) is printed: it misses
+// (+20.5 %) because 40 m past the block the flow still carries its deflected jet (beta2 1.17).
+// Steadiness first (the balance has no storage term): outflow/inflow over the window within 3 %.
+// The outlet-basin version of this case (obstacle_habibzadeh2011.toml, 20 s) never steadies: over
+// five runs its window's outflow/inflow lay 0.95-1.31 and the planes form -19 % to +13 % of F/rho
+// (docs/validation.md), so it is no check of the balance.
+TEST(HydraulicJump, ObstacleWeirMomentumBalance) {
+  const CaseSpec spec = test::load_case("obstacle_weir.toml");
+  const io::Json s = run(spec, "obstacle_weir");
+  const io::Json& j = obj(s, "jump");
+  const io::Json& m = obj(j, "mass_balance");
+  EXPECT_NEAR(num(m, {"window_out_over_in"}), 1.0, 0.03) << "the window is not steady: the balance cannot close";
+  EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
+  const io::Json& mb = obj(j, "momentum_balance");
   const double F = num(mb, {"F_over_rho"});
   EXPECT_GT(F, 0.0) << "the block is pushed downstream";
-  measured("ObstacleMomentumBalance", "flux residual / (F/rho)", num(mb, {"flux_residual"}) / F, "within 0.10");
-  measured("ObstacleMomentumBalance", "planes residual / (F/rho)", num(mb, {"planes_residual"}) / F, "within 0.10");
-  measured("ObstacleMomentumBalance", "depth form with measured beta / (F/rho)", num(mb, {"beta_residual"}) / F, "within 0.10");
-  EXPECT_NEAR(num(mb, {"flux_residual"}) / F, 0.0, 0.10)
-      << "S1 = " << num(mb, {"flux_S1"}) << ", S2 = " << num(mb, {"flux_S2"}) << ", F/rho = " << F;
+  measured("ObstacleWeirMomentumBalance", "planes residual / (F/rho)", num(mb, {"planes_residual"}) / F, "within 0.10");
+  measured("ObstacleWeirMomentumBalance", "flux residual / (F/rho)", num(mb, {"flux_residual"}) / F, "within 0.10");
+  measured("ObstacleWeirMomentumBalance", "depth form with measured beta / (F/rho)", num(mb, {"beta_residual"}) / F,
+           "within 0.10");
+  measured("ObstacleWeirMomentumBalance", "outflow / inflow", num(m, {"window_out_over_in"}), "within 0.03 of 1");
   EXPECT_NEAR(num(mb, {"planes_residual"}) / F, 0.0, 0.10)
       << "P1 = " << num(mb, {"planes_S1"}) << ", P2 = " << num(mb, {"planes_S2"}) << " +- " << num(mb, {"planes_residual_stderr"});
+  EXPECT_NEAR(num(mb, {"flux_residual"}) / F, 0.0, 0.10)
+      << "S1 = " << num(mb, {"flux_S1"}) << ", S2 = " << num(mb, {"flux_S2"}) << ", F/rho = " << F;
   EXPECT_NEAR(num(mb, {"beta_residual"}) / F, 0.0, 0.10)
       << "beta1 = " << num(mb, {"beta1"}) << ", beta2 = " << num(mb, {"beta2"}) << ", M_beta = " << num(mb, {"beta_M"});
 }
