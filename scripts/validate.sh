@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The long validation runs (label "validation": whole flume runs of 4-20 minutes each on 2 cores, too
+# The long validation runs (label "validation": whole flume runs of 2-25 minutes each on 2 cores, too
 # long for the test suite): builds the developer build, runs them one at a time, and writes their
 # status, wall time and measured numbers, with the commit, the date and the machine they ran on, into
 # the marked block "Latest long runs" of docs/validation.md (the rest of the file is left as it is; a
-# filtered run keeps the rows of the tests it did not run, marked with their commit).
+# filtered run keeps the rows of the tests it did not run, marked with their commit, and drops the rows
+# of tests that no longer exist).
 # The test suite (scripts/test.sh) does not run them.
 # Usage: scripts/validate.sh [ctest -R regex]     e.g. scripts/validate.sh Obstacle
 set -euo pipefail
@@ -26,5 +27,8 @@ commit=$(git describe --always --dirty 2>/dev/null || echo unknown)
 cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 # The tests run here replace their rows of the block; a filtered run keeps the other tests' rows,
 # each marked with the commit it ran on (scripts/validation_block.py).
-/usr/bin/python3 scripts/validation_block.py "$log" docs/validation.md "$commit" "$cpu" "$jobs"
+names=$(mktemp)
+trap 'rm -f "$log" "$names"' EXIT
+ctest --test-dir build-dev -N -L validation | sed -n 's/^ *Test *#[0-9]*: *//p' > "$names"
+/usr/bin/python3 scripts/validation_block.py "$log" docs/validation.md "$commit" "$cpu" "$jobs" "$names"
 exit "$rc"

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Writes the "Latest long runs" block of docs/validation.md from a ctest log (scripts/validate.sh).
 
-Usage: validation_block.py LOG DOC COMMIT MACHINE CORES
+Usage: validation_block.py LOG DOC COMMIT MACHINE CORES [TESTS]
 
 The tests this log ran replace their rows; the rows of tests it did not run (a filtered run) stay,
 each marked with the commit it last ran on, so that one filtered run never drops another test's
-record. Every other line of DOC stays as it is. Standard library only.
+record. TESTS, a file of the validation tests that exist (one name a line, `ctest -N`), drops the
+rows of tests that no longer do. Every other line of DOC stays as it is. Standard library only.
 """
 import datetime
 import re
@@ -72,6 +73,12 @@ def main():
     _, old_rows, old_measured = parse_block(text[b + 1:e])
     ran = {name for name, _, _ in new_rows}
     kept = [r for r in old_rows if r[0] not in ran]  # tests this run did not run keep their last record
+    if len(sys.argv) > 6:  # ... unless the test is gone
+        exists = {line.strip() for line in open(sys.argv[6]) if line.strip()}
+        gone = [r[0] for r in kept if r[0] not in exists]
+        kept = [r for r in kept if r[0] in exists]
+        for name in gone:
+            print(f"validate: dropped the row of {name} (no such test now)")
 
     out = [BEGIN,
            f"Commit `{commit}`, {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d}, {machine}, {cores} cores. "

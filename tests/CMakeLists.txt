@@ -52,6 +52,9 @@ set_tests_properties(cli_checkpoint PROPERTIES LABELS cli TIMEOUT 300)
 # file over 500 lines.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layers.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS cli TIMEOUT 60)
+# scripts/validation_block.py (the "Latest long runs" block of docs/validation.md) on a synthetic log.
+add_test(NAME validation_block COMMAND ${FROUDE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_validation_block.py)
+set_tests_properties(validation_block PROPERTIES LABELS cli TIMEOUT 60)
 
 # The study layer: the plotting script and report on a synthetic study (python3 with matplotlib), and
 # `froude study` end to end on a tiny study (label "study").

@@ -220,6 +220,37 @@ TEST(CaseChecks, NamedWarnings) {
 // An inlet flume whose outlet lies within about 9 conjugate depths of the toe is warned of (the basin
 // study, docs/validation.md): y1 = 0.1 m at F1 = 3.5 gives Belanger's y2 = 0.4475 m (y2/y1 = 4.475),
 // so a toe held at 1.5 m needs the basin to reach past 1.5 + 9 x 0.4475 = 5.53 m.
+// An inlet's stream fewer than 5 spacings deep is warned of, by key, with the dx that gives 5
+// (src/froude/flume/flume_checks.cpp: at y1/dx = 3 the free jump's y2/y1 scatters over -3.4 to -9.9 %).
+TEST(CaseChecks, ShallowInflowIsWarnedOf) {
+  const std::string flume = R"(
+[numerics]
+dx = 0.02
+[time]
+end = 0.1
+[flume]
+length = 6.0
+wall_height = 0.8
+jump_start = 1.5
+[flume.inlet]
+depth = 0.1
+froude = 3.5
+[flume.outlet]
+depth = 0.42
+)";
+  auto shallow = [](const std::vector<std::string>& w) {
+    std::vector<std::string> out;
+    for (const auto& s : w)
+      if (has(s, "flume.inlet.depth = ")) out.push_back(s);
+    return out;
+  };
+  EXPECT_TRUE(shallow(warnings_of(flume)).empty());  // y1/dx = 5
+  const auto w = shallow(warnings_of(flume, {"numerics.dx=0.0333333333333"}));  // y1/dx = 3
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(has(w[0], "3 particle spacings deep")) << w[0];
+  EXPECT_TRUE(has(w[0], "numerics.dx <= 0.02 m")) << w[0];
+}
+
 TEST(CaseChecks, ShortBasinIsWarnedOf) {
   const std::string flume = R"(
 [numerics]

@@ -96,6 +96,23 @@ void warn_short_basin(const Flume& f, const FlumeLayout& L, double g, std::vecto
       f.length, past, past / y2, key, toe, y2, F1, toe + kShortestBasinY2 * y2, kShortestBasinY2));
 }
 
+// An inlet's stream fewer than 5 particle spacings deep: there the jump's stance changes with round-off.
+// Measured on cases/free_jump_inlet.toml (docs/validation.md, the free jump with the volume
+// correction): at y1/dx = 3 y2/y1 lay -3.4 % to -9.9 % from Belanger over 12 runs that differ in small
+// details (cfl 0.19 or 0.2, the start's step, double or mixed precision), and 3 never became steady (the toe stuck on a bed-density bump); at
+// y1/dx = 5 (6 runs without the correction) -1.3 % to -2.7 %.
+constexpr double kShallowestInflowDx = 5.0;
+void warn_shallow_inflow(const CaseSpec& spec, const FlumeLayout& L, std::vector<std::string>& warnings) {
+  if (!L.inlet || !(spec.dx > 0.0) || L.in_depth >= kShallowestInflowDx * spec.dx * (1.0 - 1e-9)) return;
+  warnings.push_back(fmt::format(
+      "flume.inlet.depth = {:.6g} m is {:.2g} particle spacings deep (numerics.dx = {:.6g} m): below {:.0f} the "
+      "stream's toe can stick on the bed's particles and the jump's numbers change with round-off (measured with the "
+      "volume correction at 3: y2/y1 -3.4 % to -9.9 % from Belanger over 12 runs, 3 never steady; without it at 5: "
+      "-1.3 % to -2.7 % over 6; docs/validation.md). "
+      "For a jump's numbers set numerics.dx <= {:.6g} m",
+      L.in_depth, L.in_depth / spec.dx, spec.dx, kShallowestInflowDx, L.in_depth / kShallowestInflowDx));
+}
+
 }  // namespace
 
 void check_flume_geometry(const CaseSpec& spec, const FlumeLayout& flume, std::vector<std::string>& warnings) {
@@ -104,6 +121,7 @@ void check_flume_geometry(const CaseSpec& spec, const FlumeLayout& flume, std::v
   if (spec.flume) {
     warn_flume(*spec.flume, warnings);
     warn_short_basin(*spec.flume, flume, std::hypot(spec.gravity[0], spec.gravity[1]), warnings);
+    warn_shallow_inflow(spec, flume, warnings);
   }
 }
 

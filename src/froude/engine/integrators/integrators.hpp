@@ -58,7 +58,7 @@ class TimeIntegrator {
     primed_ = false;
     leap_ready_ = false;
   }
-  // verlet: the state was changed outside the scheme (density filter, volume correction), so
+  // verlet: the state was changed outside the scheme (a density filter), so
   // (v, rho)^{n-1} no longer belong to it: the next step is a first-order one.
   void restart_leapfrog() { leap_ready_ = false; }
   // verlet: a change of the fluid's density between steps that is a small relaxation, not a new state
