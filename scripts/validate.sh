@@ -23,7 +23,9 @@ ctest --test-dir build-dev -V -j1 -L validation "${filter[@]}" | tee "$log"
 rc=${PIPESTATUS[0]}
 set -e
 
-commit=$(git describe --always --dirty 2>/dev/null || echo unknown)
+# The commit the runs' code is; the block this script writes into docs/validation.md does not make it dirty.
+commit=$(git describe --always 2>/dev/null || echo unknown)
+git diff --quiet HEAD -- . ':!docs/validation.md' 2>/dev/null || commit="$commit-dirty"
 cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 # The tests run here replace their rows of the block; a filtered run keeps the other tests' rows,
 # each marked with the commit it ran on (scripts/validation_block.py).
