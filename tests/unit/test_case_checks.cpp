@@ -217,42 +217,10 @@ TEST(CaseChecks, NamedWarnings) {
   EXPECT_TRUE(has(f[0], "fluid[1]: ") && has(f[0], "outside every container")) << f[0];
 }
 
-// An inlet flume whose outlet lies within about 9 conjugate depths of the toe is warned of (the basin
-// study, docs/validation.md): y1 = 0.1 m at F1 = 3.5 gives Belanger's y2 = 0.4475 m (y2/y1 = 4.475),
-// so a toe held at 1.5 m needs the basin to reach past 1.5 + 9 x 0.4475 = 5.53 m.
-// An inlet's stream fewer than 5 spacings deep is warned of, by key, with the dx that gives 5
-// (src/froude/flume/flume_checks.cpp: at y1/dx = 3 the free jump's y2/y1 scatters over -3.4 to -9.9 %).
-TEST(CaseChecks, ShallowInflowIsWarnedOf) {
-  const std::string flume = R"(
-[numerics]
-dx = 0.02
-[time]
-end = 0.1
-[flume]
-length = 6.0
-wall_height = 0.8
-jump_start = 1.5
-[flume.inlet]
-depth = 0.1
-froude = 3.5
-[flume.outlet]
-depth = 0.42
-)";
-  auto shallow = [](const std::vector<std::string>& w) {
-    std::vector<std::string> out;
-    for (const auto& s : w)
-      if (has(s, "flume.inlet.depth = ")) out.push_back(s);
-    return out;
-  };
-  EXPECT_TRUE(shallow(warnings_of(flume)).empty());  // y1/dx = 5
-  const auto w = shallow(warnings_of(flume, {"numerics.dx=0.0333333333333"}));  // y1/dx = 3
-  ASSERT_EQ(w.size(), 1u);
-  EXPECT_TRUE(has(w[0], "3 particle spacings deep")) << w[0];
-  EXPECT_TRUE(has(w[0], "numerics.dx <= 0.02 m")) << w[0];
-}
-
-TEST(CaseChecks, ShortBasinIsWarnedOf) {
-  const std::string flume = R"(
+// The inlet flume of the two warnings below: y1 = 0.1 m at F1 = 3.5, dx = 0.02 m (y1/dx = 5), the toe
+// held at 1.5 m, a 6 m basin, the outlet at 0.42 m; and the warnings of a case that start with `start`.
+namespace {
+const std::string kInletFlumeCase = R"(
 [numerics]
 dx = 0.02
 [time]
@@ -268,29 +236,47 @@ hold_toe_at = 1.5
 [flume.outlet]
 depth = 0.42
 )";
-  auto basin = [](const std::vector<std::string>& w) {
-    std::vector<std::string> out;
-    for (const auto& s : w)
-      if (has(s, "flume.length = ")) out.push_back(s);
-    return out;
-  };
-  EXPECT_TRUE(basin(warnings_of(flume)).empty());  // 4.5 m = 10.1 y2
-  const auto w = basin(warnings_of(flume, {"flume.length=5.0"}));  // 3.5 m = 7.8 y2
+std::vector<std::string> warnings_starting(const std::string& start, const std::string& text,
+                                           const std::vector<std::string>& overrides = {}) {
+  std::vector<std::string> out;
+  for (const auto& s : warnings_of(text, overrides))
+    if (has(s, start)) out.push_back(s);
+  return out;
+}
+}  // namespace
+
+// An inlet's stream fewer than 5 spacings deep is warned of, by key, with the dx that gives 5
+// (src/froude/flume/flume_checks.cpp: at y1/dx = 3 the free jump's y2/y1 scatters over -3.4 to -9.9 %).
+TEST(CaseChecks, ShallowInflowIsWarnedOf) {
+  EXPECT_TRUE(warnings_starting("flume.inlet.depth = ", kInletFlumeCase).empty());  // y1/dx = 5
+  const auto w = warnings_starting("flume.inlet.depth = ", kInletFlumeCase, {"numerics.dx=0.0333333333333"});  // 3
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(has(w[0], "3 particle spacings deep")) << w[0];
+  EXPECT_TRUE(has(w[0], "numerics.dx <= 0.02 m")) << w[0];
+}
+
+// An inlet flume whose outlet lies within about 9 conjugate depths of the toe is warned of (the basin
+// study, docs/validation.md): y1 = 0.1 m at F1 = 3.5 gives Belanger's y2 = 0.4475 m (y2/y1 = 4.475),
+// so a toe held at 1.5 m needs the basin to reach past 1.5 + 9 x 0.4475 = 5.53 m.
+TEST(CaseChecks, ShortBasinIsWarnedOf) {
+  const std::string& flume = kInletFlumeCase;
+  EXPECT_TRUE(warnings_starting("flume.length = ", flume).empty());  // 4.5 m = 10.1 y2
+  const auto w = warnings_starting("flume.length = ", flume, {"flume.length=5.0"});  // 3.5 m = 7.8 y2
   ASSERT_EQ(w.size(), 1u);
   EXPECT_TRUE(has(w[0], "= 7.8 y2 from the toe's target (flume.inlet.hold_toe_at = 1.5 m)") &&
               has(w[0], "Belanger's y2 = 0.447 m") && has(w[0], "set flume.length >= 5.53 m (9 y2)"))
       << w[0];
-  EXPECT_EQ(basin(warnings_of(flume, {"flume.length=5.6"})).size(), 0u);  // 4.1 m = 9.2 y2
+  EXPECT_EQ(warnings_starting("flume.length = ", flume, {"flume.length=5.6"}).size(), 0u);  // 4.1 m = 9.2 y2
   // Without a toe target the initial step stands for the toe.
   std::string no_target = flume;
   no_target.erase(no_target.find("hold_toe_at = 1.5\n"), std::string("hold_toe_at = 1.5\n").size());
-  const auto s = basin(warnings_of(no_target, {"flume.length=5.0"}));
+  const auto s = warnings_starting("flume.length = ", no_target, {"flume.length=5.0"});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_TRUE(has(s[0], "(flume.jump_start = 1.5 m)")) << s[0];
   // Without jump_start either, its default (0.3 x 5.0 = 1.5 m) stands for the toe.
   std::string no_step = no_target;
   no_step.erase(no_step.find("jump_start = 1.5\n"), std::string("jump_start = 1.5\n").size());
-  const auto d = basin(warnings_of(no_step, {"flume.length=5.0"}));
+  const auto d = warnings_starting("flume.length = ", no_step, {"flume.length=5.0"});
   ASSERT_EQ(d.size(), 1u);
   EXPECT_TRUE(has(d[0], "(flume.jump_start's default, 0.3 flume.length = 1.5 m)")) << d[0];
 }
