@@ -33,7 +33,7 @@ using test::run;
 //    y2) equals the surface depth within 2 % at the y2 section (measured 0.987-0.995 in 12 runs, see
 //    below; 12 % above it without the correction); at y1, 3 dx deep and near the toe, the surface
 //    depth (the top particle + dx/2, a maximum over the bin) stands on the stream's ripples: within
-//    5 % (measured +1.9 to +2.8 %; 0.999 in one run);
+//    5 % (measured +1.8 to +3.2 %);
 //  - the basin's energy, against the conservation of specific energy E = y + q^2/(2 g y^2) outside the
 //    jump (Chow 1959, section 3-1): along the frictionless, gradually varied subcritical tailwater E
 //    stays the y2 section's, within 1 % at the outlet's gauge (measured +0.1 to +0.7 %); along the
@@ -45,8 +45,8 @@ using test::run;
 // particles deep and its toe can stick where the bed's dynamic particles keep a density bump of 2 %
 // from the start (a ramp the stream leaves the bed on); which start does it changes with round-off.
 // Over 12 runs of this case (both time schemes, jump_start 1.45 or 1.5, cfl 0.19 or 0.2,
-// toe_response_time 0.75-1.5, double or mixed precision) y2/y1 lay -3.4 % to -9.9 % from Belanger
-// and 3 of them were not steady by 24 s (outflow/inflow 1.035-1.082, the toe stuck 0.2-0.3 m upstream
+// toe_response_time 0.75-1.5, double or mixed precision) y2/y1 lay -2.6 % to -10.7 % from Belanger
+// and 2 of them were not steady by 24 s (outflow/inflow 1.035-1.077, the toe stuck 0.23-0.25 m upstream
 // of its target); docs/validation.md. The jump's references are asserted at y1/dx = 5, in
 // HydraulicJump.VerletFreeJumpAgainstBelanger below and in tests/validation.
 TEST(HydraulicJump, VolumeCorrectionKeepsTheTailwaterCompact) {
@@ -61,7 +61,7 @@ TEST(HydraulicJump, VolumeCorrectionKeepsTheTailwaterCompact) {
   EXPECT_NEAR(num(m, {"identity_error"}), 0.0, 1e-9 * num(m, {"held"}));
   const double F1 = num(j, {"F1"});
   test::measured("VolumeCorrectedFreeJump", "y2/y1 / Belanger - 1 (not asserted at y1/dx = 3)",
-                 num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, "-0.099 to -0.034 over 12 runs");
+                 num(j, {"y2_over_y1"}) / diagnostics::belanger_ratio(F1) - 1.0, "-0.107 to -0.026 over 12 runs");
   const double E2 = num(j, {"E2"}), Et = num(j, {"basin_E_tailwater"});
   test::measured("VolumeCorrectedFreeJump", "tailwater E at the outlet's gauge / E2 - 1", Et / E2 - 1.0, "0 +- 0.01");
   EXPECT_NEAR(Et / E2, 1.0, 0.01);

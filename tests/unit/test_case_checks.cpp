@@ -246,7 +246,7 @@ std::vector<std::string> warnings_starting(const std::string& start, const std::
 }  // namespace
 
 // An inlet's stream fewer than 5 spacings deep is warned of, by key, with the dx that gives 5
-// (src/froude/flume/flume_checks.cpp: at y1/dx = 3 the free jump's y2/y1 scatters over -3.4 to -9.9 %).
+// (src/froude/flume/flume_checks.cpp: at y1/dx = 3 the free jump's y2/y1 scatters over -2.6 to -10.7 %).
 TEST(CaseChecks, ShallowInflowIsWarnedOf) {
   EXPECT_TRUE(warnings_starting("flume.inlet.depth = ", kInletFlumeCase).empty());  // y1/dx = 5
   const auto w = warnings_starting("flume.inlet.depth = ", kInletFlumeCase, {"numerics.dx=0.0333333333333"});  // 3

@@ -98,8 +98,8 @@ void warn_short_basin(const Flume& f, const FlumeLayout& L, double g, std::vecto
 
 // An inlet's stream fewer than 5 particle spacings deep: there the jump's stance changes with round-off.
 // Measured on cases/free_jump_inlet.toml (docs/validation.md, the free jump with the volume
-// correction): at y1/dx = 3 y2/y1 lay -3.4 % to -9.9 % from Belanger over 12 runs that differ in small
-// details (cfl 0.19 or 0.2, the start's step, double or mixed precision), and 3 never became steady (the toe stuck on a bed-density bump); at
+// correction): at y1/dx = 3 y2/y1 lay -2.6 % to -10.7 % from Belanger over 12 runs that differ in small
+// details (cfl 0.19 or 0.2, the start's step, double or mixed precision), and 2 never became steady (the toe stuck on a bed-density bump); at
 // y1/dx = 5 (6 runs without the correction) -1.3 % to -2.7 %.
 constexpr double kShallowestInflowDx = 5.0;
 void warn_shallow_inflow(const CaseSpec& spec, const FlumeLayout& L, std::vector<std::string>& warnings) {
@@ -107,7 +107,7 @@ void warn_shallow_inflow(const CaseSpec& spec, const FlumeLayout& L, std::vector
   warnings.push_back(fmt::format(
       "flume.inlet.depth = {:.6g} m is {:.2g} particle spacings deep (numerics.dx = {:.6g} m): below {:.0f} the "
       "stream's toe can stick on the bed's particles and the jump's numbers change with round-off (measured with the "
-      "volume correction at 3: y2/y1 -3.4 % to -9.9 % from Belanger over 12 runs, 3 never steady; without it at 5: "
+      "volume correction at 3: y2/y1 -2.6 % to -10.7 % from Belanger over 12 runs, 2 never steady; without it at 5: "
       "-1.3 % to -2.7 % over 6; docs/validation.md). "
       "For a jump's numbers set numerics.dx <= {:.6g} m",
       L.in_depth, L.in_depth / spec.dx, spec.dx, kShallowestInflowDx, L.in_depth / kShallowestInflowDx));
