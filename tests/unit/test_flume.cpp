@@ -111,18 +111,28 @@ TEST(Flume, InletVelocityAndBuffers) {
     }
 }
 
-// flume.jump_start between lattice points (0.81 m, dx = 0.02 m): the step moves onto the lattice, so the
-// stream's last column and the tailwater's first stand one spacing apart (dx/2 apart before: verlet's
-// start blew up there), and no two fluid particles are closer than dx.
+// flume.jump_start between lattice points (dx = 0.02 m): the step moves onto the lattice, so the
+// stream's last column and the water's first beyond it stand one spacing apart (dx/2 apart before:
+// verlet's start blew up there), and no two fluid particles near the step are closer than dx; with an
+// outlet's tailwater (0.81 m) and with a basin filled to initial_depth below the inlet
+// (cases/tailgate_toe.toml, 1.51 m).
 TEST(Flume, JumpStartBetweenLatticePointsKeepsTheSpacing) {
-  const CaseSpec s = parse_case_string(kInletFlume, {"flume.jump_start=0.81"}, "test");
-  Simulation sim = flume_simulation(s);
-  const auto& f = sim.engine().fluid();
-  double closest = 1e300;
-  for (std::size_t i = 0; i < f.size(); ++i)
-    for (std::size_t j = i + 1; j < f.size(); ++j)
-      if (std::abs(f.x[i][0] - f.x[j][0]) < 0.03) closest = std::min(closest, std::sqrt(norm2(f.x[i] - f.x[j])));
-  EXPECT_NEAR(closest, 0.02, 1e-9);
+  auto closest_near = [](const CaseSpec& s, double x_step) {
+    Simulation sim = flume_simulation(s);
+    const auto& f = sim.engine().fluid();
+    std::vector<std::size_t> near;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (std::abs(f.x[i][0] - x_step) < 0.1) near.push_back(i);
+    double closest = 1e300;
+    for (std::size_t a = 0; a < near.size(); ++a)
+      for (std::size_t b = a + 1; b < near.size(); ++b)
+        closest = std::min(closest, std::sqrt(norm2(f.x[near[a]] - f.x[near[b]])));
+    return closest;
+  };
+  EXPECT_NEAR(closest_near(parse_case_string(kInletFlume, {"flume.jump_start=0.81"}, "test"), 0.81), 0.02, 1e-9);
+  const CaseSpec t = parse_case_file(std::string(FROUDE_SOURCE_DIR) + "/cases/tailgate_toe.toml", {"flume.jump_start=1.51"});
+  ASSERT_TRUE(t.flume && t.flume->initial_depth > 0.0 && !t.flume->outlet);
+  EXPECT_NEAR(closest_near(t, 1.51), 0.02, 1e-9);
 }
 
 // flume.outlet.belanger_fraction: the tailwater starts at that fraction of Belanger's conjugate depth

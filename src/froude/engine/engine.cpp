@@ -48,9 +48,10 @@ class Engine final : public EngineBase<Dim> {
     }
     // Volume correction, likewise between steps (filters/volume_correction.hpp).
     if (sys_.params().volume_correction && steps_ % volume_every_ == 0) {
-      rho_before_ = sys_.fluid().rho;
+      const bool shift = integ_.keeps_density_history();  // verlet: rho^{n-1} takes the change too
+      if (shift) rho_before_ = sys_.fluid().rho;
       const VolumeCorrectionStats st = sys_.correct_volume();
-      integ_.shift_leapfrog_density(sys_, rho_before_);
+      if (shift) integ_.shift_leapfrog_density(sys_, rho_before_);
       ++volume_.applications;
       volume_.corrected += static_cast<double>(st.corrected);
       volume_.gap_sum += st.mean_gap * static_cast<double>(st.corrected);

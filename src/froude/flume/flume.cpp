@@ -331,7 +331,7 @@ FlumeLayout expand_flume(const Flume& f, WallKind walls, double dx, double h, do
     }
   }
   if (f.initial_depth > 0.0) {
-    const double x0 = f.inlet ? (f.jump_start ? *f.jump_start : 0.3 * f.length) : L.gate_x;
+    const double x0 = f.inlet ? L.in_step_x : L.gate_x;  // below an inlet: the step, on the stream's lattice
     // Below an inlet the basin water moves at q / initial_depth, so that the start is mass-consistent
     // with the inflow (Federico et al. 2012's conjugate start); water at rest would meet the stream as a
     // bore and drive the jump upstream in the first seconds. Behind a gate (no inlet) it starts at rest.

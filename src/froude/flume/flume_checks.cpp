@@ -98,9 +98,10 @@ void warn_short_basin(const Flume& f, const FlumeLayout& L, double g, std::vecto
 
 // An inlet's stream fewer than 5 particle spacings deep: there the jump's stance changes with round-off.
 // Measured on cases/free_jump_inlet.toml (docs/validation.md, the free jump with the volume
-// correction): at y1/dx = 3 y2/y1 lay -2.6 % to -10.7 % from Belanger over 12 runs that differ in small
-// details (cfl 0.19 or 0.2, the start's step, double or mixed precision), and 2 never became steady (the toe stuck on a bed-density bump); at
-// y1/dx = 5 (6 runs without the correction) -1.3 % to -2.7 %.
+// correction): at y1/dx = 3 y2/y1 lay -2.6 % to -10.7 % from Belanger over 12 runs that differ in
+// small details (cfl 0.19 or 0.2, the start's step, double or mixed precision), and 2 never became
+// steady (the toe stuck on a bed-density bump); at y1/dx = 5 (6 runs without the correction) -1.3 % to
+// -2.7 %.
 constexpr double kShallowestInflowDx = 5.0;
 void warn_shallow_inflow(const CaseSpec& spec, const FlumeLayout& L, std::vector<std::string>& warnings) {
   if (!L.inlet || !(spec.dx > 0.0) || L.in_depth >= kShallowestInflowDx * spec.dx * (1.0 - 1e-9)) return;

@@ -65,9 +65,10 @@ class TimeIntegrator {
   // (the volume correction, rho <- rho + delta), is added to rho^{n-1} too, so that both of the
   // leapfrog's levels carry it and the leap rho^{n+1} = rho^{n-1} + 2 dt D^n goes on (a restart would
   // make every volume_correction_every-th step a first-order one). rho_before: the density before it.
+  bool keeps_density_history() const { return kind_ == IntegratorKind::verlet && leap_ready_; }
   template <class Sys>
   void shift_leapfrog_density(Sys& sys, const std::vector<double>& rho_before) {
-    if (kind_ != IntegratorKind::verlet || !leap_ready_) return;
+    if (!keeps_density_history()) return;
     auto& f = sys.fluid();
     for (std::size_t i = 0; i < f.size(); ++i) f.rho_n[i] += f.rho[i] - rho_before[i];
   }
